@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(ukemi VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: simulations are unusably slow unoptimized.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(UKEMI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(UKEMI_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(UKEMI_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(UKEMI_BUILD_RENDER "Build the EGL renderer (videos)" ON)
+
+# Warnings for our own targets only (third-party headers are SYSTEM includes).
+add_library(ukemi_warnings INTERFACE)
+target_compile_options(ukemi_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+if(UKEMI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Simbody CONFIG REQUIRED)
+find_package(urdfdom CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+
+enable_testing()
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# Paths baked into tests and the tool: where robots/ and scenes/ live, and shared/ beside the repo.
+set(UKEMI_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+get_filename_component(UKEMI_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared ABSOLUTE)
+
+add_subdirectory(engine)
+add_subdirectory(controller)
+add_subdirectory(dsl)
+add_subdirectory(tests)
+if(UKEMI_BUILD_BENCH AND NOT UKEMI_SANITIZE)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+# scenario text → Scenario (lang) → expectations on the recording (expect) → outputs (report)
+# → the `ukemi` tool (cli).
+foreach(part lang expect report cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,89 @@
+#pragma once
+// A scenario after parsing and checking: the world to build, the controller to run and the
+// expectations to check, each with its source location. Produced by ParseScenarioFile()
+// (dsl/lang/), consumed by the runner (dsl/cli/), the expectations (dsl/expect/) and reports.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/common/diagnostic.h"
+#include "engine/render/video_spec.h"
+#include "engine/world/world_spec.h"
+
+namespace ukemi {
+
+/// The fall controller to run and its parameters (DESIGN.md §4 "controller").
+struct ControllerSpec {
+  std::string strategy = "none";  ///< One of KnownStrategies().
+  double period_s = 0.005;
+  std::string detect_rule = "tilt";  ///< "tilt" | "com" (CoM projection leaves the support).
+  double detect_threshold = 0.2617993877991494;  ///< [rad] for tilt (15 deg), [m] for com.
+  bool landing_search = true;
+  std::map<std::string, double> task_weights;  ///< Task name → weight.
+  int mpc_horizon = 15;
+  double mpc_step_s = 0.015;
+  bool impact_anticipation = true;
+  SourceLocation where;
+};
+
+enum class ExpectationKind {
+  kNoJointLimitHit,      ///< expect no joint limit hit
+  kImuPeakBelow,         ///< expect imu peak < X g | m/s^2
+  kTorquesWithinLimits,  ///< expect torques within limits
+  kFallDetectedWithin,   ///< expect fall detected within T
+  kNoFallDetected,       ///< expect no fall detected
+  kFirstContactOn,       ///< expect first contact on {bodies}
+  kAtRestBy,             ///< expect at rest by T
+  kNoFallSingularity,    ///< expect no fall singularity at impact
+  kMaxContactForceBelow, ///< expect max contact force on BODY < F
+  kComHeightAboveAtEnd,  ///< expect com height > H at end
+  kFirstImpactWithin,    ///< expect first impact within [T1, T2]
+};
+
+struct ExpectationSpec {
+  ExpectationKind kind = ExpectationKind::kNoJointLimitHit;
+  std::string text;   ///< The expectation as written, after `expect`.
+  SourceLocation where;
+  double limit = 0;   ///< In SI (m/s², s, N, m); see `unit`.
+  double limit2 = 0;  ///< Second bound where there is one (kFirstImpactWithin upper bound).
+  std::string unit;   ///< SI unit of `limit` for reports: "m/s^2", "s", "N", "m".
+  std::vector<std::string> bodies;  ///< kFirstContactOn; kMaxContactForceBelow (one).
+};
+
+/// A name the scenario uses on its robot, and where it was written: ResolveScenario
+/// (dsl/lang/parse.h) checks it against the loaded robot, with a did-you-mean hint.
+struct RobotNameRef {
+  enum class Kind {
+    kBody,            ///< A body or a merged link (first contact, max contact force).
+    kBodyOrFrame,     ///< A body, merged link or named frame (push, impulse).
+    kFrame,           ///< A named frame (imu).
+    kJoint,           ///< A movable joint (gains).
+    kRevoluteJoint,   ///< A joint given an angle or an angular velocity.
+    kPrismaticJoint,  ///< A joint given a length or a velocity.
+    kPosture,         ///< `posture NAME`: NAME.txt beside the URDF or in its parent folder.
+  };
+  Kind kind = Kind::kBody;
+  std::string name;
+  SourceLocation where;
+  std::string source_line;  ///< The line `where` points into, for the diagnostic's caret.
+};
+
+struct Scenario {
+  std::string name;  ///< From `scenario "..."`, or the file stem.
+  std::string file;  ///< As given on the command line.
+  WorldSpec world;
+  ControllerSpec controller;
+  std::vector<ExpectationSpec> expectations;
+  VideoSpec video;  ///< Camera, resolution and frame rate for --video / --snapshot.
+
+  /// `posture NAME`, loaded by ResolveScenario into world.robot.posture; nullopt: none.
+  std::optional<RobotNameRef> posture;
+  /// `joint NAME = q` values [rad or m], applied over the posture file by ResolveScenario.
+  /// world.robot.posture holds them already (without the posture file) after parsing.
+  std::map<std::string, double> joint_overrides;
+  /// Every body, joint and frame name the scenario uses, for ResolveScenario.
+  std::vector<RobotNameRef> robot_names;
+};
+
+}  // namespace ukemi

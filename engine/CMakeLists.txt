@@ -1,0 +1,42 @@
+# engine/: robot description (URDF, meshes) → Simbody world (contact, stops, servos, timeline,
+# sensors, recorder) and the model interface the controller sees.
+# Simbody 3.7's headers do not compile as C++20 (its index types' operator== becomes ambiguous
+# with C++20's rewritten comparisons), so the files that include Simbody are built as C++17 in
+# an object library of their own. Their headers (*_internal.h) stay private to engine/.
+add_library(ukemi_engine_simbody OBJECT
+  world/world.cc
+  world/world_run.cc
+  world/servo_force.cc
+  world/box_contact_tracker.cc
+  model/simbody_robot_model.cc
+)
+set_target_properties(ukemi_engine_simbody PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+# Debian's Simbody is built without NDEBUG, and some of its classes (CacheEntryInfo) have
+# debug-only members: including its headers with NDEBUG gives a different layout and crashes.
+target_compile_options(ukemi_engine_simbody PRIVATE -UNDEBUG)
+target_include_directories(ukemi_engine_simbody PRIVATE ${UKEMI_SOURCE_DIR})
+target_link_libraries(ukemi_engine_simbody PRIVATE ukemi_warnings Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
+
+add_library(ukemi_engine
+  common/diagnostic.cc
+  common/error.cc
+  robot/robot_description.cc
+  robot/urdf_loader.cc
+  robot/mesh_loader.cc
+  world/world_spec.cc
+  $<TARGET_OBJECTS:ukemi_engine_simbody>
+)
+target_include_directories(ukemi_engine PUBLIC ${UKEMI_SOURCE_DIR})
+target_link_libraries(ukemi_engine
+  PUBLIC Eigen3::Eigen
+  PRIVATE ukemi_warnings SimTKsimbody SimTKmath SimTKcommon urdfdom::urdfdom_model
+          assimp::assimp PkgConfig::TINYXML)
+# Simbody's headers are third-party: no warnings from them.
+get_target_property(_simbody_inc SimTKcommon INTERFACE_INCLUDE_DIRECTORIES)
+if(_simbody_inc)
+  target_include_directories(ukemi_engine_simbody SYSTEM PRIVATE ${_simbody_inc})
+endif()
+
+if(UKEMI_BUILD_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()

@@ -1,0 +1,62 @@
+#pragma once
+// RobotModel filled from Simbody's SimbodyMatterSubsystem at a given State. Internal to the
+// engine: controllers see only RobotModel (robot_model.h).
+#include <Simbody.h>
+
+#include <map>
+
+#include "engine/model/robot_model.h"
+#include "engine/robot/robot_description.h"
+
+namespace ukemi {
+
+class SimbodyRobotModel final : public RobotModel {
+ public:
+  /// `mobods[b]` is the mobilized body of robot.bodies[b]; `state` must outlive the model and
+  /// be realized to at least Stage::Velocity before queries (World does this at each tick).
+  SimbodyRobotModel(const SimTK::SimbodyMatterSubsystem& matter, const RobotDescription& robot,
+                    std::vector<SimTK::MobilizedBodyIndex> mobods, double gravity);
+  void set_state(const SimTK::State* state) { state_ = state; }
+
+  int nv() const override;
+  int num_joints() const override { return static_cast<int>(joint_names_.size()); }
+  int joint_velocity_offset() const override { return fixed_base_ ? 0 : 6; }
+  const std::vector<std::string>& joint_names() const override { return joint_names_; }
+  const Eigen::VectorXd& joint_lower() const override { return lower_; }
+  const Eigen::VectorXd& joint_upper() const override { return upper_; }
+  const Eigen::VectorXd& joint_effort() const override { return effort_; }
+  const Eigen::VectorXd& joint_velocity_limit() const override { return velocity_; }
+  double total_mass() const override { return total_mass_; }
+  Eigen::VectorXd generalized_velocity() const override;
+  Eigen::VectorXd joint_q() const override;
+  Eigen::VectorXd joint_qd() const override;
+  Eigen::MatrixXd MassMatrix() const override;
+  Eigen::VectorXd Bias() const override;
+  bool HasFrame(const std::string& frame) const override { return frames_.count(frame) > 0; }
+  Eigen::Vector3d PointPosition(const std::string& frame, const Eigen::Vector3d& p_F) const override;
+  Eigen::MatrixXd PointJacobian(const std::string& frame, const Eigen::Vector3d& p_F) const override;
+  Eigen::Vector3d PointJdotV(const std::string& frame, const Eigen::Vector3d& p_F) const override;
+  Eigen::Matrix3d FrameRotation(const std::string& frame) const override;
+  Eigen::Vector3d Com() const override;
+  Eigen::MatrixXd ComJacobian() const override;
+
+ private:
+  struct FrameRef {
+    SimTK::MobilizedBodyIndex mobod;
+    SimTK::Transform X_BF;
+  };
+  const FrameRef& Frame(const std::string& name) const;
+
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const SimTK::State* state_ = nullptr;
+  std::vector<SimTK::MobilizedBodyIndex> mobods_;        // Per robot body.
+  std::vector<SimTK::MobilizedBodyIndex> joint_mobods_;  // Per joint.
+  std::vector<std::string> joint_names_;
+  std::map<std::string, FrameRef> frames_;
+  Eigen::VectorXd lower_, upper_, effort_, velocity_;
+  double total_mass_ = 0;
+  double gravity_ = 9.81;
+  bool fixed_base_ = false;
+};
+
+}  // namespace ukemi

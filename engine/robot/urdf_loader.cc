@@ -1,0 +1,542 @@
+// URDF → RobotDescription. Two passes over the same text: TinyXML (which urdfdom itself uses)
+// gives every element's line and column, so that we can check what urdfdom accepts silently
+// (non-positive masses, invalid inertias, missing meshes, unknown joint types) and point at the
+// offending text; urdfdom then builds the kinematic tree we convert.
+#include "engine/robot/urdf_loader.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "engine/common/error.h"
+#include "engine/robot/mesh_loader.h"
+
+namespace fs = std::filesystem;
+
+namespace ukemi {
+namespace {
+
+constexpr double kMeshSphereRadius = 0.01;      // [m] contact spheres placed on collision meshes
+constexpr double kMeshSphereMergeDist = 0.03;   // [m] closer extreme points share one sphere
+constexpr double kMeshPatchTolerance = 0.002;   // [m] vertices this close to a bounding-box face touch it
+constexpr double kMasslessBodyMass = 1e-3;      // [kg] given to a movable link without inertia
+constexpr double kMasslessBodyInertia = 1e-7;   // [kg m^2]
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+/// Collects urdfdom's console messages instead of letting it print them.
+class CaptureHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) messages += text + "\n";
+  }
+  std::string messages;
+};
+
+struct Context {
+  std::string path;
+  std::string text;
+  std::vector<Diagnostic> errors;
+
+  SourceLocation At(const TiXmlNode* node, const std::string& token = {}) const {
+    SourceLocation loc{path, node ? node->Row() : 0, node ? node->Column() : 0, 1};
+    if (node && !token.empty()) {
+      // Point at the token (e.g. an attribute value) when it is on the element's line.
+      const std::string line = LineOf(text, loc.line);
+      const size_t at = line.find(token, static_cast<size_t>(std::max(0, loc.column - 1)));
+      if (at != std::string::npos) {
+        loc.column = static_cast<int>(at) + 1;
+        loc.length = static_cast<int>(token.size());
+      }
+    }
+    return loc;
+  }
+  void Error(const SourceLocation& loc, std::string message, std::string hint = {}) {
+    errors.push_back(Diagnostic{Severity::kError, loc, std::move(message), std::move(hint),
+                                LineOf(text, loc.line)});
+  }
+};
+
+bool ParseDoubles(const char* text, int n, double* out) {
+  if (text == nullptr) return false;
+  std::istringstream is(text);
+  for (int i = 0; i < n; ++i)
+    if (!(is >> out[i]) || !std::isfinite(out[i])) return false;
+  std::string rest;
+  return !(is >> rest);
+}
+
+/// Resolves a URDF file reference: package://NAME/rest, file://abs, or relative to the URDF.
+std::string ResolveUri(const std::string& uri, const std::string& urdf_path) {
+  const fs::path urdf_dir = fs::absolute(urdf_path).parent_path();
+  const std::string kPackage = "package://", kFile = "file://";
+  if (uri.rfind(kPackage, 0) == 0) {
+    const std::string rest = uri.substr(kPackage.size());
+    const size_t slash = rest.find('/');
+    const std::string package = rest.substr(0, slash);
+    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    for (fs::path dir = urdf_dir; !dir.empty(); dir = dir.parent_path()) {
+      const fs::path xml = dir / "package.xml";
+      if (fs::is_regular_file(xml)) {
+        const std::string content = ReadFile(xml.string());
+        if (content.find("<name>" + package + "</name>") != std::string::npos)
+          return (dir / inside).lexically_normal().string();
+      }
+      if (dir.filename() == package) return (dir / inside).lexically_normal().string();
+      if (fs::is_directory(dir / package)) return (dir / package / inside).lexically_normal().string();
+      if (dir == dir.root_path()) break;
+    }
+    return (urdf_dir / inside).lexically_normal().string();
+  }
+  if (uri.rfind(kFile, 0) == 0) return uri.substr(kFile.size());
+  if (fs::path(uri).is_absolute()) return uri;
+  return (urdf_dir / uri).lexically_normal().string();
+}
+
+/// Checks what urdfdom does not: joint types, masses, inertias, meshes. Positions for all.
+void Prevalidate(const TiXmlElement* robot, Context& ctx) {
+  static const std::set<std::string> kJointTypes = {"revolute", "continuous", "prismatic",
+                                                    "fixed", "floating", "planar"};
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* type = j->Attribute("type");
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "?";
+    if (type == nullptr) {
+      ctx.Error(ctx.At(j), "joint '" + name + "' has no type",
+                "expected type=\"revolute\", \"continuous\", \"prismatic\" or \"fixed\"");
+    } else if (!kJointTypes.count(type)) {
+      ctx.Error(ctx.At(j, std::string("\"") + type + "\""),
+                "unknown joint type '" + std::string(type) + "' for joint '" + name + "'",
+                "expected revolute, continuous, prismatic or fixed");
+    } else if (std::string(type) == "floating" || std::string(type) == "planar") {
+      ctx.Error(ctx.At(j, type), "joint type '" + std::string(type) + "' (joint '" + name +
+                "') is not supported", "only the root link floats; use revolute, continuous, prismatic or fixed");
+    }
+  }
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const std::string name = l->Attribute("name") ? l->Attribute("name") : "?";
+    if (const TiXmlElement* in = l->FirstChildElement("inertial")) {
+      const TiXmlElement* mass = in->FirstChildElement("mass");
+      double m = 0;
+      if (mass == nullptr || !ParseDoubles(mass->Attribute("value"), 1, &m)) {
+        ctx.Error(ctx.At(mass ? mass : in), "link '" + name + "': missing or unreadable mass",
+                  "expected <mass value=\"KG\"/> with a positive number");
+      } else if (!(m > 0)) {
+        const char* v = mass->Attribute("value");
+        ctx.Error(ctx.At(mass, v), "link '" + name + "' has a non-positive mass (" + v + " kg)",
+                  "masses must be > 0; remove <inertial> for a massless frame");
+      }
+      if (const TiXmlElement* ie = in->FirstChildElement("inertia")) {
+        const char* keys[] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+        double v[6];
+        bool ok = true;
+        for (int k = 0; k < 6; ++k) ok = ok && ParseDoubles(ie->Attribute(keys[k]), 1, &v[k]);
+        if (!ok) {
+          ctx.Error(ctx.At(ie), "link '" + name + "': unreadable inertia",
+                    "expected ixx, ixy, ixz, iyy, iyz, izz as numbers");
+        } else {
+          Eigen::Matrix3d I;
+          I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+          const Eigen::Vector3d e = es.eigenvalues();
+          const double tol = 1e-9 * std::max(1e-12, e.cwiseAbs().maxCoeff());
+          if (e.minCoeff() < -tol || e(0) + e(1) < e(2) - tol)
+            ctx.Error(ctx.At(ie), "link '" + name + "' has a physically impossible inertia",
+                      "the principal moments must be >= 0 and satisfy the triangle inequality");
+        }
+      }
+    }
+    for (const char* kind : {"visual", "collision"}) {
+      for (const TiXmlElement* g = l->FirstChildElement(kind); g; g = g->NextSiblingElement(kind)) {
+        const TiXmlElement* geom = g->FirstChildElement("geometry");
+        if (geom == nullptr) continue;
+        if (const TiXmlElement* mesh = geom->FirstChildElement("mesh")) {
+          const char* file = mesh->Attribute("filename");
+          if (file == nullptr) {
+            ctx.Error(ctx.At(mesh), "link '" + name + "': <mesh> without filename");
+            continue;
+          }
+          const std::string resolved = ResolveUri(file, ctx.path);
+          if (!fs::is_regular_file(resolved))
+            ctx.Error(ctx.At(mesh, file), "link '" + name + "': mesh file '" + file +
+                      "' not found (resolved to '" + resolved + "')",
+                      "package://NAME/... resolves to the folder whose package.xml names NAME, "
+                      "searched upward from the URDF");
+        }
+      }
+    }
+  }
+}
+
+Pose FromUrdf(const urdf::Pose& X) {
+  Pose out;
+  out.p = Eigen::Vector3d(X.position.x, X.position.y, X.position.z);
+  double qx, qy, qz, qw;
+  X.rotation.getQuaternion(qx, qy, qz, qw);
+  const double n = std::sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
+  qx /= n; qy /= n; qz /= n; qw /= n;
+  out.R << 1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw),
+      2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw),
+      2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy);
+  return out;
+}
+
+Pose JointMotion(const urdf::Joint& j, double q) {
+  const Eigen::Vector3d axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+  Pose m;
+  if (j.type == urdf::Joint::PRISMATIC) m.p = q * axis;
+  else m.R = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+  return m;
+}
+
+struct Builder {
+  Context& ctx;
+  const TiXmlElement* robot_xml;
+  RobotDescription out;
+  std::map<std::string, const TiXmlElement*> link_xml, joint_xml;
+
+  void AddInertial(BodyDescription& body, const urdf::Link& link, const Pose& X_BL) {
+    if (!link.inertial) return;
+    const auto& in = *link.inertial;
+    const Pose X_BI = X_BL * FromUrdf(in.origin);
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const Eigen::Matrix3d I_B = X_BI.R * I * X_BI.R.transpose();
+    const double m_new = body.mass + in.mass;
+    const Eigen::Vector3d com = (body.mass * body.com + in.mass * X_BI.p) / m_new;
+    auto shift = [](double m, const Eigen::Vector3d& d) {
+      return (m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose())).eval();
+    };
+    body.inertia = body.inertia + shift(body.mass, body.com - com) + I_B + shift(in.mass, X_BI.p - com);
+    body.com = com;
+    body.mass = m_new;
+  }
+
+  SourceLocation LinkLoc(const std::string& link) const {
+    auto it = link_xml.find(link);
+    return it == link_xml.end() ? SourceLocation{ctx.path} : ctx.At(it->second);
+  }
+
+  Shape ToShape(const urdf::Geometry& g, const SourceLocation& where) {
+    Shape s;
+    switch (g.type) {
+      case urdf::Geometry::SPHERE:
+        s.kind = ShapeKind::kSphere;
+        s.radius = static_cast<const urdf::Sphere&>(g).radius;
+        break;
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(g);
+        s.kind = ShapeKind::kBox;
+        s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(g);
+        s.kind = ShapeKind::kCylinder;
+        s.radius = c.radius;
+        s.length = c.length;
+        break;
+      }
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(g);
+        s.kind = ShapeKind::kMesh;
+        s.mesh_path = ResolveUri(m.filename, ctx.path);
+        s.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+        LoadMesh(s.mesh_path, where);  // Fails early, at the URDF position, if unreadable.
+        break;
+      }
+    }
+    return s;
+  }
+
+  /// Collision element → contact spheres (docs/robots.md): a sphere is itself; a box or a
+  /// cylinder gets 8 corner spheres; a mesh gets spheres at the corners of the patches where it
+  /// touches its bounding box (points closer than 3 cm share one sphere).
+  void AddCollision(BodyDescription& body, const std::string& name, const Shape& s,
+                    const Pose& X_BG, const SourceLocation& where) {
+    if (s.kind == ShapeKind::kSphere) {
+      body.collisions.push_back({name, X_BG.p, s.radius});
+      return;
+    }
+    std::vector<Eigen::Vector3d> points;  // Geometry frame.
+    double r = kMeshSphereRadius;
+    if (s.kind == ShapeKind::kBox) {
+      r = std::min(kMeshSphereRadius, 0.5 * s.size.minCoeff());
+      const Eigen::Vector3d h = 0.5 * s.size - Eigen::Vector3d::Constant(r);
+      for (int k = 0; k < 8; ++k)
+        points.emplace_back((k & 1 ? 1 : -1) * h.x(), (k & 2 ? 1 : -1) * h.y(), (k & 4 ? 1 : -1) * h.z());
+    } else if (s.kind == ShapeKind::kCylinder) {
+      r = std::min({kMeshSphereRadius, s.radius, 0.5 * s.length});
+      const double a = s.radius - r, z = 0.5 * s.length - r;
+      for (double zz : {-z, z})
+        for (int k = 0; k < 4; ++k)
+          points.emplace_back(a * std::cos(k * M_PI / 2), a * std::sin(k * M_PI / 2), zz);
+    } else {
+      // Support-patch rule: on each of the 6 faces of the mesh's bounding box, the vertices that
+      // touch it (within 2 mm) form a patch; its 4 corner-most vertices (extreme along the
+      // face's diagonals) get spheres inset by r along the face normal. A flat sole gives its 4
+      // corners; a rounded knee gives one point per side.
+      const auto mesh = LoadMesh(s.mesh_path, where);
+      std::vector<Eigen::Vector3d> verts;
+      verts.reserve(mesh->vertices.size());
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+      for (const auto& v : mesh->vertices) {
+        verts.push_back(v.cast<double>().cwiseProduct(s.scale));
+        lo = lo.cwiseMin(verts.back());
+        hi = hi.cwiseMax(verts.back());
+      }
+      // The −z face first: soles keep their corners when a side patch's point is close by.
+      for (int a : {2, 0, 1}) {
+        const int u = (a + 1) % 3, w = (a + 2) % 3;
+        for (double sgn : {-1.0, 1.0}) {
+          const double face = sgn > 0 ? hi[a] : lo[a];
+          for (int k = 0; k < 4; ++k) {
+            const double du = k & 1 ? 1 : -1, dw = k & 2 ? 1 : -1;
+            double best = -1e300;
+            const Eigen::Vector3d* arg = nullptr;
+            for (const auto& p : verts) {
+              if (std::abs(p[a] - face) > kMeshPatchTolerance) continue;
+              const double score = du * p[u] + dw * p[w];
+              if (score > best) { best = score; arg = &p; }
+            }
+            if (arg == nullptr) continue;
+            Eigen::Vector3d c = *arg;
+            c[a] -= sgn * r;
+            bool near = false;
+            for (const auto& q : points) near = near || (q - c).norm() < kMeshSphereMergeDist;
+            if (!near) points.push_back(c);
+          }
+        }
+      }
+    }
+    for (size_t i = 0; i < points.size(); ++i)
+      body.collisions.push_back({name + "_" + std::to_string(i), X_BG * points[i], r});
+  }
+
+  void AddGeometry(BodyDescription& body, const urdf::Link& link, const Pose& X_BL) {
+    const SourceLocation where = LinkLoc(link.name);
+    int k = 0;
+    for (const auto& v : link.visual_array) {
+      if (!v || !v->geometry) continue;
+      Visual vis;
+      vis.name = v->name.empty() ? link.name + "_visual_" + std::to_string(k) : v->name;
+      vis.X_BG = X_BL * FromUrdf(v->origin);
+      vis.shape = ToShape(*v->geometry, where);
+      if (v->material)
+        vis.rgba = Eigen::Vector4d(v->material->color.r, v->material->color.g,
+                                   v->material->color.b, v->material->color.a);
+      body.visuals.push_back(std::move(vis));
+      ++k;
+    }
+    k = 0;
+    for (const auto& c : link.collision_array) {
+      if (!c || !c->geometry) continue;
+      const std::string name = c->name.empty() ? link.name + "_collision_" + std::to_string(k) : c->name;
+      AddCollision(body, name, ToShape(*c->geometry, where), X_BL * FromUrdf(c->origin), where);
+      ++k;
+    }
+  }
+
+  /// Adds `link` (posed X_BL in body `b`) and, recursively, its subtree.
+  void Visit(const urdf::Link& link, int b, const Pose& X_BL) {
+    {
+      BodyDescription& body = out.bodies[static_cast<size_t>(b)];
+      AddInertial(body, link, X_BL);
+      AddGeometry(body, link, X_BL);
+      if (body.name != link.name) body.merged_links.push_back(link.name);
+      out.frames.push_back({link.name, b, X_BL});
+    }
+    for (const auto& child : link.child_links) {
+      const urdf::Joint& j = *child->parent_joint;
+      const Pose X_PJ = X_BL * FromUrdf(j.parent_to_joint_origin_transform);
+      if (j.type == urdf::Joint::FIXED || j.mimic) {
+        double q = 0;
+        if (j.mimic) {
+          q = j.mimic->offset;
+          out.locked_mimics.push_back({j.name, j.mimic->joint_name, j.mimic->multiplier, j.mimic->offset});
+        }
+        Visit(*child, b, X_PJ * JointMotion(j, q));
+        continue;
+      }
+      BodyDescription nb;
+      nb.name = child->name;
+      nb.parent = b;
+      nb.joint = ToJoint(j, X_PJ);
+      out.bodies.push_back(std::move(nb));
+      Visit(*child, static_cast<int>(out.bodies.size()) - 1, Pose{});
+    }
+  }
+
+  JointDescription ToJoint(const urdf::Joint& j, const Pose& X_PJ) {
+    JointDescription jd;
+    jd.name = j.name;
+    jd.X_PJ = X_PJ;
+    jd.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+    auto it = joint_xml.find(j.name);
+    jd.where = it == joint_xml.end() ? SourceLocation{ctx.path} : ctx.At(it->second);
+    if (jd.axis.norm() < 1e-9) {
+      ctx.Error(jd.where, "joint '" + j.name + "' has a zero axis", "expected <axis xyz=\"0 0 1\"/>");
+      jd.axis = Eigen::Vector3d::UnitZ();
+    }
+    jd.axis.normalize();
+    switch (j.type) {
+      case urdf::Joint::REVOLUTE: jd.type = JointType::kRevolute; break;
+      case urdf::Joint::CONTINUOUS: jd.type = JointType::kContinuous; break;
+      case urdf::Joint::PRISMATIC: jd.type = JointType::kPrismatic; break;
+      default: jd.type = JointType::kWeld; break;
+    }
+    if (j.limits) {
+      jd.effort = std::abs(j.limits->effort);
+      jd.velocity = std::abs(j.limits->velocity);
+      if (jd.type != JointType::kContinuous) {
+        jd.has_limits = true;
+        jd.lower = j.limits->lower;
+        jd.upper = j.limits->upper;
+        if (!(jd.lower <= jd.upper))
+          ctx.Error(jd.where, "joint '" + j.name + "' has lower limit above its upper limit",
+                    "expected lower <= upper");
+      }
+    } else if (jd.type == JointType::kRevolute || jd.type == JointType::kPrismatic) {
+      ctx.Error(jd.where, "joint '" + j.name + "' has no <limit>",
+                "revolute and prismatic joints need <limit lower=.. upper=.. effort=.. velocity=../>");
+    }
+    return jd;
+  }
+};
+
+}  // namespace
+
+RobotDescription LoadUrdf(const std::string& path) {
+  Context ctx;
+  ctx.path = path;
+  if (!fs::is_regular_file(path))
+    throw InputError(SourceLocation{path}, "cannot open URDF file '" + path + "': no such file",
+                     "robot paths are relative to the scenario file, then to robots/");
+  ctx.text = ReadFile(path);
+
+  TiXmlDocument doc;
+  doc.Parse(ctx.text.c_str());
+  if (doc.Error()) {
+    SourceLocation loc{path, std::max(1, doc.ErrorRow()), std::max(1, doc.ErrorCol()), 1};
+    throw InputError(loc, std::string("malformed XML: ") + doc.ErrorDesc(), {},
+                     LineOf(ctx.text, loc.line));
+  }
+  const TiXmlElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string(robot->Value()) != "robot")
+    throw InputError(ctx.At(robot), "expected a <robot> root element", {},
+                     LineOf(ctx.text, robot ? robot->Row() : 0));
+  Prevalidate(robot, ctx);
+  if (!ctx.errors.empty()) throw InputError(ctx.errors);
+
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    static std::mutex mutex;  // console_bridge's handler is process-wide.
+    std::lock_guard<std::mutex> lock(mutex);
+    CaptureHandler capture;
+    console_bridge::useOutputHandler(&capture);
+    model = urdf::parseURDF(ctx.text);
+    console_bridge::restorePreviousOutputHandler();
+    if (!model) {
+      std::string msg = capture.messages;
+      while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+      throw InputError(SourceLocation{path}, "invalid URDF: " + (msg.empty() ? "rejected by urdfdom" : msg));
+    }
+  }
+
+  Builder b{ctx, robot, {}, {}, {}};
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    if (l->Attribute("name")) b.link_xml[l->Attribute("name")] = l;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+    if (j->Attribute("name")) b.joint_xml[j->Attribute("name")] = j;
+  b.out.name = model->getName();
+  b.out.urdf_path = fs::absolute(path).lexically_normal().string();
+
+  const urdf::LinkConstSharedPtr root = model->getRoot();
+  if (!root) throw InputError(SourceLocation{path}, "URDF has no root link");
+  try {
+    if (root->name == "world") {
+      b.out.fixed_base = true;
+      if (root->child_links.size() != 1)
+        throw InputError(b.LinkLoc("world"), "link 'world' must have exactly one child",
+                         "a fixed-base robot joins one link to 'world'");
+      const urdf::Link& first = *root->child_links.front();
+      const urdf::Joint& j = *first.parent_joint;
+      BodyDescription body;
+      body.name = first.name;
+      body.joint = b.ToJoint(j, FromUrdf(j.parent_to_joint_origin_transform));
+      b.out.bodies.push_back(std::move(body));
+      b.Visit(first, 0, Pose{});
+    } else {
+      BodyDescription body;
+      body.name = root->name;
+      body.joint.name = "root";
+      body.joint.type = JointType::kFree;
+      b.out.bodies.push_back(std::move(body));
+      b.Visit(*root, 0, Pose{});
+    }
+  } catch (const InputError& e) {
+    for (const auto& d : e.diagnostics()) ctx.errors.push_back(d);
+  }
+  if (!ctx.errors.empty()) throw InputError(ctx.errors);
+
+  for (auto& body : b.out.bodies) {
+    const bool movable = body.joint.type != JointType::kWeld;
+    if (body.mass <= 0 && movable) {
+      body.mass = kMasslessBodyMass;
+      body.inertia = kMasslessBodyInertia * Eigen::Matrix3d::Identity();
+      b.out.warnings.push_back({Severity::kWarning, b.LinkLoc(body.name),
+                                "link '" + body.name + "' has no mass; given 1 g so that it can move",
+                                {}, LineOf(ctx.text, b.LinkLoc(body.name).line)});
+    }
+  }
+  return std::move(b.out);
+}
+
+std::map<std::string, double> LoadPosture(const std::string& path, const RobotDescription& robot) {
+  if (!fs::is_regular_file(path))
+    throw InputError(SourceLocation{path}, "cannot open posture file '" + path + "'");
+  const std::string text = ReadFile(path);
+  std::map<std::string, double> posture;
+  std::vector<Diagnostic> errors;
+  std::istringstream lines(text);
+  std::string line;
+  for (int n = 1; std::getline(lines, line); ++n) {
+    const std::string content = line.substr(0, line.find('#'));
+    std::istringstream is(content);
+    std::string joint;
+    if (!(is >> joint)) continue;
+    const int col = static_cast<int>(content.find(joint)) + 1;
+    double value = 0;
+    std::string extra;
+    if (!(is >> value) || (is >> extra)) {
+      errors.push_back({Severity::kError, {path, n, col, static_cast<int>(joint.size())},
+                        "expected 'JOINT VALUE' (radians or metres)", {}, LineOf(text, n)});
+      continue;
+    }
+    if (robot.FindJoint(joint) < 0) {
+      errors.push_back({Severity::kError, {path, n, col, static_cast<int>(joint.size())},
+                        "unknown joint '" + joint + "' for robot '" + robot.name + "'", {},
+                        LineOf(text, n)});
+      continue;
+    }
+    posture[joint] = value;
+  }
+  if (!errors.empty()) throw InputError(errors);
+  return posture;
+}
+
+}  // namespace ukemi

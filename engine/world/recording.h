@@ -1,0 +1,68 @@
+#pragma once
+// What a run recorded, sampled every SimulationSettings::record_period_s (and at the end):
+// the time series behind timeseries.csv, the expectations and the metrics. Plain data.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "engine/robot/robot_description.h"
+
+namespace ukemi {
+
+/// One contact of a joint with its mechanical stop (a "joint limit hit").
+struct StopHit {
+  std::string joint;
+  double time_s = 0;   ///< First sample at which the joint was at or past the stop.
+  double depth = 0;    ///< Largest penetration past the limit during this contact [rad or m].
+  bool upper = false;  ///< Which stop.
+};
+
+/// The first time a body touched a surface.
+struct FirstContact {
+  std::string body;
+  std::string surface;
+  double time_s = 0;
+  bool at_start = false;  ///< Already touching at t = 0 (e.g. the soles of a standing robot).
+};
+
+struct Recording {
+  // Layout, fixed at the start of the run.
+  std::vector<std::string> joint_names;    ///< Movable joints, generalized-coordinate order.
+  std::vector<double> joint_effort;        ///< τ_max per joint (0: unlimited).
+  std::vector<std::string> body_names;     ///< All bodies.
+  std::vector<std::string> contact_bodies; ///< Bodies that carry collision spheres.
+
+  // One entry per sample.
+  std::vector<double> t;
+  std::vector<std::string> phase;  ///< Controller phase name at that sample.
+  std::vector<Pose> base;          ///< X_W(root body).
+  std::vector<Eigen::Vector3d> com, com_velocity;           ///< p_WCom, v_WCom.
+  std::vector<Eigen::Vector3d> linear_momentum, angular_momentum;  ///< About the CoM, world.
+  std::vector<Eigen::Vector3d> imu_specific_force;  ///< In the IMU frame [m/s²] (≈ +9.81 z standing).
+  std::vector<Eigen::Vector3d> imu_angular_velocity;  ///< In the IMU frame [rad/s].
+  // Flattened per-sample rows: index [sample * joint_names.size() + j].
+  std::vector<double> q, qd, tau, K, B;
+  /// [sample * contact_bodies.size() + k]: total normal force on that body [N].
+  std::vector<double> contact_normal_force;
+  /// [sample * body_names.size() + b]: X_WB of every body (for plots and videos).
+  std::vector<Pose> body_poses;
+
+  // Events.
+  std::vector<StopHit> stop_hits;
+  std::vector<FirstContact> first_contacts;  ///< Ordered by time.
+
+  // How the run ended.
+  bool complete = false;     ///< Reached the requested duration.
+  std::string failure;       ///< Why not (diverged, integrator failure, interrupted).
+  double wall_time_s = 0;
+  long long control_ticks = 0;
+  long long integrator_steps = 0;
+
+  size_t num_samples() const { return t.size(); }
+  size_t nj() const { return joint_names.size(); }
+  double Joint(const std::vector<double>& series, size_t sample, size_t j) const {
+    return series[sample * nj() + j];
+  }
+};
+
+}  // namespace ukemi

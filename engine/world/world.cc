@@ -1,0 +1,307 @@
+// Building the Simbody system from a RobotDescription and a WorldSpec (the engine idioms of
+// Simbody's TaskSpaceControl-Atlas and ExampleTwoBoxCollide examples).
+#include "engine/world/world.h"
+
+#include <cmath>
+
+#include "engine/common/error.h"
+#include "engine/world/box_contact_tracker_internal.h"
+#include "engine/world/world_impl_internal.h"
+
+namespace ukemi {
+
+using SimTK::MobilizedBody;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+SimTK::Vec3 ToVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d FromVec3(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+SimTK::Rotation ToRotation(const Eigen::Matrix3d& R) {
+  return SimTK::Rotation(SimTK::Mat33(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2),
+                                      R(2, 0), R(2, 1), R(2, 2)));
+}
+Pose FromTransform(const SimTK::Transform& X) {
+  Pose p;
+  p.p = FromVec3(X.p());
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) p.R(i, j) = X.R().asMat33()(i, j);
+  return p;
+}
+
+namespace {
+
+Transform ToTransform(const Pose& X) { return Transform(ToRotation(X.R), ToVec3(X.p)); }
+
+SimTK::ContactMaterial ToContactMaterial(const Material& m) {
+  return SimTK::ContactMaterial(m.stiffness_pa,          // Hertz stiffness E [Pa]
+                                m.dissipation_s_per_m,   // Hunt–Crossley c [s/m]
+                                m.static_friction,       // μs
+                                m.dynamic_friction,      // μd
+                                m.viscous_friction);     // μv [s/m]
+}
+
+/// Stop stiffness [N·m/rad or N/m]: stiff enough that the joint's full effort pushes it at most
+/// ~0.5° past the limit (docs/engine.md).
+double StopStiffness(const JointDescription& j, double override_value) {
+  if (override_value > 0) return override_value;
+  const double effort = j.effort > 0 ? j.effort : 100.0;
+  return std::max(1000.0, 115.0 * effort);
+}
+
+}  // namespace
+
+Gains DefaultStiffGains(const JointDescription& joint, double joint_inertia) {
+  // K: the joint's full effort at 0.05 rad (or 0.05 m) of error. B: critical damping of the
+  // joint's own inertia at the initial posture (the diagonal of H), which keeps light links
+  // (wrists, fingers) from making the system stiffer than the integrator's step can follow.
+  const double effort = joint.effort > 0 ? joint.effort : 100.0;
+  Gains g;
+  g.K = 20.0 * effort;
+  g.B = 2.0 * std::sqrt(g.K * std::max(joint_inertia, 1e-6));
+  return g;
+}
+
+World::Impl::Impl(const RobotDescription& r, const WorldSpec& s) : robot(r), spec(s) {
+  SimTK::Force::UniformGravity(forces, matter, Vec3(0, 0, -spec.sim.gravity));
+  contact.setTransitionVelocity(spec.sim.friction_transition_velocity);
+  tracker.adoptContactTracker(new SphereBrickTracker());
+  BuildRobot();
+  BuildSurfaces();
+  ResolveTimeline();
+  system.realizeTopology();
+  MapSurfaces();
+  SetInitialState();
+}
+
+void World::Impl::BuildRobot() {
+  if (robot.bodies.empty()) throw InputError(SourceLocation{robot.urdf_path}, "robot has no bodies");
+  const SimTK::ContactMaterial robot_material = ToContactMaterial(spec.robot.material);
+  const SimTK::ContactCliqueId clique = SimTK::ContactSurface::createNewContactClique();
+  std::vector<ServoJoint> servo_joints;
+  for (size_t b = 0; b < robot.bodies.size(); ++b) {
+    const BodyDescription& bd = robot.bodies[b];
+    const Eigen::Vector3d& c = bd.com;
+    const Eigen::Matrix3d I_o =
+        bd.inertia + bd.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    SimTK::Body::Rigid body(SimTK::MassProperties(
+        bd.mass, ToVec3(c),
+        SimTK::Inertia(SimTK::Mat33(I_o(0, 0), I_o(0, 1), I_o(0, 2), I_o(1, 0), I_o(1, 1),
+                                    I_o(1, 2), I_o(2, 0), I_o(2, 1), I_o(2, 2)))));
+    if (!bd.collisions.empty()) contact_bodies.push_back(bd.name);
+    for (const auto& sph : bd.collisions) {
+      if (!(sph.radius > 0))
+        throw InputError(SourceLocation{robot.urdf_path}, "collision sphere '" + sph.name +
+                         "' on '" + bd.name + "' has a non-positive radius");
+      body.addContactSurface(Transform(ToVec3(sph.p_BS)),
+                             SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(sph.radius),
+                                                   robot_material)
+                                 .joinClique(clique));
+    }
+    MobilizedBody& parent =
+        bd.parent < 0 ? matter.updGround() : matter.updMobilizedBody(mobods[static_cast<size_t>(bd.parent)]);
+    const JointDescription& j = bd.joint;
+    const Transform X_PJ = ToTransform(j.X_PJ);
+    SimTK::MobilizedBodyIndex index;
+    switch (j.type) {
+      case JointType::kFree:
+        index = MobilizedBody::Free(matter.updGround(), Transform(), body, Transform()).getMobilizedBodyIndex();
+        break;
+      case JointType::kWeld:
+        index = MobilizedBody::Weld(parent, X_PJ, body, Transform()).getMobilizedBodyIndex();
+        break;
+      case JointType::kRevolute:
+      case JointType::kContinuous: {
+        // Pin turns about its frames' z: align z with the URDF axis on both sides.
+        const SimTK::Rotation R_JA(SimTK::UnitVec3(ToVec3(j.axis)), SimTK::ZAxis);
+        index = MobilizedBody::Pin(parent, Transform(X_PJ.R() * R_JA, X_PJ.p()), body,
+                                   Transform(R_JA, Vec3(0)))
+                    .getMobilizedBodyIndex();
+        break;
+      }
+      case JointType::kPrismatic: {
+        const SimTK::Rotation R_JA(SimTK::UnitVec3(ToVec3(j.axis)), SimTK::XAxis);
+        index = MobilizedBody::Slider(parent, Transform(X_PJ.R() * R_JA, X_PJ.p()), body,
+                                      Transform(R_JA, Vec3(0)))
+                    .getMobilizedBodyIndex();
+        break;
+      }
+    }
+    mobods.push_back(index);
+    if (j.type == JointType::kFree || j.type == JointType::kWeld) continue;
+    joints.push_back({static_cast<int>(b), index, &j});
+    servo_joints.push_back({index, j.effort});
+    if (j.has_limits) {
+      const double k = StopStiffness(j, spec.sim.stop_stiffness);
+      SimTK::Force::MobilityLinearStop(forces, matter.getMobilizedBody(index),
+                                       SimTK::MobilizerQIndex(0),
+                                       k,     // stiffness [N·m/rad]
+                                       0.5,   // dissipation [s/rad]: f = k·x·(1 + d·ẋ)
+                                       j.lower, j.upper);
+    }
+  }
+  const size_t nj = joints.size();
+  commands.q_ref.assign(nj, 0.0);
+  commands.qd_ref.assign(nj, 0.0);
+  commands.K.assign(nj, 0.0);
+  commands.B.assign(nj, 0.0);
+  auto* servo_impl = new ServoForceImpl(matter, std::move(servo_joints), &commands);
+  servo = servo_impl;
+  SimTK::Force::Custom(forces, servo_impl);  // Takes ownership.
+}
+
+void World::Impl::BuildSurfaces() {
+  SimTK::Body& ground = matter.updGround().updBody();
+  for (size_t i = 0; i < spec.surfaces.size(); ++i) {
+    const SurfaceSpec& s = spec.surfaces[i];
+    const SimTK::ContactMaterial material = ToContactMaterial(s.material);
+    switch (s.kind) {
+      case SurfaceKind::kGround:
+      case SurfaceKind::kPlane: {
+        // Simbody's half-space fills x > 0 of its frame (outward normal −x): point −x along n.
+        const Eigen::Vector3d n = s.kind == SurfaceKind::kGround ? Eigen::Vector3d::UnitZ() : s.normal.normalized();
+        const Eigen::Vector3d p = s.kind == SurfaceKind::kGround ? Eigen::Vector3d(0, 0, s.height) : s.position;
+        const SimTK::Rotation R(SimTK::UnitVec3(ToVec3(-n)), SimTK::XAxis);
+        ground.addContactSurface(Transform(R, ToVec3(p)),
+                                 SimTK::ContactSurface(SimTK::ContactGeometry::HalfSpace(), material));
+        break;
+      }
+      case SurfaceKind::kBox: {
+        if (!(s.size.minCoeff() > 0))
+          throw InputError(s.where, "box '" + s.name + "' needs a positive size");
+        ground.addContactSurface(
+            Transform(ToRotation(s.R_WS), ToVec3(s.position)),
+            SimTK::ContactSurface(SimTK::ContactGeometry::Brick(ToVec3(0.5 * s.size)), material));
+        break;
+      }
+      case SurfaceKind::kMesh:
+        // Seen with Simbody 3.7: a TriangleMesh on Ground yields no contact with spheres at all,
+        // so the robot would fall through silently. Refuse instead.
+        throw InputError(s.where, "surface '" + s.name + "': contact between the robot's spheres "
+                         "and a triangle mesh is not supported",
+                         "use a box, a plane or the ground");
+    }
+  }
+}
+
+std::pair<int, Pose> World::Impl::ResolveFrame(const std::string& name, const SourceLocation& where) const {
+  if (const NamedFrame* f = robot.FindFrame(name)) return {f->body, f->X_BF};
+  throw InputError(where, "unknown body or frame '" + name + "' on robot '" + robot.name + "'");
+}
+
+void World::Impl::ResolveTimeline() {
+  for (const auto& p : spec.pushes) {
+    if (!(p.duration_s > 0)) throw InputError(p.where, "push duration must be positive");
+    const auto [b, X_BF] = ResolveFrame(p.body, p.where);
+    ResolvedPush rp;
+    rp.mobod = mobods[static_cast<size_t>(b)];
+    rp.station_B = ToVec3(X_BF * p.point);
+    rp.force = ToVec3(p.force_in_world ? p.force : Eigen::Vector3d(X_BF.R * p.force));
+    rp.in_world = p.force_in_world;
+    rp.start = p.start_s;
+    rp.end = p.start_s + p.duration_s;
+    pushes.push_back(rp);
+  }
+  for (const auto& imp : spec.impulses) ResolveFrame(imp.body, imp.where);
+  if (!pushes.empty()) SimTK::Force::Custom(forces, new PushForceImpl(matter, pushes));
+  const NamedFrame* imu = robot.FindFrame(spec.robot.imu_frame);
+  if (imu == nullptr) imu = &robot.frames.front();  // The root body's own frame.
+  imu_body = imu->body;
+  X_B_imu = ToTransform(imu->X_BF);
+}
+
+void World::Impl::MapSurfaces() {
+  surface_owner.assign(static_cast<size_t>(tracker.getNumSurfaces()), SurfaceOwner{});
+  std::vector<int> body_of_mobod(static_cast<size_t>(matter.getNumBodies()), -1);
+  for (size_t b = 0; b < mobods.size(); ++b) body_of_mobod[mobods[b]] = static_cast<int>(b);
+  int env = 0;
+  for (int i = 0; i < tracker.getNumSurfaces(); ++i) {
+    const SimTK::ContactSurfaceIndex sx(i);
+    SurfaceOwner& o = surface_owner[static_cast<size_t>(i)];
+    const SimTK::MobilizedBodyIndex mbx = tracker.getMobilizedBody(sx).getMobilizedBodyIndex();
+    if (mbx == SimTK::GroundIndex) {
+      o.env_surface = env++;
+      continue;
+    }
+    o.robot_body = body_of_mobod[mbx];
+    const std::string& name = robot.bodies[static_cast<size_t>(o.robot_body)].name;
+    for (size_t k = 0; k < contact_bodies.size(); ++k)
+      if (contact_bodies[k] == name) o.contact_body = static_cast<int>(k);
+  }
+}
+
+void World::Impl::SetInitialState() {
+  SimTK::State s = system.getDefaultState();
+  // Joint positions and servo references from the posture.
+  for (size_t j = 0; j < joints.size(); ++j) {
+    auto it = spec.robot.posture.find(joints[j].desc->name);
+    const double q = it == spec.robot.posture.end() ? 0.0 : it->second;
+    matter.getMobilizedBody(joints[j].mobod).setOneQ(s, SimTK::MobilizerQIndex(0), q);
+    commands.q_ref[j] = q;
+  }
+  const bool floating = robot.bodies.front().joint.type == JointType::kFree;
+  const MobilizedBody& root = matter.getMobilizedBody(mobods.front());
+  if (floating) {
+    const Eigen::Vector3d& rpy = spec.robot.base_rpy;
+    root.setQToFitTransform(s, Transform(ToRotation(RotationFromRpy(rpy.x(), rpy.y(), rpy.z())),
+                                         ToVec3(spec.robot.base_position)));
+    if (spec.robot.ground_clearance) {
+      system.realize(s, SimTK::Stage::Position);
+      double lowest = SimTK::Infinity;
+      for (size_t b = 0; b < robot.bodies.size(); ++b)
+        for (const auto& sph : robot.bodies[b].collisions)
+          lowest = std::min(lowest, matter.getMobilizedBody(mobods[b]).findStationLocationInGround(
+                                        s, ToVec3(sph.p_BS))[2] - sph.radius);
+      double ground_z = 0;
+      for (const auto& surf : spec.surfaces)
+        if (surf.kind == SurfaceKind::kGround) ground_z = surf.height;
+      if (std::isfinite(lowest)) {
+        Eigen::Vector3d p = spec.robot.base_position;
+        p.z() += ground_z + *spec.robot.ground_clearance - lowest;
+        root.setQToFitTransform(s, Transform(ToRotation(RotationFromRpy(rpy.x(), rpy.y(), rpy.z())), ToVec3(p)));
+      }
+    }
+    system.realize(s, SimTK::Stage::Position);
+    root.setUToFitAngularVelocity(s, ToVec3(spec.robot.base_angular_velocity));
+    root.setUToFitLinearVelocity(s, ToVec3(spec.robot.base_linear_velocity));
+  }
+  for (size_t j = 0; j < joints.size(); ++j) {
+    auto it = spec.robot.joint_velocity.find(joints[j].desc->name);
+    if (it != spec.robot.joint_velocity.end())
+      matter.getMobilizedBody(joints[j].mobod).setOneU(s, SimTK::MobilizerUIndex(0), it->second);
+  }
+  system.realize(s, SimTK::Stage::Velocity);
+
+  model = std::make_unique<SimbodyRobotModel>(matter, robot, mobods, spec.sim.gravity);
+  initial_state = s;
+  system.realize(initial_state, SimTK::Stage::Velocity);  // A copied State has its cache reset.
+  model->set_state(&initial_state);
+  // Default stiff gains scaled by each joint's inertia at the initial posture, then overrides.
+  const Eigen::MatrixXd H = model->MassMatrix();
+  const int off = model->joint_velocity_offset();
+  for (size_t j = 0; j < joints.size(); ++j) {
+    const auto& name = joints[j].desc->name;
+    const double H_jj = H(off + static_cast<int>(j), off + static_cast<int>(j));
+    Gains g = DefaultStiffGains(*joints[j].desc, H_jj);
+    g.K *= spec.robot.gain_scale;          // Stiffer (or softer) servos...
+    g.B *= std::sqrt(spec.robot.gain_scale);  // ...still critically damped.
+    if (auto it = spec.robot.gains.find(name); it != spec.robot.gains.end()) g = it->second;
+    commands.K[j] = g.K;
+    commands.B[j] = g.B;
+  }
+  initial_commands = commands;
+}
+
+World::World(const RobotDescription& robot, const WorldSpec& spec)
+    : impl_(std::make_unique<Impl>(robot, spec)) {}
+World::~World() = default;
+
+Recording World::Run(ControlHook* hook, const std::function<bool(double)>& progress) {
+  return impl_->Run(hook, progress);
+}
+const RobotDescription& World::robot() const { return impl_->robot; }
+const RobotModel& World::model() const { return *impl_->model; }
+Pose World::initial_base_pose() const {
+  return FromTransform(impl_->matter.getMobilizedBody(impl_->mobods.front()).getBodyTransform(impl_->initial_state));
+}
+
+}  // namespace ukemi

@@ -1,0 +1,68 @@
+#pragma once
+// World's Simbody internals, shared by world.cc (building) and world_run.cc (running).
+#include <Simbody.h>
+
+#include <memory>
+#include <vector>
+
+#include "engine/model/simbody_robot_model_internal.h"
+#include "engine/world/servo_force_internal.h"
+#include "engine/world/world.h"
+
+namespace ukemi {
+
+/// A movable joint and where its coordinate lives.
+struct JointSlot {
+  int body = -1;
+  SimTK::MobilizedBodyIndex mobod;
+  const JointDescription* desc = nullptr;
+};
+
+/// A robot collision sphere as Simbody knows it.
+struct SurfaceOwner {
+  int robot_body = -1;    ///< -1: an environment surface.
+  int contact_body = -1;  ///< Index in Recording::contact_bodies.
+  int env_surface = -1;   ///< Index in WorldSpec::surfaces.
+};
+
+struct World::Impl {
+  Impl(const RobotDescription& r, const WorldSpec& s);
+
+  RobotDescription robot;
+  WorldSpec spec;
+
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::ContactTrackerSubsystem tracker{system};
+  SimTK::CompliantContactSubsystem contact{system, tracker};
+
+  std::vector<SimTK::MobilizedBodyIndex> mobods;  ///< Per robot body.
+  std::vector<JointSlot> joints;                  ///< Per movable joint.
+  std::vector<std::string> contact_bodies;
+  std::vector<SurfaceOwner> surface_owner;        ///< Per ContactSurfaceIndex (after topology).
+  ServoCommands commands;
+  ServoCommands initial_commands;
+  const ServoForceImpl* servo = nullptr;  // Owned by the Force::Custom handle.
+  std::vector<ResolvedPush> pushes;
+  std::unique_ptr<SimbodyRobotModel> model;
+  SimTK::State initial_state;
+  int imu_body = 0;
+  SimTK::Transform X_B_imu;
+
+  void BuildRobot();
+  void BuildSurfaces();
+  void ResolveTimeline();
+  void SetInitialState();
+  void MapSurfaces();
+  /// Frame by name → (body index, X_BF); throws InputError at `where` when unknown.
+  std::pair<int, Pose> ResolveFrame(const std::string& name, const SourceLocation& where) const;
+  Recording Run(ControlHook* hook, const std::function<bool(double)>& progress);
+};
+
+SimTK::Vec3 ToVec3(const Eigen::Vector3d& v);
+Eigen::Vector3d FromVec3(const SimTK::Vec3& v);
+SimTK::Rotation ToRotation(const Eigen::Matrix3d& R);
+Pose FromTransform(const SimTK::Transform& X);
+
+}  // namespace ukemi

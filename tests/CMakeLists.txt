@@ -1,0 +1,6 @@
+# Tests mirror the source tree. Helpers shared by several test folders live in tests/common.
+foreach(part engine controller dsl render cli scenes)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,162 @@
+// Whole-robot oracles: standing still, momentum from a push, joint stops, drops of hrp4like and
+// JVRC-1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/robot/urdf_loader.h"
+#include "engine/world/world.h"
+#include "tests/common/world_fixtures.h"
+
+namespace ukemi {
+namespace {
+
+WorldSpec StandingSpec(const RobotDescription& robot, const std::string& posture_file) {
+  WorldSpec spec;
+  spec.surfaces.push_back(test::Ground());
+  spec.robot.posture = LoadPosture(posture_file, robot);
+  return spec;
+}
+
+TEST(World, Hrp4likeStandsFiveSecondsInHalfSitting) {
+  const RobotDescription robot = LoadUrdf(test::Hrp4likeUrdf());
+  WorldSpec spec = StandingSpec(robot, test::SourceDir() + "/robots/hrp4like/half_sitting.txt");
+  spec.sim.duration_s = 5.0;
+  World world(robot, spec);
+  const Recording rec = world.Run(nullptr);
+  ASSERT_TRUE(rec.complete) << rec.failure;
+  double drift = 0;
+  for (const auto& X : rec.base) drift = std::max(drift, (X.p - rec.base.front().p).norm());
+  EXPECT_LT(drift, 0.005);
+  EXPECT_TRUE(rec.stop_hits.empty()) << rec.stop_hits.front().joint;
+  for (size_t k = 0; k < rec.t.size(); ++k) {
+    if (rec.t[k] > 1.0) ASSERT_NEAR(rec.imu_specific_force[k].norm(), 9.81, 0.0981) << rec.t[k];
+  }
+}
+
+TEST(World, PushChangesLinearMomentumByForceTimesDuration) {
+  const RobotDescription robot = LoadUrdf(test::Hrp4likeUrdf());
+  WorldSpec spec;  // No ground, no gravity: only the push acts.
+  spec.sim.gravity = 0;
+  spec.sim.duration_s = 0.4;
+  PushSpec push;
+  push.body = "torso";
+  push.point = Eigen::Vector3d(-0.1, 0, 0.2);
+  push.force = Eigen::Vector3d(100, 0, 0);
+  push.start_s = 0.1;
+  push.duration_s = 0.2;
+  spec.pushes.push_back(push);
+  World world(robot, spec);
+  const Recording rec = world.Run(nullptr);
+  ASSERT_TRUE(rec.complete) << rec.failure;
+  const Eigen::Vector3d dp = rec.linear_momentum.back() - rec.linear_momentum.front();
+  EXPECT_NEAR(dp.x(), 20.0, 0.02 * 20.0);
+  EXPECT_NEAR(dp.y(), 0.0, 0.02);
+  EXPECT_NEAR(dp.z(), 0.0, 0.02);
+}
+
+/// Commands one joint far past its upper limit with stiff gains.
+class PastTheLimit : public ControlHook {
+ public:
+  explicit PastTheLimit(size_t joint) : joint_(joint) {}
+  void Tick(const SensorReadings&, const RobotModel&, ServoCommand& cmd) override {
+    cmd.q_ref(static_cast<Eigen::Index>(joint_)) = 4.0;
+  }
+
+ private:
+  size_t joint_;
+};
+
+TEST(World, JointCommandedPastItsLimitIsHeldAtTheStopAndRecorded) {
+  const RobotDescription robot = LoadUrdf(test::SourceDir() + "/robots/pendulum_2dof/pendulum_2dof.urdf");
+  WorldSpec spec;
+  spec.robot.posture = {{"J0", 1.0}, {"J1", 1.0}};
+  spec.robot.ground_clearance.reset();
+  spec.sim.duration_s = 2.0;
+  World world(robot, spec);
+  PastTheLimit hook(1);
+  const Recording rec = world.Run(&hook);
+  ASSERT_TRUE(rec.complete) << rec.failure;
+  ASSERT_FALSE(rec.stop_hits.empty());
+  EXPECT_EQ(rec.stop_hits.front().joint, "J1");
+  EXPECT_TRUE(rec.stop_hits.front().upper);
+  const double upper = 7 * M_PI / 8;
+  const double q_end = rec.q[(rec.num_samples() - 1) * rec.nj() + 1];
+  EXPECT_GT(q_end, upper);                   // Pressed into the stop...
+  EXPECT_LT(q_end, upper + 2 * M_PI / 180);  // ...and held within 2° of it.
+  EXPECT_NEAR(rec.tau[(rec.num_samples() - 1) * rec.nj() + 1], 60.0, 1e-9);  // Saturated servo.
+}
+
+TEST(World, Hrp4likeDroppedFromOneMetreLandsOnItsSoles) {
+  const RobotDescription robot = LoadUrdf(test::Hrp4likeUrdf());
+  WorldSpec spec = StandingSpec(robot, test::SourceDir() + "/robots/hrp4like/half_sitting.txt");
+  spec.robot.ground_clearance = 1.0;
+  spec.sim.duration_s = 1.0;
+  World world(robot, spec);
+  const Recording rec = world.Run(nullptr);
+  ASSERT_TRUE(rec.complete) << rec.failure;
+  ASSERT_FALSE(rec.first_contacts.empty());
+  const FirstContact& first = rec.first_contacts.front();
+  EXPECT_FALSE(first.at_start);
+  EXPECT_NEAR(first.time_s, 0.4515, 0.003);
+  EXPECT_TRUE(first.body == "R_foot" || first.body == "L_foot") << first.body;
+  // The impact shows in the IMU: far above 1 g right after touching down.
+  double peak = 0;
+  for (size_t k = 0; k < rec.t.size(); ++k)
+    if (rec.t[k] > first.time_s) peak = std::max(peak, rec.imu_specific_force[k].norm());
+  EXPECT_GT(peak, 3 * 9.81);
+}
+
+TEST(World, Jvrc1StandsInHalfSittingAndSurvivesADrop) {
+  const RobotDescription robot = LoadUrdf(test::Jvrc1Urdf());
+  WorldSpec spec = StandingSpec(robot, test::SharedDir() + "/robots/jvrc1/half_sitting.txt");
+  spec.robot.imu_frame = "gsensor";
+  spec.sim.duration_s = 2.0;
+  {
+    World world(robot, spec);
+    const Recording rec = world.Run(nullptr);
+    ASSERT_TRUE(rec.complete) << rec.failure;
+    // With the default servos (its URDF gives every joint 100 N·m for 62 kg) JVRC-1 settles
+    // back 2–4 cm as the servos take the load, rocks once on its heels and holds: it must stay
+    // upright (< 4°), not walk away (< 5 cm) and not sink (< 2 cm).
+    for (size_t k = 0; k < rec.t.size(); ++k) {
+      ASSERT_GT(rec.base[k].R(2, 2), std::cos(4 * M_PI / 180)) << rec.t[k];
+      ASSERT_LT((rec.base[k].p - rec.base.front().p).head<2>().norm(), 0.05) << rec.t[k];
+      ASSERT_GT(rec.base[k].p.z(), rec.base.front().p.z() - 0.02) << rec.t[k];
+    }
+    EXPECT_TRUE(rec.stop_hits.empty());
+    EXPECT_NEAR(rec.imu_specific_force.back().norm(), 9.81, 0.1);
+  }
+  spec.robot.ground_clearance = 1.0;
+  spec.sim.duration_s = 0.8;
+  World world(robot, spec);
+  const Recording rec = world.Run(nullptr);
+  ASSERT_TRUE(rec.complete) << rec.failure;
+  ASSERT_FALSE(rec.first_contacts.empty());
+  EXPECT_NEAR(rec.first_contacts.front().time_s, 0.4515, 0.003);
+}
+
+/// A broken controller: a NaN gain makes the servo torque, then the state, non-finite.
+class NanGain : public ControlHook {
+ public:
+  void Tick(const SensorReadings& in, const RobotModel&, ServoCommand& cmd) override {
+    if (in.t >= 0.1) cmd.K(0) = std::nan("");
+  }
+};
+
+TEST(World, DivergenceStopsTheRunWithTheTimeAndTheCause) {
+  const RobotDescription robot = LoadUrdf(test::SourceDir() + "/robots/pendulum_2dof/pendulum_2dof.urdf");
+  WorldSpec spec;
+  spec.robot.ground_clearance.reset();
+  spec.sim.duration_s = 1.0;
+  World world(robot, spec);
+  NanGain hook;
+  const Recording rec = world.Run(&hook);
+  EXPECT_FALSE(rec.complete);
+  EXPECT_EQ(rec.failure, "runtime failure at t = 0.100 s: the controller's command for joint 'J0' is not finite (K = nan)");
+  EXPECT_LT(rec.t.back(), 0.11);
+  for (const auto& c : rec.com) EXPECT_TRUE(c.allFinite());  // No NaN in what was recorded.
+}
+
+}  // namespace
+}  // namespace ukemi
