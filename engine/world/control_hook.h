@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/robot/robot_description.h"
+#include "engine/world/recording.h"
 
 namespace ukemi {
 
@@ -21,6 +22,7 @@ struct SensorReadings {
   Pose imu_pose;  ///< X_W(IMU) (an estimator's output; ground truth here).
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
   Eigen::VectorXd contact_normal_force;  ///< Per Recording::contact_bodies entry [N].
+  std::vector<ContactSample> contacts;   ///< Every active contact: point, normal, force.
 };
 
 /// Servo commands for the next control period (one entry per joint).

@@ -17,6 +17,14 @@ struct StopHit {
   bool upper = false;  ///< Which stop.
 };
 
+/// One active contact between a robot body and a surface at one sample.
+struct ContactSample {
+  int contact_body = -1;  ///< Index in Recording::contact_bodies.
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();   ///< Contact point [m].
+  Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ(); ///< Surface normal, toward the robot.
+  double normal_force = 0;                             ///< [N]
+};
+
 /// The first time a body touched a surface.
 struct FirstContact {
   std::string body;
@@ -44,6 +52,9 @@ struct Recording {
   std::vector<double> q, qd, tau, K, B;
   /// [sample * contact_bodies.size() + k]: total normal force on that body [N].
   std::vector<double> contact_normal_force;
+  /// Active contacts: those of sample k are contacts[contacts_begin[k] .. contacts_begin[k+1]).
+  std::vector<ContactSample> contacts;
+  std::vector<size_t> contacts_begin;
   /// [sample * body_names.size() + b]: X_WB of every body (for plots and videos).
   std::vector<Pose> body_poses;
 

@@ -96,7 +96,8 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
   double next_record = 0, next_control = 0, next_progress = 0;
   long long record_index = 0, control_index = 0;
 
-  auto contact_forces = [&](const SimTK::State& s, std::vector<double>& per_body) {
+  auto contact_forces = [&](const SimTK::State& s, std::vector<double>& per_body,
+                            std::vector<ContactSample>* points) {
     per_body.assign(contact_bodies.size(), 0.0);
     const SimTK::ContactSnapshot& snap = tracker.getActiveContacts(s);
     const int n = contact.getNumContactForces(s);
@@ -117,6 +118,11 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
       }
       const double fn = std::abs(SimTK::dot(f.getForceOnSurface2()[1], normal_G));
       per_body[static_cast<size_t>(robot_side.contact_body)] += fn;
+      if (points) {
+        // The normal points from surface 1 to surface 2: flip it when the robot is surface 1.
+        const SimTK::Vec3 toward_robot = o2.robot_body >= 0 ? normal_G : SimTK::Vec3(-normal_G);
+        points->push_back({robot_side.contact_body, FromVec3(f.getContactPoint()), FromVec3(toward_robot), fn});
+      }
     }
   };
 
@@ -214,7 +220,8 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
       rec.B.push_back(commands.B[j]);
     }
     std::vector<double> fn;
-    contact_forces(s, fn);
+    rec.contacts_begin.push_back(rec.contacts.size());
+    contact_forces(s, fn, &rec.contacts);
     rec.contact_normal_force.insert(rec.contact_normal_force.end(), fn.begin(), fn.end());
     for (const auto& mbx : mobods)
       rec.body_poses.push_back(FromTransform(matter.getMobilizedBody(mbx).getBodyTransform(s)));
@@ -235,7 +242,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
     in.com = FromVec3(matter.calcSystemMassCenterLocationInGround(s));
     in.com_velocity = FromVec3(matter.calcSystemMassCenterVelocityInGround(s));
     std::vector<double> fn;
-    contact_forces(s, fn);
+    contact_forces(s, fn, &in.contacts);
     in.contact_normal_force = Eigen::Map<Eigen::VectorXd>(fn.data(), static_cast<Eigen::Index>(fn.size()));
     ServoCommand cmd;
     auto vec = [](const std::vector<double>& v) {
@@ -357,6 +364,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
     rec.failure = "runtime failure at t = " + FormatTime(integ->getTime()) + ": the integrator failed (" +
                   OneLine(e.what()) + "); " + diverged_hint(integ->getState());
   }
+  rec.contacts_begin.push_back(rec.contacts.size());
   rec.integrator_steps = integ->getNumStepsTaken();
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   model->set_state(&initial_state);

@@ -8,4 +8,4 @@ target_link_libraries(engine_tests PRIVATE ukemi_engine ukemi_warnings GTest::gt
 target_include_directories(engine_tests PRIVATE ${UKEMI_SOURCE_DIR})
 target_compile_definitions(engine_tests PRIVATE
   UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}" UKEMI_TEST_SHARED_DIR="${UKEMI_SHARED_DIR}")
-gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;engine")

@@ -53,6 +53,13 @@ TEST(Contact, SphereAtRestMatchesTheHertzLaw) {
   const double expected_depth = std::pow(m * g / (4.0 / 3.0 * E * std::sqrt(R)), 2.0 / 3.0);
   EXPECT_NEAR(depth, expected_depth, 0.01 * expected_depth);
   EXPECT_NEAR(rec.contact_normal_force.back(), m * g, 0.01 * m * g);
+  // The last sample's contact: under the ball, normal up.
+  const size_t k = rec.num_samples() - 1;
+  ASSERT_EQ(rec.contacts_begin[k + 1] - rec.contacts_begin[k], 1u);
+  const ContactSample& c = rec.contacts[rec.contacts_begin[k]];
+  EXPECT_LT((c.normal_W - Eigen::Vector3d::UnitZ()).norm(), 1e-9);
+  EXPECT_NEAR(c.point_W.z(), 0.0, depth);
+  EXPECT_NEAR(c.normal_force, m * g, 0.01 * m * g);
 }
 
 TEST(Contact, SpherePushedBackByABox) {
@@ -74,6 +81,9 @@ TEST(Contact, SpherePushedBackByABox) {
   EXPECT_NEAR(rec.first_contacts.front().time_s, std::sqrt(2 * 0.25 / 9.81), 0.002);
   EXPECT_GT(rec.com.back().z(), 0.2 + 0.05 - 0.005);  // Resting on top, not fallen through.
   EXPECT_NEAR(rec.contact_normal_force.back(), 9.81, 0.1);
+  const size_t k = rec.num_samples() - 1;
+  ASSERT_EQ(rec.contacts_begin[k + 1] - rec.contacts_begin[k], 1u);
+  EXPECT_LT((rec.contacts[rec.contacts_begin[k]].normal_W - Eigen::Vector3d::UnitZ()).norm(), 1e-6);
 }
 
 TEST(Contact, SpherePushedBackByATiltedPlane) {
