@@ -20,6 +20,11 @@ option(UKEMI_BUILD_RENDER "Build the EGL renderer (videos)" ON)
 # Warnings for our own targets only (third-party headers are SYSTEM includes).
 add_library(ukemi_warnings INTERFACE)
 target_compile_options(ukemi_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12's -Wrestrict fires on ordinary std::string concatenation at -O2 (libstdc++
+# char_traits, GCC bug 105329: a false positive), so it is off for GCC 12 only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(ukemi_warnings INTERFACE -Wno-restrict)
+endif()
 
 if(UKEMI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,6 +1,9 @@
 # Tests mirror the source tree. Helpers shared by several test folders live in tests/common.
-foreach(part engine controller dsl render cli scenes)
+foreach(part engine controller dsl cli scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()
+if(TARGET ukemi_render)
+  add_subdirectory(render)
+endif()

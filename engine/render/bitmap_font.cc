@@ -97,8 +97,8 @@ void DrawText(RgbImage* image, int x, int y, int scale, const std::string& text,
               for (int dr = -1; dr <= 1 && !draw; ++dr) draw = On(g, col + dc, row + dr);
             }
           }
-          if (draw) FillSquare(image, gx + col * scale, y + row * scale, scale,
-                               pass == 1 ? rgb : kOutline);
+          if (draw)
+            FillSquare(image, gx + col * scale, y + row * scale, scale, pass == 1 ? rgb : kOutline);
         }
       }
     }

@@ -1,14 +1,13 @@
 #include "engine/render/camera_view.h"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace ukemi {
 namespace {
 
-constexpr double kNear = 0.05;   // [m]
-constexpr double kFar = 250.0;   // [m]; the ground square is 200 m wide.
+constexpr double kNear = 0.05;  // [m]
+constexpr double kFar = 250.0;  // [m]; the ground square is 200 m wide.
 
 }  // namespace
 

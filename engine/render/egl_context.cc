@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #include "engine/render/gl_internal.h"
@@ -23,18 +25,40 @@ bool HasExtension(const char* list, const char* name) {
 
 std::string EglErrorName(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error " + std::to_string(e);
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    default:
+      return "EGL error " + std::to_string(e);
   }
+}
+
+// Contexts alive per display: EGL displays are per process, not per context, so a display is
+// terminated only when the last context on it goes (renders on several threads stay safe).
+std::mutex& DisplayMutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<EGLDisplay, int>& DisplayUsers() {
+  static std::map<EGLDisplay, int> users;
+  return users;
 }
 
 bool Disabled() {
@@ -42,7 +66,7 @@ bool Disabled() {
   return v != nullptr && v[0] != '\0' && std::strcmp(v, "0") != 0;
 }
 
-// Tries an initialized display; on failure terminates it and appends the reason.
+// Initializes `dpy`; on failure appends the reason to `tried`.
 bool TryInitialize(EGLDisplay dpy, const std::string& what, std::string* tried) {
   if (dpy == EGL_NO_DISPLAY) {
     *tried += what + ": no display (" + EglErrorName(eglGetError()) + "); ";
@@ -65,8 +89,8 @@ EGLDisplay OpenDisplay(std::string* tried) {
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display != nullptr && HasExtension(client, "EGL_MESA_platform_surfaceless")) {
-    EGLDisplay dpy = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                          nullptr);
+    EGLDisplay dpy =
+        get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (TryInitialize(dpy, "surfaceless", tried)) return dpy;
   } else {
     *tried += "surfaceless: EGL_MESA_platform_surfaceless not offered; ";
@@ -120,19 +144,28 @@ EglContext::~EglContext() {
     eglMakeCurrent(h_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(h_->display, h_->context);
   }
-  if (h_->display != EGL_NO_DISPLAY) eglTerminate(h_->display);
+  if (h_->display != EGL_NO_DISPLAY) {
+    std::lock_guard<std::mutex> lock(DisplayMutex());
+    if (--DisplayUsers()[h_->display] == 0) {
+      DisplayUsers().erase(h_->display);
+      eglTerminate(h_->display);
+    }
+  }
 }
 
 RenderStatus EglContext::Open(int width, int height, std::unique_ptr<EglContext>* out) {
   if (Disabled()) {
-    return RenderStatus::Failure(
-        RenderError::kNoEglDevice,
-        NoEglDeviceMessage(std::string(kDisableEnv) + " is set"));
+    return RenderStatus::Failure(RenderError::kNoEglDevice,
+                                 NoEglDeviceMessage(std::string(kDisableEnv) + " is set"));
   }
   std::unique_ptr<EglContext> ctx(new EglContext());
   Handles& h = *ctx->h_;
   std::string tried;
-  h.display = OpenDisplay(&tried);
+  {
+    std::lock_guard<std::mutex> lock(DisplayMutex());
+    h.display = OpenDisplay(&tried);
+    if (h.display != EGL_NO_DISPLAY) ++DisplayUsers()[h.display];
+  }
   if (h.display == EGL_NO_DISPLAY) {
     return RenderStatus::Failure(RenderError::kNoEglDevice, NoEglDeviceMessage(tried));
   }
@@ -143,8 +176,9 @@ RenderStatus EglContext::Open(int width, int height, std::unique_ptr<EglContext>
   const char* display_ext = eglQueryString(h.display, EGL_EXTENSIONS);
   EGLConfig config = nullptr;
   EGLint num_configs = 0;
-  const EGLint config_attribs[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                   EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  const EGLint config_attribs[] = {EGL_RED_SIZE,  8, EGL_GREEN_SIZE,      8,
+                                   EGL_BLUE_SIZE, 8, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                   EGL_NONE};
   if (eglChooseConfig(h.display, config_attribs, &config, 1, &num_configs) != EGL_TRUE ||
       num_configs < 1) {
     if (!HasExtension(display_ext, "EGL_KHR_no_config_context")) {
@@ -153,9 +187,13 @@ RenderStatus EglContext::Open(int width, int height, std::unique_ptr<EglContext>
     }
     config = nullptr;  // EGL_NO_CONFIG_KHR
   }
-  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                    3,
+                                    EGL_CONTEXT_MINOR_VERSION,
+                                    3,
                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                    EGL_NONE};
   h.context = eglCreateContext(h.display, config, EGL_NO_CONTEXT, context_attribs);
   if (h.context == EGL_NO_CONTEXT) {
     return RenderStatus::Failure(

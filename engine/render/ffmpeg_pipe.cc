@@ -36,9 +36,8 @@ std::string FormatFps(double fps) {
 }
 
 std::string FfmpegMissingMessage(const std::string& where) {
-  return "cannot encode: " + where +
-         " (install it: apt-get install ffmpeg, or set " + FfmpegPipe::kFfmpegEnv +
-         " to its path)";
+  return "cannot encode: " + where + " (install it: apt-get install ffmpeg, or set " +
+         FfmpegPipe::kFfmpegEnv + " to its path)";
 }
 
 }  // namespace
@@ -56,35 +55,41 @@ std::string FfmpegPipe::FindFfmpeg() {
   return {};
 }
 
+RenderStatus FfmpegPipe::CheckAvailable() {
+  if (!FindFfmpeg().empty()) return {};
+  const char* env = std::getenv(kFfmpegEnv);
+  return RenderStatus::Failure(
+      RenderError::kNoFfmpeg,
+      FfmpegMissingMessage(env != nullptr && env[0] != '\0'
+                               ? std::string(kFfmpegEnv) + "='" + env + "' is not executable"
+                               : "the ffmpeg executable was not found on PATH"));
+}
+
 RenderStatus FfmpegPipe::Start(Format format, int width, int height, double fps,
                                const std::string& path, std::unique_ptr<FfmpegPipe>* out) {
+  if (RenderStatus available = CheckAvailable(); !available.ok()) return available;
   const std::string ffmpeg = FindFfmpeg();
-  if (ffmpeg.empty()) {
-    const char* env = std::getenv(kFfmpegEnv);
-    return RenderStatus::Failure(
-        RenderError::kNoFfmpeg,
-        FfmpegMissingMessage(env != nullptr && env[0] != '\0'
-                                 ? std::string(kFfmpegEnv) + "='" + env + "' is not executable"
-                                 : "the ffmpeg executable was not found on PATH"));
-  }
   std::unique_ptr<FfmpegPipe> p(new FfmpegPipe());
   p->path_ = path;
   p->temp_path_ = path + ".tmp" + std::to_string(getpid());
   char log_template[] = "/tmp/ukemi-ffmpeg-XXXXXX";
   const int log_fd = mkostemp(log_template, O_CLOEXEC);
   if (log_fd < 0) {
-    return RenderStatus::Failure(RenderError::kEncodeFailed,
-                                 std::string("cannot create ffmpeg's log file: ") +
-                                     std::strerror(errno));
+    return RenderStatus::Failure(
+        RenderError::kEncodeFailed,
+        std::string("cannot create ffmpeg's log file: ") + std::strerror(errno));
   }
   p->log_path_ = log_template;
 
-  std::vector<std::string> args = {ffmpeg, "-hide_banner", "-nostats", "-loglevel", "error",
-                                   "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s",
-                                   std::to_string(width) + "x" + std::to_string(height), "-r",
-                                   FormatFps(fps), "-i", "pipe:0", "-an"};
+  std::vector<std::string> args = {
+      ffmpeg,     "-hide_banner", "-nostats", "-loglevel",
+      "error",    "-y",           "-f",       "rawvideo",
+      "-pix_fmt", "rgb24",        "-s",       std::to_string(width) + "x" + std::to_string(height),
+      "-r",       FormatFps(fps), "-i",       "pipe:0",
+      "-an"};
   if (format == Format::kMp4) {
-    args.insert(args.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt",
+    // superfast: about 17 ms of CPU per 1280x720 frame, ~0.4 MB per second of video.
+    args.insert(args.end(), {"-c:v", "libx264", "-preset", "superfast", "-crf", "21", "-pix_fmt",
                              "yuv420p", "-threads", "2", "-map_metadata", "-1", "-fflags",
                              "+bitexact", "-movflags", "+faststart", "-f", "mp4"});
   } else {
@@ -113,9 +118,9 @@ RenderStatus FfmpegPipe::Start(Format format, int width, int height, double fps,
   close(log_fd);
   if (rc != 0) {
     close(sv[0]);
-    return RenderStatus::Failure(RenderError::kNoFfmpeg,
-                                 FfmpegMissingMessage("cannot start '" + ffmpeg +
-                                                      "': " + std::strerror(rc)));
+    return RenderStatus::Failure(
+        RenderError::kNoFfmpeg,
+        FfmpegMissingMessage("cannot start '" + ffmpeg + "': " + std::strerror(rc)));
   }
   p->fd_ = sv[0];
   p->pid_ = pid;
@@ -167,9 +172,9 @@ RenderStatus FfmpegPipe::Finish() {
     std::remove(temp_path_.c_str());
     std::string why = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                         : "killed by signal " + std::to_string(WTERMSIG(status));
-    return RenderStatus::Failure(RenderError::kEncodeFailed,
-                                 "ffmpeg failed writing '" + path_ + "' (" + why +
-                                     (log.empty() ? ")" : "): " + log));
+    return RenderStatus::Failure(
+        RenderError::kEncodeFailed,
+        "ffmpeg failed writing '" + path_ + "' (" + why + (log.empty() ? ")" : "): " + log));
   }
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     const std::string err = std::strerror(errno);

@@ -23,6 +23,9 @@ class FfmpegPipe {
   /// there is none (or it is not executable).
   static std::string FindFfmpeg();
 
+  /// Ok if FindFfmpeg() finds ffmpeg; otherwise kNoFfmpeg with how to install it.
+  static RenderStatus CheckAvailable();
+
   /// Starts ffmpeg for width × height frames at `fps` (frames per second of the output).
   /// Fails with kNoFfmpeg (and how to install it) or kEncodeFailed.
   static RenderStatus Start(Format format, int width, int height, double fps,
@@ -45,7 +48,7 @@ class FfmpegPipe {
   void Abort();
   std::string ReadLog() const;
 
-  int fd_ = -1;    // Our end of the socket ffmpeg reads its stdin from.
+  int fd_ = -1;  // Our end of the socket ffmpeg reads its stdin from.
   int pid_ = -1;
   std::string path_, temp_path_, log_path_;
   double wait_s_ = 0;

@@ -32,13 +32,15 @@ std::mutex& SharedMeshCacheMutex() {
   return m;
 }
 
-// The grid (cols × rows) for n tiles whose tile aspect is closest to the frame's.
+// The grid (cols × rows) for n tiles whose tile aspect is closest to the frame's; on a tie the
+// one with more columns (two runs: side by side).
 std::pair<int, int> ChooseGrid(int n, int width, int height) {
-  std::pair<int, int> best{1, n};
+  std::pair<int, int> best{n, 1};
   double best_score = 1e300;
-  for (int cols = 1; cols <= n; ++cols) {
+  for (int cols = n; cols >= 1; --cols) {
     const int rows = (n + cols - 1) / cols;
-    const double tile_aspect = (static_cast<double>(width) / cols) / (static_cast<double>(height) / rows);
+    const double tile_aspect =
+        (static_cast<double>(width) / cols) / (static_cast<double>(height) / rows);
     const double frame_aspect = static_cast<double>(width) / height;
     const double score = std::abs(std::log(tile_aspect / frame_aspect)) + 0.1 * (cols * rows - n);
     if (score < best_score - 1e-12) {
@@ -49,9 +51,13 @@ std::pair<int, int> ChooseGrid(int n, int width, int height) {
   return best;
 }
 
-std::string FormatTime(double t) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "t = %.3f s", t);
+std::string FormatTime(double t, double end) {
+  char buf[64];
+  if (t > end + 1e-9) {
+    std::snprintf(buf, sizeof buf, "t = %.3f s (ended at %.3f s)", t, end);
+  } else {
+    std::snprintf(buf, sizeof buf, "t = %.3f s", t);
+  }
   return buf;
 }
 
@@ -61,11 +67,11 @@ struct FrameComposer::Tile {
   explicit Tile(const RenderInputs& run) : in(run) {}
   RenderInputs in;  // A copy: the caller's vector may be a temporary.
   std::unique_ptr<SceneRenderer> scene;
-  std::vector<int> column;         // Robot body → recording body column.
-  std::vector<int> contact_body;   // Recording contact body → robot body (−1: unknown).
-  bool per_contact = false;        // Recording::contacts available: arrows at contact points.
-  double follow_z = 0;             // Height the follow camera looks at [m].
-  double weight = 0;               // [N]
+  std::vector<int> column;        // Robot body → recording body column.
+  std::vector<int> contact_body;  // Recording contact body → robot body (−1: unknown).
+  bool per_contact = false;       // Recording::contacts available: arrows at contact points.
+  double follow_z = 0;            // Height the follow camera looks at [m].
+  double weight = 0;              // [N]
   PixelRect rect;
   std::vector<Pose> X_WB;          // Scratch.
   std::vector<ForceArrow> arrows;  // Scratch.
@@ -80,13 +86,13 @@ void FrameComposer::AddArrows(Tile& tile, size_t s) {
   };
   if (tile.per_contact) {
     const size_t begin = rec.contacts_begin[s];
-    const size_t end = s + 1 < rec.contacts_begin.size() ? rec.contacts_begin[s + 1]
-                                                          : rec.contacts.size();
+    const size_t end =
+        s + 1 < rec.contacts_begin.size() ? rec.contacts_begin[s + 1] : rec.contacts.size();
     for (size_t c = begin; c < end && c < rec.contacts.size(); ++c) {
       const ContactSample& contact = rec.contacts[c];
       if (!(contact.normal_force > kArrowMinForce)) continue;
-      tile.arrows.push_back({contact.point_W, contact.normal_W.normalized(),
-                             length(contact.normal_force)});
+      tile.arrows.push_back(
+          {contact.point_W, contact.normal_W.normalized(), length(contact.normal_force)});
     }
     return;
   }
@@ -127,7 +133,8 @@ RenderStatus FrameComposer::Create(const std::vector<RenderInputs>& runs, const 
   c->spec_ = spec;
   for (const RenderInputs& in : runs) {
     const Recording& rec = in.rec;
-    const std::string which = in.strategy.empty() ? "the recording" : "the '" + in.strategy + "' recording";
+    const std::string which =
+        in.strategy.empty() ? "the recording" : "the '" + in.strategy + "' recording";
     if (rec.t.empty()) return bad(which + " is empty (no samples)");
     if (rec.body_poses.size() != rec.t.size() * rec.body_names.size() || rec.body_names.empty()) {
       return bad(which + " has no body poses (" + std::to_string(rec.body_poses.size()) +
@@ -136,7 +143,8 @@ RenderStatus FrameComposer::Create(const std::vector<RenderInputs>& runs, const 
     }
     auto tile = std::make_unique<Tile>(in);
     std::map<std::string, int> column_of;
-    for (size_t b = 0; b < rec.body_names.size(); ++b) column_of[rec.body_names[b]] = static_cast<int>(b);
+    for (size_t b = 0; b < rec.body_names.size(); ++b)
+      column_of[rec.body_names[b]] = static_cast<int>(b);
     std::map<std::string, int> robot_body_of;
     for (size_t b = 0; b < in.robot.bodies.size(); ++b) {
       const std::string& name = in.robot.bodies[b].name;
@@ -162,8 +170,7 @@ RenderStatus FrameComposer::Create(const std::vector<RenderInputs>& runs, const 
     double z_min = 1e300, z_max = -1e300;
     const size_t nb = rec.body_names.size();
     for (size_t s = 0; s < rec.t.size(); ++s) {
-      const Eigen::Vector3d p_base =
-          s < rec.base.size() ? rec.base[s].p : rec.body_poses[s * nb].p;
+      const Eigen::Vector3d p_base = s < rec.base.size() ? rec.base[s].p : rec.body_poses[s * nb].p;
       z_min = std::min(z_min, p_base.z());
       z_max = std::max(z_max, p_base.z());
     }
@@ -222,7 +229,7 @@ void FrameComposer::Compose(double t, RgbImage* image) {
     const size_t s = SampleAtOrBefore(rec.t, t);
     std::vector<std::string> lines;
     if (!tile->in.title.empty()) lines.push_back(tile->in.title);
-    lines.push_back(FormatTime(t));
+    lines.push_back(FormatTime(t, rec.t.back()));
     if (s < rec.phase.size() && !rec.phase[s].empty()) lines.push_back("phase: " + rec.phase[s]);
     if (!tile->in.strategy.empty()) lines.push_back("strategy: " + tile->in.strategy);
     const PixelRect& r = tile->rect;

@@ -26,9 +26,8 @@ void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;
-      out->indices.insert(out->indices.end(),
-                          {base + face.mIndices[0], base + face.mIndices[1],
-                           base + face.mIndices[2]});
+      out->indices.insert(out->indices.end(), {base + face.mIndices[0], base + face.mIndices[1],
+                                               base + face.mIndices[2]});
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) AppendNode(scene, *node.mChildren[c], X, out);

@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
-#include "engine/render/render_status.h"
 #include "engine/render/render_mesh.h"
+#include "engine/render/render_status.h"
 
 namespace ukemi {
 

@@ -13,9 +13,9 @@ namespace ukemi {
 struct RenderInputs {
   const RobotDescription& robot;
   const std::vector<SurfaceSpec>& surfaces;
-  const Recording& rec;       ///< Needs t, body_names, body_poses (base, phase optional).
-  std::string strategy;       ///< Gain strategy shown in the overlay; empty hides the line.
-  std::string title = {};     ///< Optional first overlay line (e.g. the scenario name).
+  const Recording& rec;    ///< Needs t, body_names, body_poses (base, phase optional).
+  std::string strategy;    ///< Gain strategy shown in the overlay; empty hides the line.
+  std::string title = {};  ///< Optional first overlay line (e.g. the scenario name).
 };
 
 }  // namespace ukemi

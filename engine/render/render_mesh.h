@@ -7,9 +7,9 @@
 namespace ukemi {
 
 struct RenderMesh {
-  std::vector<float> positions;       ///< x, y, z per vertex.
-  std::vector<float> normals;         ///< Unit normal per vertex (same count as positions).
-  std::vector<std::uint32_t> indices; ///< Three per triangle, counter-clockwise seen from outside.
+  std::vector<float> positions;        ///< x, y, z per vertex.
+  std::vector<float> normals;          ///< Unit normal per vertex (same count as positions).
+  std::vector<std::uint32_t> indices;  ///< Three per triangle, counter-clockwise seen from outside.
 
   size_t num_vertices() const { return positions.size() / 3; }
   size_t num_triangles() const { return indices.size() / 3; }

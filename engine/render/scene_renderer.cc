@@ -1,10 +1,9 @@
 #include "engine/render/scene_renderer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <map>
-
-#include <Eigen/Geometry>
 
 #include "engine/render/gl_internal.h"
 #include "engine/render/tessellation.h"
@@ -13,6 +12,7 @@ namespace ukemi {
 namespace {
 
 constexpr double kGroundSide = 200.0;   // [m]
+constexpr int kGroundCells = 40;        // Per side: fog is computed per vertex.
 constexpr double kPlaneSide = 20.0;     // [m]
 constexpr double kArrowRadius = 0.018;  // [m]
 constexpr double kArrowHead = 0.06;     // [m]
@@ -34,12 +34,16 @@ layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_proj;
+uniform vec3 u_eye;
 out vec3 v_world;
 out vec3 v_normal;
+out float v_fog;
 void main() {
   vec4 w = u_model * vec4(a_pos, 1.0);
   v_world = w.xyz;
   v_normal = u_normal_matrix * a_normal;
+  // Per vertex: per pixel it costs a quarter of the frame on llvmpipe.
+  v_fog = 1.0 - exp(-max(length(u_eye - w.xyz) - 10.0, 0.0) * 0.03);
   gl_Position = u_view_proj * w;
 }
 )";
@@ -47,6 +51,7 @@ void main() {
 const char* kMainFragment = R"(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
+in float v_fog;
 uniform vec4 u_color;
 uniform vec3 u_light_dir;
 uniform vec3 u_eye;
@@ -70,8 +75,7 @@ void main() {
   }
   float ambient = u_lighting.x + u_lighting.y * (0.5 + 0.5 * n.z);
   vec3 c = albedo * (ambient + u_lighting.z * max(dot(n, u_light_dir), 0.0));
-  float fog = 1.0 - exp(-max(length(to_eye) - 10.0, 0.0) * 0.03);
-  frag = vec4(mix(c, u_sky, fog), u_color.a);
+  frag = vec4(mix(c, u_sky, v_fog), u_color.a);
 }
 )";
 
@@ -167,7 +171,8 @@ Eigen::Matrix3d FrameWithZ(const Eigen::Vector3d& n) {
 // Fraction of its lit colour a surface of unit normal n keeps in shadow.
 float ShadowFactor(const Eigen::Vector3d& n) {
   const double ambient = kAmbientBase + kAmbientSky * (0.5 + 0.5 * n.z());
-  return static_cast<float>(ambient / (ambient + kDiffuse * std::max(n.dot(LightDirection()), 0.0)));
+  return static_cast<float>(ambient /
+                            (ambient + kDiffuse * std::max(n.dot(LightDirection()), 0.0)));
 }
 
 }  // namespace
@@ -186,7 +191,7 @@ struct SceneRenderer::Gpu {
     bool grid = false;
     Eigen::Matrix4f grid_from_world = Eigen::Matrix4f::Identity();
     bool casts_shadow = true;
-    int receiver = 0;      // Stencil id of the receiving face (0: receives no shadow).
+    int receiver = 0;        // Stencil id of the receiving face (0: receives no shadow).
     int receiver_face = -1;  // Cube face (0..5) that receives, for boxes; −1: all of it.
   };
   struct Receiver {
@@ -196,7 +201,7 @@ struct SceneRenderer::Gpu {
   GLuint main = 0, shadow = 0;
   GLuint vao = 0, vbo = 0, ibo = 0;
   std::vector<Range> ranges;
-  std::vector<Item> items;  // Opaque first, then translucent.
+  std::vector<Item> items;          // Opaque first, then translucent.
   std::vector<Receiver> receivers;  // receivers[k - 1] has stencil id k.
   int cube = 0, sphere = 0, cylinder = 0, shaft = 0, cone = 0, square = 0;
   GLint u_model = -1, u_normal_matrix = -1, u_view_proj = -1, u_color = -1, u_light_dir = -1,
@@ -257,7 +262,7 @@ RenderStatus SceneRenderer::Create(const RobotDescription& robot,
   g.cylinder = add_mesh(MakeCylinderMesh(1.0, -0.5, 0.5));
   g.shaft = add_mesh(MakeCylinderMesh(1.0, 0.0, 1.0, 12));
   g.cone = add_mesh(MakeConeMesh(1.0, 0.0, 1.0, 16));
-  g.square = add_mesh(MakeSquareMesh(1.0));
+  g.square = add_mesh(MakeSquareMesh(1.0, kGroundCells));
 
   std::map<std::string, int> mesh_ids;
   std::vector<Gpu::Item> translucent;
@@ -291,9 +296,9 @@ RenderStatus SceneRenderer::Create(const RobotDescription& robot,
             std::string error;
             const RenderMesh* m = meshes->Get(s.mesh_path, &error);
             if (m == nullptr) {
-              return RenderStatus::Failure(RenderError::kBadInput,
-                                           "visual '" + vis.name + "' of body '" +
-                                               robot.bodies[b].name + "': " + error);
+              return RenderStatus::Failure(
+                  RenderError::kBadInput,
+                  "visual '" + vis.name + "' of body '" + robot.bodies[b].name + "': " + error);
             }
             it = mesh_ids.emplace(s.mesh_path, add_mesh(*m)).first;
           }
@@ -307,10 +312,10 @@ RenderStatus SceneRenderer::Create(const RobotDescription& robot,
   }
   auto add_receiver = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
     if (n.dot(LightDirection()) < 0.05 || g.receivers.size() >= kMaxReceivers) return 0;
-    g.receivers.push_back({Eigen::Vector4f(static_cast<float>(n.x()), static_cast<float>(n.y()),
-                                           static_cast<float>(n.z()),
-                                           static_cast<float>(n.dot(point))),
-                           ShadowFactor(n)});
+    g.receivers.push_back(
+        {Eigen::Vector4f(static_cast<float>(n.x()), static_cast<float>(n.y()),
+                         static_cast<float>(n.z()), static_cast<float>(n.dot(point))),
+         ShadowFactor(n)});
     return static_cast<int>(g.receivers.size());
   };
   for (const SurfaceSpec& s : surfaces) {
@@ -420,8 +425,7 @@ void SceneRenderer::Draw(const std::vector<Pose>& X_WB, const std::vector<ForceA
                          const CameraView& view, const PixelRect& rect, int framebuffer_height) {
   const Gpu& g = *gpu_;
   auto world_from_geometry = [&](const Gpu::Item& item) {
-    return item.body < 0 ? item.X_PG
-                         : ToMatrix(X_WB[static_cast<size_t>(item.body)]) * item.X_PG;
+    return item.body < 0 ? item.X_PG : ToMatrix(X_WB[static_cast<size_t>(item.body)]) * item.X_PG;
   };
   glBindVertexArray(g.vao);
   glEnable(GL_DEPTH_TEST);
@@ -508,7 +512,8 @@ void SceneRenderer::Draw(const std::vector<Pose>& X_WB, const std::vector<ForceA
       const double head = std::min(kArrowHead, a.length);
       const Eigen::Matrix4d base = ToMatrix(Pose{a.origin, FrameWithZ(a.direction)});
       if (a.length > head) {
-        g.SetModel(base * ScaleMatrix(Eigen::Vector3d(kArrowRadius, kArrowRadius, a.length - head)));
+        g.SetModel(base *
+                   ScaleMatrix(Eigen::Vector3d(kArrowRadius, kArrowRadius, a.length - head)));
         g.DrawRange(g.shaft);
       }
       Eigen::Matrix4d tip = Eigen::Matrix4d::Identity();

@@ -87,8 +87,7 @@ RenderMesh MakeSphereMesh(double radius, int slices, int stacks) {
                               std::cos(polar));
       const Eigen::Vector3d p = radius * n;
       m.AddVertex(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
-                  static_cast<float>(n.x()), static_cast<float>(n.y()),
-                  static_cast<float>(n.z()));
+                  static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()));
     }
   }
   const auto row = static_cast<std::uint32_t>(slices + 1);
@@ -118,10 +117,21 @@ RenderMesh MakeConeMesh(double radius, double z0, double z1, int slices) {
   return m;
 }
 
-RenderMesh MakeSquareMesh(double side) {
+RenderMesh MakeSquareMesh(double side, int cells) {
   RenderMesh m;
-  AddQuad(&m, Eigen::Vector3d::Zero(), Eigen::Vector3d(side / 2, 0, 0),
-          Eigen::Vector3d(0, side / 2, 0));
+  for (int j = 0; j <= cells; ++j) {
+    for (int i = 0; i <= cells; ++i) {
+      m.AddVertex(static_cast<float>(side * (static_cast<double>(i) / cells - 0.5)),
+                  static_cast<float>(side * (static_cast<double>(j) / cells - 0.5)), 0, 0, 0, 1);
+    }
+  }
+  const auto row = static_cast<std::uint32_t>(cells + 1);
+  for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(cells); ++j) {
+    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(cells); ++i) {
+      const std::uint32_t a = j * row + i, b = a + 1, c = a + row, d = c + 1;
+      m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
+    }
+  }
   return m;
 }
 

@@ -16,7 +16,8 @@ RenderMesh MakeSphereMesh(double radius, int slices = 24, int stacks = 12);
 RenderMesh MakeCylinderMesh(double radius, double z0, double z1, int slices = 24);
 /// A cone with base radius `radius` at z0 and apex at z1 [m], with a base cap.
 RenderMesh MakeConeMesh(double radius, double z0, double z1, int slices = 24);
-/// A square of side `side` [m] in the z = 0 plane, normal +z, centred on the origin.
-RenderMesh MakeSquareMesh(double side);
+/// A square of side `side` [m] in the z = 0 plane, normal +z, centred on the origin, split into
+/// cells × cells quads (so that per-vertex quantities such as fog interpolate well).
+RenderMesh MakeSquareMesh(double side, int cells = 1);
 
 }  // namespace ukemi

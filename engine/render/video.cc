@@ -19,16 +19,11 @@ double SecondsSince(Clock::time_point t0) {
 RenderStatus EncodeVideo(const std::vector<RenderInputs>& runs, const VideoSpec& spec,
                          const std::string& mp4_path) {
   if (spec.width % 2 != 0 || spec.height % 2 != 0) {
-    return RenderStatus::Failure(RenderError::kBadInput,
-                                 "H.264 yuv420p needs an even width and height, got " +
-                                     std::to_string(spec.width) + "x" +
-                                     std::to_string(spec.height));
+    return RenderStatus::Failure(
+        RenderError::kBadInput, "H.264 yuv420p needs an even width and height, got " +
+                                    std::to_string(spec.width) + "x" + std::to_string(spec.height));
   }
-  if (FfmpegPipe::FindFfmpeg().empty()) {  // Before any rendering work.
-    std::unique_ptr<FfmpegPipe> none;
-    return FfmpegPipe::Start(FfmpegPipe::Format::kMp4, spec.width, spec.height, spec.fps,
-                             mp4_path, &none);
-  }
+  if (RenderStatus st = FfmpegPipe::CheckAvailable(); !st.ok()) return st;  // Before rendering.
   std::unique_ptr<FrameComposer> composer;
   RenderStatus st = FrameComposer::Create(runs, spec, &composer);
   if (!st.ok()) return st;
@@ -67,8 +62,7 @@ RenderStatus RenderComparisonVideo(const std::vector<RenderInputs>& runs, const 
   return EncodeVideo(runs, spec, mp4_path);
 }
 
-RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t,
-                         RgbImage* image) {
+RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t, RgbImage* image) {
   std::unique_ptr<FrameComposer> composer;
   RenderStatus st = FrameComposer::Create({in}, spec, &composer);
   if (!st.ok()) return st;
@@ -82,17 +76,13 @@ RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t
 
 RenderStatus RenderSnapshot(const RenderInputs& in, const VideoSpec& spec, double t,
                             const std::string& png_path) {
-  if (FfmpegPipe::FindFfmpeg().empty()) {
-    std::unique_ptr<FfmpegPipe> none;
-    return FfmpegPipe::Start(FfmpegPipe::Format::kPng, spec.width, spec.height, spec.fps,
-                             png_path, &none);
-  }
+  if (RenderStatus st = FfmpegPipe::CheckAvailable(); !st.ok()) return st;
   RgbImage image;
   RenderStatus rendered = RenderImage(in, spec, t, &image);
   if (!rendered.ok()) return rendered;
   std::unique_ptr<FfmpegPipe> pipe;
-  RenderStatus st = FfmpegPipe::Start(FfmpegPipe::Format::kPng, spec.width, spec.height,
-                                      spec.fps, png_path, &pipe);
+  RenderStatus st = FfmpegPipe::Start(FfmpegPipe::Format::kPng, spec.width, spec.height, spec.fps,
+                                      png_path, &pipe);
   if (!st.ok()) return st;
   pipe->Write(image);
   st = pipe->Finish();

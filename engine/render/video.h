@@ -33,7 +33,6 @@ RenderStatus RenderComparisonVideo(const std::vector<RenderInputs>& runs, const 
                                    const std::string& mp4_path);
 
 /// The frame at simulated time t as pixels (what RenderSnapshot encodes), for tests and tools.
-RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t,
-                         RgbImage* image);
+RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t, RgbImage* image);
 
 }  // namespace ukemi

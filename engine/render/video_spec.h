@@ -25,7 +25,7 @@ struct VideoSpec {
   double fps = 30.0;
   CameraSpec camera;
   bool contact_force_arrows = false;
-  bool overlay = true;  ///< Draw the time / phase / strategy text in each frame.
+  bool overlay = true;                   ///< Draw the time / phase / strategy text in each frame.
   std::vector<double> snapshot_times_s;  ///< PNG snapshots to take (`--snapshot 0.8s`).
 };
 

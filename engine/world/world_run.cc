@@ -1,5 +1,6 @@
 // The run loop: integrate between control ticks, record samples, apply the timeline, watch for
 // stop contacts, first contacts and divergence.
+#include <Eigen/QR>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -42,6 +43,25 @@ std::string OneLine(const std::string& text) {
   }
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
+}
+
+constexpr double kRestingGap = 0.001;  // [m]
+
+/// Signed distance from a point to a surface (negative inside).
+double SurfaceDistance(const SurfaceSpec& s, const Eigen::Vector3d& p) {
+  switch (s.kind) {
+    case SurfaceKind::kGround: return p.z() - s.height;
+    case SurfaceKind::kPlane: return s.normal.normalized().dot(p - s.position);
+    case SurfaceKind::kBox: {
+      const Eigen::Vector3d q = s.R_WS.transpose() * (p - s.position);
+      const Eigen::Vector3d h = 0.5 * s.size;
+      const Eigen::Vector3d d = q.cwiseAbs() - h;
+      const double outside = d.cwiseMax(0.0).norm();
+      return outside > 0 ? outside : d.maxCoeff();
+    }
+    case SurfaceKind::kMesh: break;
+  }
+  return 1e300;
 }
 
 bool AllFinite(const SimTK::Vector& v) {
@@ -286,18 +306,41 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
       matter.multiplyByMInv(s, col, out);
       for (int i = 0; i < n; ++i) MinvJt(i, k) = out[i];
     }
-    SimTK::Mat33 A;
+    // A = J M⁻¹ Jᵀ is singular when the point cannot move in some direction (a planar
+    // pendulum's tip has no y motion): use the least-squares solution, so the reachable part of
+    // Δv is produced and the rest ignored.
+    Eigen::Matrix3d A;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) {
         double sum = 0;
         for (int i = 0; i < n; ++i) sum += J(r, i) * MinvJt(i, c);
         A(r, c) = sum;
       }
-    const SimTK::Vec3 lambda = A.invert() * ToVec3(imp.delta_v);
+    const Eigen::Vector3d lambda = A.completeOrthogonalDecomposition().solve(imp.delta_v);
     SimTK::Vector du(n);
     for (int i = 0; i < n; ++i) du[i] = MinvJt(i, 0) * lambda[0] + MinvJt(i, 1) * lambda[1] + MinvJt(i, 2) * lambda[2];
     s.updU() += du;
   };
+
+  // Bodies resting on a surface at t = 0 (within 1 mm: the placement puts the lowest sphere
+  // exactly on the ground, the other sole spheres a fraction of a millimetre above it) are
+  // "touching at start", so a standing robot's feet never count as a first impact.
+  for (size_t b = 0; b < robot.bodies.size(); ++b) {
+    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(mobods[b]);
+    for (const auto& sph : robot.bodies[b].collisions) {
+      const Eigen::Vector3d c = FromVec3(mb.findStationLocationInGround(initial_state, ToVec3(sph.p_BS)));
+      for (size_t i = 0; i < spec.surfaces.size(); ++i) {
+        const double gap = SurfaceDistance(spec.surfaces[i], c) - sph.radius;
+        if (gap > kRestingGap) continue;
+        for (size_t k = 0; k < contact_bodies.size(); ++k) {
+          if (contact_bodies[k] != robot.bodies[b].name || rs.touched[k]) continue;
+          rs.touched[k] = true;
+          --rs.untouched;
+          rec.first_contacts.push_back({contact_bodies[k], spec.surfaces[i].name, 0.0, true});
+        }
+      }
+    }
+  }
 
   try {
     while (true) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/model/robot_model.h"
 #include "engine/robot/urdf_loader.h"
 #include "engine/world/world.h"
 #include "tests/common/world_fixtures.h"
@@ -28,9 +29,11 @@ TEST(World, Hrp4likeStandsFiveSecondsInHalfSitting) {
   double drift = 0;
   for (const auto& X : rec.base) drift = std::max(drift, (X.p - rec.base.front().p).norm());
   EXPECT_LT(drift, 0.005);
-  EXPECT_TRUE(rec.stop_hits.empty()) << rec.stop_hits.front().joint;
+  EXPECT_TRUE(rec.stop_hits.empty()) << (rec.stop_hits.empty() ? "" : rec.stop_hits.front().joint);
   for (size_t k = 0; k < rec.t.size(); ++k) {
-    if (rec.t[k] > 1.0) ASSERT_NEAR(rec.imu_specific_force[k].norm(), 9.81, 0.0981) << rec.t[k];
+    if (rec.t[k] > 1.0) {
+      ASSERT_NEAR(rec.imu_specific_force[k].norm(), 9.81, 0.0981) << rec.t[k];
+    }
   }
 }
 
@@ -134,6 +137,43 @@ TEST(World, Jvrc1StandsInHalfSittingAndSurvivesADrop) {
   ASSERT_TRUE(rec.complete) << rec.failure;
   ASSERT_FALSE(rec.first_contacts.empty());
   EXPECT_NEAR(rec.first_contacts.front().time_s, 0.4515, 0.003);
+}
+
+/// Records the tip's velocity at every tick.
+class TipVelocity : public ControlHook {
+ public:
+  void Tick(const SensorReadings& in, const RobotModel& m, ServoCommand&) override {
+    t.push_back(in.t);
+    v.push_back(m.PointJacobian("tip", Eigen::Vector3d::Zero()) * m.generalized_velocity());
+  }
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> v;
+};
+
+TEST(World, ImpulseChangesThePointVelocityByDeltaV) {
+  // Thesis Fig. 3.10: at t = 0.5 s the pendulum's tip gets −5 m/s along z (reachable: the tip
+  // moves in the x–z plane), and nothing along y (unreachable: least-squares, not NaN).
+  const RobotDescription robot = LoadUrdf(test::SourceDir() + "/robots/pendulum_2dof/pendulum_2dof.urdf");
+  WorldSpec spec;
+  spec.robot.posture = {{"J0", 1.0}, {"J1", 1.0}};
+  spec.robot.ground_clearance.reset();
+  spec.sim.duration_s = 0.6;
+  spec.sim.control_period_s = 0.0001;
+  ImpulseSpec imp;
+  imp.body = "tip";
+  imp.delta_v = Eigen::Vector3d(0, 1.0, -5.0);
+  imp.time_s = 0.5;
+  spec.impulses.push_back(imp);
+  World world(robot, spec);
+  TipVelocity hook;
+  const Recording rec = world.Run(&hook);
+  ASSERT_TRUE(rec.complete) << rec.failure;
+  size_t k = 0;
+  while (hook.t[k] < 0.5 - 1e-9) ++k;  // The tick at 0.5 s sees the velocity before the impulse.
+  const Eigen::Vector3d dv = hook.v[k + 1] - hook.v[k];
+  EXPECT_NEAR(dv.z(), -5.0, 0.05);
+  EXPECT_NEAR(dv.x(), 0.0, 0.05);
+  EXPECT_NEAR(dv.y(), 0.0, 1e-9);
 }
 
 /// A broken controller: a NaN gain makes the servo torque, then the state, non-finite.

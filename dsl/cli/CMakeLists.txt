@@ -1,0 +1,27 @@
+# The `ukemi` tool (docs/cli.md): build/bin/ukemi.
+add_library(ukemi_dsl_cli
+  exit_status.cc
+  interrupt.cc
+  progress_bar.cc
+  search_dirs.cc
+  control_hook_factory.cc
+  ordered_parallel.cc
+  command_options.cc
+  scene_runner.cc
+  run_command.cc
+  check_command.cc
+  compare_command.cc
+)
+target_include_directories(ukemi_dsl_cli PUBLIC ${UKEMI_SOURCE_DIR})
+target_compile_definitions(ukemi_dsl_cli PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
+find_package(Threads REQUIRED)
+target_link_libraries(ukemi_dsl_cli
+  PUBLIC ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller ukemi_engine
+  PRIVATE ukemi_warnings fmt::fmt Threads::Threads)
+if(TARGET ukemi_render)
+  target_link_libraries(ukemi_dsl_cli PRIVATE ukemi_render)
+  target_compile_definitions(ukemi_dsl_cli PRIVATE UKEMI_HAVE_RENDER=1)
+endif()
+
+add_executable(ukemi main.cc)
+target_link_libraries(ukemi PRIVATE ukemi_dsl_cli CLI11::CLI11 ukemi_warnings)

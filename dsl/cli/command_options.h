@@ -1,0 +1,35 @@
+#pragma once
+// The flags of `ukemi run`, `check` and `compare` (docs/cli.md), as parsed by main.cc, and the
+// helpers the three commands share.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/lang/parse.h"
+
+namespace ukemi {
+
+struct CommandOptions {
+  std::vector<std::string> scenes;       ///< SCENE... (compare: exactly one).
+  std::string out;                       ///< --out DIR; empty: results/<scenario>/.
+  std::optional<std::string> strategy;   ///< --strategy S (run, check).
+  std::vector<std::string> strategies;   ///< --strategies a,b,... (compare).
+  std::vector<std::string> sets;         ///< --set KEY=VALUE, as written.
+  std::string video;                     ///< --video FILE.mp4
+  std::vector<std::string> snapshots;    ///< --snapshot T, as written ("0.8s").
+  std::string junit;                     ///< --junit FILE (run).
+  bool quiet = false;
+  int jobs = 1;
+};
+
+/// ParseOptions for these flags (overrides, strategy, RobotSearchDirs()). Returns nullopt and
+/// sets `error` for a --set without '=' or with an empty key.
+std::optional<ParseOptions> MakeParseOptions(const CommandOptions& options, std::string& error);
+
+/// Prints `text` (already newline-terminated) to stderr, if not empty.
+void PrintToStderr(const std::string& text);
+
+/// Prints "ukemi: error: MESSAGE" to stderr.
+void PrintUsageError(const std::string& message);
+
+}  // namespace ukemi

@@ -1,0 +1,123 @@
+#include "dsl/cli/compare_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "dsl/cli/exit_status.h"
+#include "dsl/cli/interrupt.h"
+#include "dsl/cli/ordered_parallel.h"
+#include "dsl/cli/scene_runner.h"
+#include "dsl/report/compare_report.h"
+#include "dsl/report/slug.h"
+#ifdef UKEMI_HAVE_RENDER
+#include "engine/render/video.h"
+#endif
+
+namespace ukemi {
+namespace fs = std::filesystem;
+
+namespace {
+
+#ifdef UKEMI_HAVE_RENDER
+void RenderComparison(const std::vector<SceneOutcome>& outcomes, const std::string& path) {
+  std::vector<RenderInputs> runs;
+  const Scenario* scenario = nullptr;
+  for (const SceneOutcome& o : outcomes) {
+    if (!o.recording || !o.robot || !o.scenario) continue;
+    scenario = o.scenario.get();
+    runs.push_back(RenderInputs{*o.robot, o.scenario->world.surfaces, *o.recording,
+                                o.scenario->controller.strategy, o.scenario->name});
+  }
+  if (runs.empty() || scenario == nullptr) return;
+  const RenderStatus status = RenderComparisonVideo(runs, scenario->video, path);
+  if (!status.ok()) PrintToStderr("warning: no video: " + status.message + "\n");
+}
+#else
+void RenderComparison(const std::vector<SceneOutcome>&, const std::string&) {
+  PrintToStderr("warning: this build has no renderer (UKEMI_BUILD_RENDER=OFF): no video\n");
+}
+#endif
+
+}  // namespace
+
+ExitCode CompareCommand(const CommandOptions& options) {
+  if (options.scenes.size() != 1) {
+    PrintUsageError("compare takes exactly one scene");
+    return ExitCode::kInvalidInput;
+  }
+  if (options.strategies.empty()) {
+    PrintUsageError("--strategies needs at least one strategy");
+    return ExitCode::kInvalidInput;
+  }
+  InstallInterruptHandler();
+  std::vector<ParsedScene> parsed;
+  std::string error;
+  for (const std::string& strategy : options.strategies) {
+    CommandOptions one = options;
+    one.strategy = strategy;
+    const std::optional<ParseOptions> parse = MakeParseOptions(one, error);
+    if (!parse) {
+      PrintUsageError(error);
+      return ExitCode::kInvalidInput;
+    }
+    parsed.push_back(ParseScene(options.scenes.front(), *parse));
+  }
+  std::string dir = options.out;
+  if (dir.empty()) {
+    std::string name = fs::path(options.scenes.front()).stem().string();
+    for (const ParsedScene& p : parsed)
+      if (p.scenario) {
+        name = p.scenario->name;
+        break;
+      }
+    dir = (fs::path("results") / Slugify(name)).string();
+  }
+
+  int valid = 0;
+  for (const ParsedScene& p : parsed) valid += p.scenario ? 1 : 0;
+  ProgressBar progress(!options.quiet && ProgressBar::StderrIsTerminal(), valid);
+  std::vector<SceneOutcome> outcomes(parsed.size());
+  ExitCode code = ExitCode::kOk;
+  RunOrdered(
+      parsed.size(), options.jobs,
+      [&](size_t i) {
+        if (!parsed[i].scenario) {
+          outcomes[i] = InvalidSceneOutcome(parsed[i]);
+          outcomes[i].report.strategy = options.strategies[i];
+          return;
+        }
+        if (InterruptRequested()) {
+          outcomes[i].code = ExitCode::kInterrupted;
+          outcomes[i].report.scenario = parsed[i].scenario->name;
+          outcomes[i].report.file = parsed[i].path;
+          outcomes[i].report.strategy = options.strategies[i];
+          outcomes[i].messages = options.strategies[i] + ": not run (interrupted)\n";
+          return;
+        }
+        SceneRunSettings settings;
+        settings.out_dir = (fs::path(dir) / Slugify(options.strategies[i])).string();
+        settings.keep_recording = !options.video.empty();
+        outcomes[i] = RunScene(parsed[i], settings, progress);
+      },
+      [&](size_t i) {
+        code = WorseExitCode(code, outcomes[i].code);
+        progress.PrintAbove([&] { PrintToStderr(outcomes[i].messages); });
+      });
+
+  std::vector<CompareEntry> entries;
+  for (const SceneOutcome& o : outcomes) entries.push_back(CompareEntry{o.report, o.out_dir});
+  std::printf("%s\n%s", entries.front().report.scenario.c_str(), FormatCompareTable(entries).c_str());
+  try {
+    WriteCompareJson((fs::path(dir) / "compare.json").string(), entries);
+    std::printf("  outputs: %s\n", dir.c_str());
+  } catch (const std::exception& e) {
+    PrintToStderr(fmt::format("error: cannot write compare.json: {}\n", e.what()));
+    code = WorseExitCode(code, ExitCode::kRuntimeFailure);
+  }
+  std::fflush(stdout);
+  if (!options.video.empty()) RenderComparison(outcomes, options.video);
+  return code;
+}
+
+}  // namespace ukemi

@@ -1,0 +1,111 @@
+#include "dsl/expect/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ukemi {
+namespace {
+
+double RecordPeriod(const Recording& rec, const MetricOptions& options) {
+  if (options.record_period_s > 0) return options.record_period_s;
+  if (rec.t.size() >= 2) return rec.t[1] - rec.t[0];
+  return 0;
+}
+
+void ComputeImu(const Recording& rec, Metrics& m) {
+  if (rec.imu_specific_force.empty()) return;
+  double peak = 0, peak_z = 0;
+  for (const Eigen::Vector3d& f : rec.imu_specific_force) {
+    peak = std::max(peak, f.norm());
+    peak_z = std::max(peak_z, std::abs(f.z()));
+  }
+  m.imu_peak_mps2 = peak;
+  m.imu_peak_z_mps2 = peak_z;
+}
+
+void ComputeStops(const Recording& rec, Metrics& m) {
+  for (const StopHit& hit : rec.stop_hits) {
+    if (std::find(m.joints_at_limit.begin(), m.joints_at_limit.end(), hit.joint) ==
+        m.joints_at_limit.end())
+      m.joints_at_limit.push_back(hit.joint);
+  }
+  m.joint_limit_hits = static_cast<int>(m.joints_at_limit.size());
+}
+
+void ComputeFirstImpact(const Recording& rec, double period, Metrics& m) {
+  for (const FirstContact& c : rec.first_contacts) {
+    if (c.at_start) continue;
+    if (!m.first_impact_s || c.time_s < *m.first_impact_s) m.first_impact_s = c.time_s;
+  }
+  if (!m.first_impact_s) return;
+  // One record period, plus slack for rounding in sample times.
+  const double window = period + 1e-9;
+  for (const FirstContact& c : rec.first_contacts) {
+    if (c.at_start || c.time_s - *m.first_impact_s > window) continue;
+    if (std::find(m.first_impact_bodies.begin(), m.first_impact_bodies.end(), c.body) ==
+        m.first_impact_bodies.end())
+      m.first_impact_bodies.push_back(c.body);
+  }
+}
+
+void ComputeTorqueRatio(const Recording& rec, Metrics& m) {
+  const size_t nj = rec.nj();
+  const size_t n = std::min(rec.num_samples(), nj == 0 ? 0 : rec.tau.size() / nj);
+  for (size_t j = 0; j < nj && j < rec.joint_effort.size(); ++j) {
+    const double effort = rec.joint_effort[j];
+    if (!(effort > 0) || n == 0) continue;
+    double peak = 0;
+    for (size_t s = 0; s < n; ++s) peak = std::max(peak, std::abs(rec.Joint(rec.tau, s, j)));
+    m.max_torque_ratio = std::max(m.max_torque_ratio.value_or(0.0), peak / effort);
+  }
+}
+
+void ComputeRest(const Recording& rec, const MetricOptions& options, Metrics& m) {
+  const size_t n = std::min(rec.num_samples(), rec.com_velocity.size());
+  if (n == 0) return;
+  m.final_com_speed_mps = rec.com_velocity[n - 1].norm();
+  // The rest interval starts after the last sample that moved at or above the threshold.
+  size_t start = 0;
+  for (size_t s = n; s-- > 0;) {
+    if (!(rec.com_velocity[s].norm() < options.rest_speed_mps)) {
+      start = s + 1;
+      break;
+    }
+  }
+  const double after = m.first_impact_s.value_or(rec.t.front());
+  while (start < n && rec.t[start] < after) ++start;
+  if (start < n) m.rest_time_s = rec.t[start];
+}
+
+void ComputeFallDetected(const Recording& rec, const MetricOptions& options, Metrics& m) {
+  const size_t n = std::min(rec.num_samples(), rec.phase.size());
+  for (size_t s = 0; s < n; ++s) {
+    if (rec.phase[s] == options.falling_phase) {
+      m.fall_detected_s = rec.t[s];
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+double SimulatedTime(const Recording& recording) {
+  return recording.t.empty() ? 0.0 : recording.t.back();
+}
+
+Metrics ComputeMetrics(const Recording& recording, const MetricOptions& options) {
+  Metrics m;
+  ComputeImu(recording, m);
+  ComputeStops(recording, m);
+  ComputeFallDetected(recording, options, m);
+  ComputeFirstImpact(recording, RecordPeriod(recording, options), m);
+  ComputeTorqueRatio(recording, m);
+  ComputeRest(recording, options, m);
+  m.control_ticks = recording.control_ticks;
+  const double sim_time = SimulatedTime(recording);
+  if (recording.wall_time_s > 0 && sim_time > 0)
+    m.realtime_factor = sim_time / recording.wall_time_s;
+  return m;
+}
+
+}  // namespace ukemi

@@ -1,0 +1,47 @@
+#pragma once
+// Scalar summaries of a recorded run (DESIGN.md §3 "metrics"), in SI units. A value that does not
+// apply to the run (no samples, no impact, not computed by this strategy) is nullopt → JSON null.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/world/recording.h"
+
+namespace ukemi {
+
+struct Metrics {
+  std::optional<double> imu_peak_mps2;    ///< Peak ‖imu_specific_force‖ [m/s²].
+  std::optional<double> imu_peak_z_mps2;  ///< Peak |imu_specific_force.z| [m/s²].
+  int joint_limit_hits = 0;               ///< Distinct joints that reached a mechanical stop.
+  std::vector<std::string> joints_at_limit;  ///< Their names, in order of first hit.
+  std::optional<double> fall_detected_s;  ///< First sample whose phase is "falling" [s].
+  std::optional<double> first_impact_s;   ///< First contact of a body not touching at t = 0 [s].
+  /// Bodies whose first contact lies within one record period of first_impact_s.
+  std::vector<std::string> first_impact_bodies;
+  std::optional<double> max_torque_ratio;  ///< max |τ|/τ_max over limited joints and samples [-].
+  std::optional<double> final_com_speed_mps;  ///< ‖v_WCom‖ at the last sample [m/s].
+  /// First time at or after the first impact (t = 0 without impact) from which ‖v_WCom‖ stays
+  /// below MetricOptions::rest_speed_mps until the end [s].
+  std::optional<double> rest_time_s;
+  std::optional<double> min_singularity_angle_deg;  ///< Def. 1 (not computed yet) [deg].
+  long long control_ticks = 0;
+  std::optional<double> qp_solve_ms_median;  ///< Not computed yet [ms].
+  std::optional<double> qp_solve_ms_max;     ///< Not computed yet [ms].
+  std::optional<double> realtime_factor;     ///< Simulated time / wall-clock time [-].
+};
+
+struct MetricOptions {
+  /// Recorder period [s] used to group simultaneous first contacts; 0: inferred from the
+  /// recording's first two samples.
+  double record_period_s = 0;
+  double rest_speed_mps = 0.01;  ///< "At rest" threshold on the CoM speed [m/s] (1 cm/s).
+  std::string falling_phase = "falling";  ///< Phase name that marks a detected fall.
+};
+
+/// Computes every metric of `recording` (see Metrics for each definition).
+Metrics ComputeMetrics(const Recording& recording, const MetricOptions& options = {});
+
+/// Simulated time covered by the recording: its last sample time, 0 when empty [s].
+double SimulatedTime(const Recording& recording);
+
+}  // namespace ukemi

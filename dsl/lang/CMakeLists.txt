@@ -1,0 +1,33 @@
+# The scenario language: lexer → parser → syntax tree → checks → Scenario (dsl/scenario.h).
+add_library(ukemi_dsl_lang
+  box_overlap.cc
+  builder.cc
+  checker.cc
+  expectation_grammar.cc
+  expectation_parser.cc
+  grammar.cc
+  lexer.cc
+  materials.cc
+  overrides.cc
+  parse.cc
+  parser.cc
+  reporter.cc
+  resolve.cc
+  robot_names.cc
+  scenario_reader.cc
+  source_loader.cc
+  source_set.cc
+  suggest.cc
+  token.cc
+  units.cc
+  value_parser.cc
+)
+target_include_directories(ukemi_dsl_lang PUBLIC ${UKEMI_SOURCE_DIR})
+target_link_libraries(ukemi_dsl_lang
+  PUBLIC ukemi_engine ukemi_controller Eigen3::Eigen
+  PRIVATE ukemi_warnings)
+if(UKEMI_FUZZ)
+  # Coverage feedback for the fuzzer (tests/dsl/fuzz_parser.cc), and the sanitizers it runs with.
+  target_compile_options(ukemi_dsl_lang PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(ukemi_dsl_lang PUBLIC -fsanitize=address,undefined)
+endif()

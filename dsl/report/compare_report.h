@@ -1,0 +1,27 @@
+#pragma once
+// `ukemi compare`: one scenario under several strategies, side by side (table and compare.json).
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "dsl/report/run_report.h"
+
+namespace ukemi {
+
+/// One strategy's run and the folder its outputs went to.
+struct CompareEntry {
+  RunReport report;
+  std::string out_dir;
+};
+
+/// Rows: IMU peak, joint limit hits, max torque ratio, first impact, rest time, passed;
+/// one column per entry, in the given order.
+std::string FormatCompareTable(const std::vector<CompareEntry>& entries);
+
+/// {"scenario", "file", "runs": [{"strategy", "out", "passed", "complete", "metrics"}]}.
+nlohmann::ordered_json CompareJson(const std::vector<CompareEntry>& entries);
+
+/// Writes CompareJson(entries) to `path` atomically.
+void WriteCompareJson(const std::string& path, const std::vector<CompareEntry>& entries);
+
+}  // namespace ukemi

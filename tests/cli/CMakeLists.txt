@@ -1,0 +1,25 @@
+# Expectations, metrics, report writers (unit tests on hand-built recordings) and the `ukemi`
+# tool end to end (runs the built binary).
+add_executable(ukemi_cli_unit_tests
+  metrics_test.cc
+  evaluate_expectations_test.cc
+  summary_json_test.cc
+  timeseries_csv_test.cc
+  junit_xml_test.cc
+  atomic_write_test.cc
+  console_summary_test.cc
+)
+target_link_libraries(ukemi_cli_unit_tests
+  PRIVATE ukemi_dsl_report ukemi_dsl_expect PkgConfig::TINYXML GTest::gtest_main ukemi_warnings)
+gtest_discover_tests(ukemi_cli_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
+
+if(TARGET ukemi)
+  add_executable(ukemi_cli_e2e_tests cli_e2e_test.cc)
+  target_compile_definitions(ukemi_cli_e2e_tests PRIVATE
+    UKEMI_EXE="$<TARGET_FILE:ukemi>"
+    UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
+  target_link_libraries(ukemi_cli_e2e_tests
+    PRIVATE nlohmann_json::nlohmann_json PkgConfig::TINYXML GTest::gtest_main ukemi_warnings)
+  add_dependencies(ukemi_cli_e2e_tests ukemi)
+  gtest_discover_tests(ukemi_cli_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "e2e;cli")
+endif()

@@ -1,0 +1,216 @@
+// The built `ukemi` binary end to end: exit codes (DESIGN.md §3), output files and their keys,
+// diagnostics on stderr.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <tinyxml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string Read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string Quote(const std::string& arg) {
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / "ukemi_cli_e2e" / info->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+
+  Result Ukemi(const std::vector<std::string>& args) const {
+    std::string command = Quote(UKEMI_EXE);
+    for (const std::string& a : args) command += " " + Quote(a);
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    command += " >" + Quote(out.string()) + " 2>" + Quote(err.string()) + " </dev/null";
+    const int status = std::system(command.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Read(out);
+    r.err = Read(err);
+    return r;
+  }
+
+  static std::string Scene(const std::string& name) {
+    return (fs::path(UKEMI_TEST_SOURCE_DIR) / "scenes" / name).string();
+  }
+
+  /// drop_1m.fall without its expectations, plus `extra` lines, in the test's folder; relative
+  /// `include "..."` paths are made absolute so that they still resolve.
+  fs::path DropSceneWith(const std::string& extra) const {
+    std::stringstream in(Read(Scene("drop_1m.fall")));
+    std::string text;
+    for (std::string line; std::getline(in, line);) {
+      const size_t first = line.find_first_not_of(" \t");
+      if (first != std::string::npos && line.compare(first, 6, "expect") == 0) continue;
+      const size_t quote = line.find('"');
+      if (first != std::string::npos && line.compare(first, 7, "include") == 0 &&
+          quote != std::string::npos && line[quote + 1] != '/')
+        line.insert(quote + 1, (fs::path(UKEMI_TEST_SOURCE_DIR) / "scenes").string() + "/");
+      text += line + "\n";
+    }
+    const fs::path path = dir_ / "drop_modified.fall";
+    std::ofstream(path) << text << extra;
+    return path;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, RunDropWritesTheThreeFilesAndExitsZero) {
+  const fs::path out = dir_ / "drop";
+  const Result r = Ukemi({"run", Scene("drop_1m.fall"), "--quiet", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  ASSERT_TRUE(fs::exists(out / "timeseries.csv"));
+  ASSERT_TRUE(fs::exists(out / "junit.xml"));
+  const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(Read(out / "summary.json"));
+  std::vector<std::string> keys;
+  for (auto it = summary.begin(); it != summary.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "file", "strategy", "passed", "complete",
+                                            "sim_time_s", "wall_time_s", "expectations",
+                                            "metrics"}));
+  EXPECT_EQ(summary["passed"], true);
+  EXPECT_EQ(summary["complete"], true);
+  EXPECT_GT(summary["sim_time_s"].get<double>(), 0.5);
+  for (const char* metric : {"imu_peak_mps2", "joint_limit_hits", "first_impact_s",
+                             "first_impact_bodies", "max_torque_ratio", "realtime_factor"})
+    EXPECT_TRUE(summary["metrics"].contains(metric)) << metric;
+  // A drop: the first impact is on the feet at ≈0.45 s (DESIGN.md §6).
+  ASSERT_TRUE(summary["metrics"]["first_impact_s"].is_number());
+  EXPECT_NEAR(summary["metrics"]["first_impact_s"].get<double>(), 0.45, 0.05);
+  for (const auto& e : summary["expectations"]) {
+    std::vector<std::string> ek;
+    for (auto it = e.begin(); it != e.end(); ++it) ek.push_back(it.key());
+    EXPECT_EQ(ek, (std::vector<std::string>{"text", "line", "passed", "measured", "limit", "unit"}));
+  }
+  std::stringstream csv(Read(out / "timeseries.csv"));
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_s,phase,", 0), 0u) << header;
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    ++rows;
+    ASSERT_EQ(std::count(row.begin(), row.end(), ','), columns) << "row " << rows;
+  }
+  EXPECT_GT(rows, 100);
+  TiXmlDocument junit;
+  ASSERT_TRUE(junit.LoadFile((out / "junit.xml").string().c_str())) << junit.ErrorDesc();
+  EXPECT_EQ(std::string(junit.RootElement()->FirstChildElement("testsuite")->Attribute("tests")),
+            std::to_string(summary["expectations"].size()));
+}
+
+TEST_F(CliTest, FailingExpectationExitsOneAndPointsAtItsLine) {
+  const fs::path scene = DropSceneWith("expect imu peak < 0.01 g\n");
+  const fs::path out = dir_ / "out";
+  const Result r = Ukemi({"run", scene.string(), "--out", out.string()});
+  ASSERT_EQ(r.code, 1) << r.out << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(Read(out / "summary.json"));
+  EXPECT_EQ(summary["passed"], false);
+  ASSERT_EQ(summary["expectations"].size(), 1u);
+  EXPECT_EQ(summary["expectations"][0]["passed"], false);
+  EXPECT_EQ(summary["expectations"][0]["unit"], "m/s^2");
+  EXPECT_GT(summary["expectations"][0]["measured"].get<double>(), 9.0);
+  EXPECT_NE(r.out.find("imu peak < 0.01 g"), std::string::npos) << r.out;
+  const std::string junit = Read(out / "junit.xml");
+  EXPECT_NE(junit.find("<failure"), std::string::npos);
+  EXPECT_NE(junit.find(scene.string() + ":"), std::string::npos) << junit;
+}
+
+TEST_F(CliTest, BrokenFileExitsTwoWithTheDiagnosticOnStderr) {
+  const fs::path scene = dir_ / "broken.fall";
+  std::ofstream(scene) << "this is not a scenario\n";
+  const Result r = Ukemi({"run", scene.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(scene.string() + ":1:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+}
+
+TEST_F(CliTest, MissingFileExitsTwo) {
+  const Result r = Ukemi({"run", (dir_ / "nowhere.fall").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("nowhere.fall"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, CheckGoodSceneExitsZeroAndBrokenTwo) {
+  Result r = Ukemi({"check", Scene("drop_1m.fall")});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("ok: "), std::string::npos) << r.out;
+  const fs::path scene = dir_ / "broken.fall";
+  std::ofstream(scene) << "scenario \"x\"\nrobot\n";
+  r = Ukemi({"check", Scene("drop_1m.fall"), scene.string()});
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("broken.fall:"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(Ukemi({}).code, 2);
+  EXPECT_EQ(Ukemi({"frobnicate"}).code, 2);
+  EXPECT_EQ(Ukemi({"run"}).code, 2);
+  EXPECT_EQ(Ukemi({"run", Scene("drop_1m.fall"), "--no-such-flag"}).code, 2);
+  EXPECT_EQ(Ukemi({"run", Scene("drop_1m.fall"), "--set", "novalue"}).code, 2);
+  EXPECT_EQ(Ukemi({"run", Scene("drop_1m.fall"), "--snapshot", "soon"}).code, 2);
+  EXPECT_EQ(Ukemi({"compare", Scene("drop_1m.fall")}).code, 2);  // --strategies missing
+  EXPECT_EQ(Ukemi({"--help"}).code, 0);
+}
+
+TEST_F(CliTest, SeveralScenesInParallelWorstExitCodeAndOneJunitFile) {
+  const fs::path failing = DropSceneWith("expect imu peak < 0.01 g\n");
+  const fs::path junit = dir_ / "all.xml";
+  const Result r = Ukemi({"run", Scene("drop_1m.fall"), failing.string(), "--jobs", "2",
+                          "--quiet", "--out", (dir_ / "out").string(), "--junit",
+                          junit.string()});
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  TiXmlDocument doc;
+  ASSERT_TRUE(doc.LoadFile(junit.string().c_str())) << doc.ErrorDesc();
+  int suites = 0;
+  for (auto* s = doc.RootElement()->FirstChildElement("testsuite"); s; s = s->NextSiblingElement())
+    ++suites;
+  EXPECT_EQ(suites, 2);
+  int summaries = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir_ / "out"))
+    summaries += entry.path().filename() == "summary.json" ? 1 : 0;
+  EXPECT_EQ(summaries, 2);
+}
+
+TEST_F(CliTest, CompareWritesOneFolderPerStrategyAndCompareJson) {
+  const fs::path out = dir_ / "cmp";
+  const Result r = Ukemi({"compare", Scene("drop_1m.fall"), "--strategies", "none,stiff",
+                          "--jobs", "2", "--out", out.string()});
+  EXPECT_TRUE(r.code == 0 || r.code == 1) << r.code << r.out << r.err;
+  EXPECT_TRUE(fs::exists(out / "none" / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "stiff" / "summary.json"));
+  const nlohmann::json cmp = nlohmann::json::parse(Read(out / "compare.json"));
+  ASSERT_EQ(cmp["runs"].size(), 2u);
+  EXPECT_EQ(cmp["runs"][0]["strategy"], "none");
+  EXPECT_EQ(cmp["runs"][1]["strategy"], "stiff");
+  for (const char* row : {"IMU peak", "joint limit hits", "max torque ratio", "first impact",
+                          "rest time", "passed"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
+}
+
+}  // namespace

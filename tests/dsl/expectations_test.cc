@@ -1,0 +1,121 @@
+// `expect` lines: each form fills an ExpectationSpec with its text, location and SI limits.
+#include <gtest/gtest.h>
+
+#include "dsl/lang/lexer.h"
+#include "dsl/lang/parser.h"
+#include "tests/dsl/dsl_test_util.h"
+
+namespace ukemi {
+namespace {
+
+using dsl_test::MustParse;
+
+ExpectationSpec One(const std::string& line) {
+  const Scenario s = MustParse("simulate 3 s\nexpect " + line + "\n");
+  EXPECT_EQ(s.expectations.size(), 1u);
+  return s.expectations.empty() ? ExpectationSpec{} : s.expectations[0];
+}
+
+TEST(Expect, NoJointLimitHit) {
+  const ExpectationSpec e = One("no joint limit hit");
+  EXPECT_EQ(e.kind, ExpectationKind::kNoJointLimitHit);
+  EXPECT_EQ(e.text, "no joint limit hit");
+  EXPECT_EQ(e.where.line, 3);
+  EXPECT_EQ(e.where.column, 8);
+  EXPECT_EQ(e.where.length, 18);
+  EXPECT_EQ(e.unit, "");
+}
+
+TEST(Expect, ImuPeakInGOrSi) {
+  const ExpectationSpec e = One("imu peak < 8 g   # comment");
+  EXPECT_EQ(e.kind, ExpectationKind::kImuPeakBelow);
+  EXPECT_EQ(e.text, "imu peak < 8 g");
+  EXPECT_DOUBLE_EQ(e.limit, 8 * 9.80665);
+  EXPECT_EQ(e.unit, "m/s^2");
+  EXPECT_EQ(One("imu peak < 50 m/s^2").limit, 50);
+}
+
+TEST(Expect, TorquesWithinLimits) {
+  EXPECT_EQ(One("torques within limits").kind, ExpectationKind::kTorquesWithinLimits);
+}
+
+TEST(Expect, FirstContactOn) {
+  const Scenario s = MustParse("expect first contact on {R_foot, \"L_foot\"}\n");
+  const ExpectationSpec& e = s.expectations.at(0);
+  EXPECT_EQ(e.kind, ExpectationKind::kFirstContactOn);
+  EXPECT_EQ(e.bodies, (std::vector<std::string>{"R_foot", "L_foot"}));
+  ASSERT_EQ(s.robot_names.size(), 2u);
+  EXPECT_EQ(s.robot_names[1].name, "L_foot");
+  EXPECT_EQ(s.robot_names[1].kind, RobotNameRef::Kind::kBody);
+  EXPECT_EQ(s.robot_names[1].where.column, 34);
+}
+
+TEST(Expect, AtRestBy) {
+  const ExpectationSpec e = One("at rest by 2500 ms");
+  EXPECT_EQ(e.kind, ExpectationKind::kAtRestBy);
+  EXPECT_DOUBLE_EQ(e.limit, 2.5);
+  EXPECT_EQ(e.unit, "s");
+}
+
+TEST(Expect, MaxContactForce) {
+  const ExpectationSpec e = One("max contact force on R_hand < 400 N");
+  EXPECT_EQ(e.kind, ExpectationKind::kMaxContactForceBelow);
+  EXPECT_EQ(e.bodies, std::vector<std::string>{"R_hand"});
+  EXPECT_EQ(e.limit, 400);
+  EXPECT_EQ(e.unit, "N");
+}
+
+TEST(Expect, ComHeightAtEnd) {
+  const ExpectationSpec e = One("com height > 30 cm at end");
+  EXPECT_EQ(e.kind, ExpectationKind::kComHeightAboveAtEnd);
+  EXPECT_DOUBLE_EQ(e.limit, 0.3);
+  EXPECT_EQ(e.unit, "m");
+}
+
+TEST(Expect, FirstImpactWithin) {
+  const ExpectationSpec e = One("first impact within [0.44 s, 460 ms]");
+  EXPECT_EQ(e.kind, ExpectationKind::kFirstImpactWithin);
+  EXPECT_EQ(e.limit, 0.44);
+  EXPECT_DOUBLE_EQ(e.limit2, 0.46);
+  EXPECT_EQ(e.unit, "s");
+  EXPECT_EQ(e.text, "first impact within [0.44 s, 460 ms]");
+}
+
+/// The forms that need fall detection cannot reach a Scenario while no strategy of this build
+/// detects falls (see diagnostics_test); their syntax tree is checked here.
+ExpectNode Node(const std::string& line) {
+  SourceSet sources;
+  DiagnosticList diags;
+  Reporter reporter(sources, diags);
+  const std::string& text = sources.Add("t.fall", "expect " + line + "\n");
+  std::vector<Statement> st =
+      Parser(Lexer(text, "t.fall", reporter).Tokenize(), reporter).ParseFile();
+  reporter.Flush();
+  EXPECT_EQ(diags.Format(), "");
+  EXPECT_EQ(st.size(), 1u);
+  return st.empty() || !st[0].expect ? ExpectNode{} : *st[0].expect;
+}
+
+TEST(Expect, FallDetectedWithin) {
+  const ExpectNode e = Node("fall detected within 600 ms");
+  EXPECT_EQ(e.kind, ExpectationKind::kFallDetectedWithin);
+  EXPECT_DOUBLE_EQ(std::get<Quantity>(e.limit->data).si, 0.6);
+}
+
+TEST(Expect, NoFallDetected) {
+  EXPECT_EQ(Node("no fall detected").kind, ExpectationKind::kNoFallDetected);
+}
+
+TEST(Expect, NoFallSingularity) {
+  EXPECT_EQ(Node("no fall singularity at impact").kind, ExpectationKind::kNoFallSingularity);
+}
+
+TEST(Expect, SeveralInOrder) {
+  const Scenario s =
+      MustParse("expect no joint limit hit\nexpect torques within limits\nexpect imu peak < 8 g\n");
+  ASSERT_EQ(s.expectations.size(), 3u);
+  EXPECT_EQ(s.expectations[2].where.line, 4);
+}
+
+}  // namespace
+}  // namespace ukemi

@@ -1,0 +1,16 @@
+# Every reference scenario (scenes/*.fall) runs under CTest and must hold all its expectations:
+# `ukemi run SCENE --quiet --out <build>/scene-results/<name>` exits 0. The glob is re-checked
+# at build time (CONFIGURE_DEPENDS), so a new scene gets its test on the next build.
+if(NOT TARGET ukemi)
+  return()
+endif()
+file(GLOB _ukemi_scenes CONFIGURE_DEPENDS ${UKEMI_SOURCE_DIR}/scenes/*.fall)
+list(SORT _ukemi_scenes)
+foreach(_scene ${_ukemi_scenes})
+  get_filename_component(_name ${_scene} NAME_WE)
+  add_test(NAME scene.${_name}
+    COMMAND $<TARGET_FILE:ukemi> run ${_scene} --quiet
+            --out ${CMAKE_BINARY_DIR}/scene-results/${_name}
+    WORKING_DIRECTORY ${UKEMI_SOURCE_DIR})
+  set_tests_properties(scene.${_name} PROPERTIES TIMEOUT 300 LABELS scene)
+endforeach()
