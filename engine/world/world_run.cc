@@ -90,6 +90,21 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
   }
   for (const auto& b : robot.bodies) rec.body_names.push_back(b.name);
   rec.contact_bodies = contact_bodies;
+  // Reserve every series once: growing them sample by sample costs reallocations and page
+  // faults on the hot path.
+  {
+    const auto n = static_cast<size_t>(sim.duration_s / sim.record_period_s) + 2;
+    rec.t.reserve(n);
+    rec.phase.reserve(n);
+    rec.base.reserve(n);
+    for (auto* v : {&rec.com, &rec.com_velocity, &rec.linear_momentum, &rec.angular_momentum,
+                    &rec.imu_specific_force, &rec.imu_angular_velocity})
+      v->reserve(n);
+    for (auto* v : {&rec.q, &rec.qd, &rec.tau, &rec.K, &rec.B}) v->reserve(n * nj);
+    rec.contact_normal_force.reserve(n * contact_bodies.size());
+    rec.body_poses.reserve(n * mobods.size());
+    rec.contacts_begin.reserve(n + 1);
+  }
 
   commands = initial_commands;
   auto integ = MakeIntegrator(system, sim.integrator);
