@@ -22,6 +22,8 @@ add_library(ukemi_engine
   common/error.cc
   robot/robot_description.cc
   robot/urdf_loader.cc
+  robot/contact_spheres.cc
+  robot/package_uri.cc
   robot/mesh_loader.cc
   world/world_spec.cc
   $<TARGET_OBJECTS:ukemi_engine_simbody>

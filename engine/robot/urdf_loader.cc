@@ -19,16 +19,15 @@
 #include <sstream>
 
 #include "engine/common/error.h"
+#include "engine/robot/contact_spheres.h"
 #include "engine/robot/mesh_loader.h"
+#include "engine/robot/package_uri.h"
 
 namespace fs = std::filesystem;
 
 namespace ukemi {
 namespace {
 
-constexpr double kMeshSphereRadius = 0.01;      // [m] contact spheres placed on collision meshes
-constexpr double kMeshSphereMergeDist = 0.03;   // [m] closer extreme points share one sphere
-constexpr double kMeshPatchTolerance = 0.002;   // [m] vertices this close to a bounding-box face touch it
 constexpr double kMasslessBodyMass = 1e-3;      // [kg] given to a movable link without inertia
 constexpr double kMasslessBodyInertia = 1e-7;   // [kg m^2]
 
@@ -79,33 +78,6 @@ bool ParseDoubles(const char* text, int n, double* out) {
     if (!(is >> out[i]) || !std::isfinite(out[i])) return false;
   std::string rest;
   return !(is >> rest);
-}
-
-/// Resolves a URDF file reference: package://NAME/rest, file://abs, or relative to the URDF.
-std::string ResolveUri(const std::string& uri, const std::string& urdf_path) {
-  const fs::path urdf_dir = fs::absolute(urdf_path).parent_path();
-  const std::string kPackage = "package://", kFile = "file://";
-  if (uri.rfind(kPackage, 0) == 0) {
-    const std::string rest = uri.substr(kPackage.size());
-    const size_t slash = rest.find('/');
-    const std::string package = rest.substr(0, slash);
-    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
-    for (fs::path dir = urdf_dir; !dir.empty(); dir = dir.parent_path()) {
-      const fs::path xml = dir / "package.xml";
-      if (fs::is_regular_file(xml)) {
-        const std::string content = ReadFile(xml.string());
-        if (content.find("<name>" + package + "</name>") != std::string::npos)
-          return (dir / inside).lexically_normal().string();
-      }
-      if (dir.filename() == package) return (dir / inside).lexically_normal().string();
-      if (fs::is_directory(dir / package)) return (dir / package / inside).lexically_normal().string();
-      if (dir == dir.root_path()) break;
-    }
-    return (urdf_dir / inside).lexically_normal().string();
-  }
-  if (uri.rfind(kFile, 0) == 0) return uri.substr(kFile.size());
-  if (fs::path(uri).is_absolute()) return uri;
-  return (urdf_dir / uri).lexically_normal().string();
 }
 
 /// Checks what urdfdom does not: joint types, masses, inertias, meshes. Positions for all.
@@ -263,70 +235,6 @@ struct Builder {
     return s;
   }
 
-  /// Collision element → contact spheres (docs/robots.md): a sphere is itself; a box or a
-  /// cylinder gets 8 corner spheres; a mesh gets spheres at the corners of the patches where it
-  /// touches its bounding box (points closer than 3 cm share one sphere).
-  void AddCollision(BodyDescription& body, const std::string& name, const Shape& s,
-                    const Pose& X_BG, const SourceLocation& where) {
-    if (s.kind == ShapeKind::kSphere) {
-      body.collisions.push_back({name, X_BG.p, s.radius});
-      return;
-    }
-    std::vector<Eigen::Vector3d> points;  // Geometry frame.
-    double r = kMeshSphereRadius;
-    if (s.kind == ShapeKind::kBox) {
-      r = std::min(kMeshSphereRadius, 0.5 * s.size.minCoeff());
-      const Eigen::Vector3d h = 0.5 * s.size - Eigen::Vector3d::Constant(r);
-      for (int k = 0; k < 8; ++k)
-        points.emplace_back((k & 1 ? 1 : -1) * h.x(), (k & 2 ? 1 : -1) * h.y(), (k & 4 ? 1 : -1) * h.z());
-    } else if (s.kind == ShapeKind::kCylinder) {
-      r = std::min({kMeshSphereRadius, s.radius, 0.5 * s.length});
-      const double a = s.radius - r, z = 0.5 * s.length - r;
-      for (double zz : {-z, z})
-        for (int k = 0; k < 4; ++k)
-          points.emplace_back(a * std::cos(k * M_PI / 2), a * std::sin(k * M_PI / 2), zz);
-    } else {
-      // Support-patch rule: on each of the 6 faces of the mesh's bounding box, the vertices that
-      // touch it (within 2 mm) form a patch; its 4 corner-most vertices (extreme along the
-      // face's diagonals) get spheres inset by r along the face normal. A flat sole gives its 4
-      // corners; a rounded knee gives one point per side.
-      const auto mesh = LoadMesh(s.mesh_path, where);
-      std::vector<Eigen::Vector3d> verts;
-      verts.reserve(mesh->vertices.size());
-      Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-      for (const auto& v : mesh->vertices) {
-        verts.push_back(v.cast<double>().cwiseProduct(s.scale));
-        lo = lo.cwiseMin(verts.back());
-        hi = hi.cwiseMax(verts.back());
-      }
-      // The −z face first: soles keep their corners when a side patch's point is close by.
-      for (int a : {2, 0, 1}) {
-        const int u = (a + 1) % 3, w = (a + 2) % 3;
-        for (double sgn : {-1.0, 1.0}) {
-          const double face = sgn > 0 ? hi[a] : lo[a];
-          for (int k = 0; k < 4; ++k) {
-            const double du = k & 1 ? 1 : -1, dw = k & 2 ? 1 : -1;
-            double best = -1e300;
-            const Eigen::Vector3d* arg = nullptr;
-            for (const auto& p : verts) {
-              if (std::abs(p[a] - face) > kMeshPatchTolerance) continue;
-              const double score = du * p[u] + dw * p[w];
-              if (score > best) { best = score; arg = &p; }
-            }
-            if (arg == nullptr) continue;
-            Eigen::Vector3d c = *arg;
-            c[a] -= sgn * r;
-            bool near = false;
-            for (const auto& q : points) near = near || (q - c).norm() < kMeshSphereMergeDist;
-            if (!near) points.push_back(c);
-          }
-        }
-      }
-    }
-    for (size_t i = 0; i < points.size(); ++i)
-      body.collisions.push_back({name + "_" + std::to_string(i), X_BG * points[i], r});
-  }
-
   void AddGeometry(BodyDescription& body, const urdf::Link& link, const Pose& X_BL) {
     const SourceLocation where = LinkLoc(link.name);
     int k = 0;
@@ -346,7 +254,8 @@ struct Builder {
     for (const auto& c : link.collision_array) {
       if (!c || !c->geometry) continue;
       const std::string name = c->name.empty() ? link.name + "_collision_" + std::to_string(k) : c->name;
-      AddCollision(body, name, ToShape(*c->geometry, where), X_BL * FromUrdf(c->origin), where);
+      for (auto& sphere : ContactSpheresFor(name, ToShape(*c->geometry, where), X_BL * FromUrdf(c->origin), where))
+        body.collisions.push_back(std::move(sphere));
       ++k;
     }
   }

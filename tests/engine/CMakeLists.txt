@@ -1,5 +1,6 @@
 add_executable(engine_tests
   urdf_loader_test.cc
+  contact_spheres_test.cc
   contact_test.cc
   world_test.cc
   robot_model_test.cc
