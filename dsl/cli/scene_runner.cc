@@ -1,10 +1,11 @@
 #include "dsl/cli/scene_runner.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <filesystem>
-#include <fmt/format.h>
 
 #include "dsl/cli/control_hook_factory.h"
 #include "dsl/cli/exit_status.h"
@@ -64,8 +65,9 @@ void Render(const Scenario& scenario, const RobotDescription& robot, const Recor
   for (double t : times) {
     const std::string png = (std::filesystem::path(settings.out_dir) / SnapshotName(t)).string();
     const RenderStatus status = RenderSnapshot(in, scenario.video, t, png);
-    if (!status.ok()) out.messages += "warning: no snapshot at " + fmt::format("{:g}", t) +
-                                      " s: " + status.message + "\n";
+    if (!status.ok())
+      out.messages +=
+          "warning: no snapshot at " + fmt::format("{:g}", t) + " s: " + status.message + "\n";
   }
 }
 #else
@@ -73,8 +75,9 @@ void Render(const Scenario& scenario, const RobotDescription&, const Recording&,
             const SceneRunSettings& settings, SceneOutcome& out) {
   if (!settings.video_path.empty() || !settings.snapshot_times_s.empty() ||
       !scenario.video.snapshot_times_s.empty())
-    out.messages += "warning: this build has no renderer (UKEMI_BUILD_RENDER=OFF): no video or "
-                    "snapshots\n";
+    out.messages +=
+        "warning: this build has no renderer (UKEMI_BUILD_RENDER=OFF): no video or "
+        "snapshots\n";
 }
 #endif
 
@@ -90,6 +93,32 @@ void WriteOutputs(const Recording& rec, const RobotDescription& robot,
     out.messages += fmt::format("error: cannot write the outputs: {}\n", e.what());
     out.code = WorseExitCode(out.code, ExitCode::kRuntimeFailure);
   }
+}
+
+/// What a checked scenario becomes before it runs: its robot, world and controller.
+struct BuiltScene {
+  std::optional<RobotDescription> robot;
+  std::unique_ptr<World> world;
+  std::unique_ptr<ControlHook> hook;
+};
+
+/// Resolves the scenario's names and builds its world and controller (shared by `check` and
+/// `run`, so that both refuse exactly the same inputs). Returns the diagnostics-only outcome
+/// when something is invalid; `diags` keeps the warnings otherwise.
+std::optional<SceneOutcome> BuildScene(const ParsedScene& parsed, Scenario& scenario,
+                                       DiagnosticList& diags, BuiltScene& built) {
+  try {
+    built.robot = ResolveScenario(scenario, diags);
+    if (!built.robot) return Invalid(parsed, parsed.diagnostics + diags.Format());
+    built.world = std::make_unique<World>(*built.robot, scenario.world);
+    built.hook = MakeControlHook(scenario.controller, built.world->model());
+  } catch (const InputError& e) {
+    return Invalid(parsed, parsed.diagnostics + diags.Format() + e.Format());
+  } catch (const std::exception& e) {
+    return Invalid(parsed, parsed.diagnostics + diags.Format() +
+                               fmt::format("{}: error: {}\n", parsed.path, e.what()));
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -122,17 +151,8 @@ SceneOutcome CheckScene(const ParsedScene& parsed) {
   if (!parsed.scenario) return InvalidSceneOutcome(parsed);
   Scenario scenario = *parsed.scenario;
   DiagnosticList diags;
-  try {
-    std::optional<RobotDescription> robot = ResolveScenario(scenario, diags);
-    if (!robot) return Invalid(parsed, parsed.diagnostics + diags.Format());
-    World world(*robot, scenario.world);
-    MakeControlHook(scenario.controller, world.model());
-  } catch (const InputError& e) {
-    return Invalid(parsed, parsed.diagnostics + diags.Format() + e.Format());
-  } catch (const std::exception& e) {
-    return Invalid(parsed, parsed.diagnostics + diags.Format() +
-                               fmt::format("{}: error: {}\n", parsed.path, e.what()));
-  }
+  BuiltScene built;
+  if (auto invalid = BuildScene(parsed, scenario, diags, built)) return std::move(*invalid);
   SceneOutcome out;
   out.report = BaseReport(parsed);
   out.messages = parsed.diagnostics + diags.Format();
@@ -144,20 +164,8 @@ SceneOutcome RunScene(const ParsedScene& parsed, const SceneRunSettings& setting
   if (!parsed.scenario) return InvalidSceneOutcome(parsed);
   auto scenario = std::make_unique<Scenario>(*parsed.scenario);
   DiagnosticList diags;
-  std::optional<RobotDescription> robot;
-  std::unique_ptr<World> world;
-  std::unique_ptr<ControlHook> hook;
-  try {
-    robot = ResolveScenario(*scenario, diags);
-    if (!robot) return Invalid(parsed, parsed.diagnostics + diags.Format());
-    world = std::make_unique<World>(*robot, scenario->world);
-    hook = MakeControlHook(scenario->controller, world->model());
-  } catch (const InputError& e) {
-    return Invalid(parsed, parsed.diagnostics + diags.Format() + e.Format());
-  } catch (const std::exception& e) {
-    return Invalid(parsed, parsed.diagnostics + diags.Format() +
-                               fmt::format("{}: error: {}\n", parsed.path, e.what()));
-  }
+  BuiltScene built;
+  if (auto invalid = BuildScene(parsed, *scenario, diags, built)) return std::move(*invalid);
 
   SceneOutcome out;
   out.simulated = true;
@@ -167,7 +175,7 @@ SceneOutcome RunScene(const ParsedScene& parsed, const SceneRunSettings& setting
   const auto start = std::chrono::steady_clock::now();
   Recording rec;
   try {
-    rec = world->Run(hook.get(), [&progress, slot](double t) {
+    rec = built.world->Run(built.hook.get(), [&progress, slot](double t) {
       progress.Update(slot, t);
       return !InterruptRequested();
     });
@@ -178,7 +186,8 @@ SceneOutcome RunScene(const ParsedScene& parsed, const SceneRunSettings& setting
     rec.complete = false;
     rec.failure = e.what();
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish(slot);
   if (rec.wall_time_s <= 0) rec.wall_time_s = wall;
 
@@ -188,7 +197,7 @@ SceneOutcome RunScene(const ParsedScene& parsed, const SceneRunSettings& setting
   report.sim_time_s = SimulatedTime(rec);
   report.wall_time_s = rec.wall_time_s;
   report.metrics = ComputeMetrics(rec, MetricOptionsFor(*scenario));
-  report.expectations = EvaluateExpectations(*scenario, rec, report.metrics, &*robot);
+  report.expectations = EvaluateExpectations(*scenario, rec, report.metrics, &*built.robot);
 
   if (InterruptRequested() && !rec.complete) {
     out.code = ExitCode::kInterrupted;
@@ -204,12 +213,12 @@ SceneOutcome RunScene(const ParsedScene& parsed, const SceneRunSettings& setting
     out.code = ExitCode::kExpectationFailed;
   }
 
-  WriteOutputs(rec, *robot, settings, out);
+  WriteOutputs(rec, *built.robot, settings, out);
   if (!rec.t.empty() && out.code != ExitCode::kInterrupted)
-    Render(*scenario, *robot, rec, settings, out);
+    Render(*scenario, *built.robot, rec, settings, out);
   if (settings.keep_recording) {
     out.recording = std::make_unique<Recording>(std::move(rec));
-    out.robot = std::make_unique<RobotDescription>(std::move(*robot));
+    out.robot = std::make_unique<RobotDescription>(std::move(*built.robot));
     out.scenario = std::move(scenario);
   }
   return out;
@@ -225,8 +234,10 @@ std::optional<double> ParseTimeArgument(const std::string& text) {
   }
   std::string unit = text.substr(used);
   while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
-  if (unit == "ms") value /= 1000.0;
-  else if (!unit.empty() && unit != "s") return std::nullopt;
+  if (unit == "ms")
+    value /= 1000.0;
+  else if (!unit.empty() && unit != "s")
+    return std::nullopt;
   if (!std::isfinite(value) || value < 0) return std::nullopt;
   return value;
 }
