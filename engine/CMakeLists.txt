@@ -7,13 +7,16 @@ add_library(ukemi_engine_simbody OBJECT
   world/world.cc
   world/world_run.cc
   world/servo_force.cc
-  world/box_contact_tracker.cc
+  world/sphere_contact.cc
   model/simbody_robot_model.cc
 )
 set_target_properties(ukemi_engine_simbody PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 # Debian's Simbody is built without NDEBUG, and some of its classes (CacheEntryInfo) have
 # debug-only members: including its headers with NDEBUG gives a different layout and crashes.
-target_compile_options(ukemi_engine_simbody PRIVATE -UNDEBUG)
+# Our Release build has NDEBUG like our own code.
+if(NOT UKEMI_SIMBODY_RELEASE)
+  target_compile_options(ukemi_engine_simbody PRIVATE -UNDEBUG)
+endif()
 target_include_directories(ukemi_engine_simbody PRIVATE ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_engine_simbody PRIVATE ukemi_warnings Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
 
@@ -22,6 +25,7 @@ add_library(ukemi_engine
   common/error.cc
   robot/robot_description.cc
   robot/urdf_loader.cc
+  robot/joint_table.cc
   robot/contact_spheres.cc
   robot/package_uri.cc
   robot/mesh_loader.cc

@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git dpkg-dev patch liblapack-dev libblas-dev
   clang libclang-rt-14-dev clang-format clang-tidy
   libsimbody-dev liburdfdom-dev libassimp-dev libeigen3-dev coinor-libipopt-dev libcgal-dev
   libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri libglx-mesa0 mesa-utils
@@ -32,9 +32,19 @@ fi
 [ "${1:-}" = "--deps-only" ] && exit 0
 
 JOBS=${JOBS:-$(nproc)}
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# ukemi's Release Simbody with the armature patch (built once, ~6 min on 2 cores, then reused).
+# UKEMI_SYSTEM_SIMBODY=1 skips it and builds against Debian's libsimbody-dev instead.
+SIMBODY_ARGS=()
+if [ "${UKEMI_SYSTEM_SIMBODY:-0}" = 1 ]; then
+  SIMBODY_ARGS=(-DUKEMI_SYSTEM_SIMBODY=ON)
+else
+  prefix=$(JOBS=$JOBS bash scripts/build_simbody.sh | tail -n 1)
+  SIMBODY_ARGS=(-DUKEMI_SYSTEM_SIMBODY=OFF -DUKEMI_SIMBODY_PREFIX="$prefix")
+fi
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${SIMBODY_ARGS[@]}" >/dev/null
 cmake --build build -j "$JOBS"
 if [ "${1:-}" = "--sanitize" ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUKEMI_SANITIZE=ON >/dev/null
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUKEMI_SANITIZE=ON \
+        "${SIMBODY_ARGS[@]}" >/dev/null
   cmake --build build-asan -j "$JOBS"
 fi

@@ -3,25 +3,35 @@
 #include "engine/robot/urdf_loader.h"
 
 namespace ukemi::bench {
+namespace {
 
-std::string Hrp4likeUrdfPath() { return UKEMI_BENCH_SOURCE_DIR "/robots/hrp4like/hrp4like.urdf"; }
-std::string HalfSittingPath() { return UKEMI_BENCH_SOURCE_DIR "/robots/hrp4like/half_sitting.txt"; }
-
-const RobotDescription& Hrp4like() {
-  static const RobotDescription robot = LoadUrdf(Hrp4likeUrdfPath());
-  return robot;
+BenchRobot Load(const std::string& key, const std::string& urdf, const std::string& posture) {
+  BenchRobot r;
+  r.key = key;
+  r.robot = LoadUrdf(urdf);
+  r.posture = LoadPosture(posture, r.robot);
+  return r;
 }
 
-const std::map<std::string, double>& HalfSitting() {
-  static const std::map<std::string, double> posture = LoadPosture(HalfSittingPath(), Hrp4like());
-  return posture;
+}  // namespace
+
+const BenchRobot& Hrp4like() {
+  static const BenchRobot r = Load("hrp4like", UKEMI_BENCH_SOURCE_DIR "/robots/hrp4like/hrp4like.urdf",
+                                   UKEMI_BENCH_SOURCE_DIR "/robots/hrp4like/half_sitting.txt");
+  return r;
 }
 
-WorldSpec DropSpec(const SimulationSettings& sim) {
+const BenchRobot& Jvrc1() {
+  static const BenchRobot r = Load("jvrc1", UKEMI_BENCH_SHARED_DIR "/robots/jvrc1/urdf/jvrc1.urdf",
+                                   UKEMI_BENCH_SHARED_DIR "/robots/jvrc1/half_sitting.txt");
+  return r;
+}
+
+WorldSpec DropSpec(const BenchRobot& robot, const SimulationSettings& sim) {
   WorldSpec spec;
-  spec.name = "hrp4like_drop_1m";
-  spec.robot.urdf_path = Hrp4likeUrdfPath();
-  spec.robot.posture = HalfSitting();
+  spec.name = robot.key + "_drop_1m";
+  spec.robot.urdf_path = robot.robot.urdf_path;
+  spec.robot.posture = robot.posture;
   spec.robot.ground_clearance = kDropHeight;
   SurfaceSpec ground;
   ground.name = "ground";

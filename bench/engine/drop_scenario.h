@@ -1,7 +1,8 @@
 #pragma once
-// The benchmarked scenario, shared by the ukemi and MuJoCo runs: hrp4like in half-sitting,
+// The benchmarked scenario, shared by the ukemi and MuJoCo runs: a robot in half-sitting,
 // lowest collision sphere 1 m above a flat ground, default stiff servos holding the posture,
-// no controller, 3 s of simulated time.
+// no controller, 3 s of simulated time. Two robots: hrp4like (ours) and JVRC-1 (a model written
+// by others, DAE meshes, the robot users bring).
 #include <map>
 #include <string>
 
@@ -17,16 +18,18 @@ constexpr double kExpectedImpact = 0.4515;
 /// How far a run's first impact may be from kExpectedImpact before it is flagged [s].
 constexpr double kImpactTolerance = 0.003;
 
-/// Paths in the source tree (baked in at configure time).
-std::string Hrp4likeUrdfPath();
-std::string HalfSittingPath();
+/// A benchmarked robot: its description (with its rotor_inertia.txt) and half-sitting posture.
+struct BenchRobot {
+  std::string key;  ///< "hrp4like", "jvrc1": the benchmark names' prefix.
+  RobotDescription robot;
+  std::map<std::string, double> posture;
+};
 
-/// hrp4like, loaded once per process.
-const RobotDescription& Hrp4like();
-/// Half-sitting posture, joint → q [rad], loaded once per process.
-const std::map<std::string, double>& HalfSitting();
+/// Loaded once per process.
+const BenchRobot& Hrp4like();
+const BenchRobot& Jvrc1();
 
 /// The drop world with the given simulation settings (duration forced to kDuration).
-WorldSpec DropSpec(const SimulationSettings& sim);
+WorldSpec DropSpec(const BenchRobot& robot, const SimulationSettings& sim);
 
 }  // namespace ukemi::bench

@@ -106,6 +106,7 @@ void SetCounters(benchmark::State& state, const std::string& key, double sim_s, 
 struct UkemiVariant {
   std::string name;
   SimulationSettings sim;
+  const BenchRobot* robot = &Hrp4like();
 };
 
 std::vector<UkemiVariant> UkemiVariants() {
@@ -123,20 +124,21 @@ std::vector<UkemiVariant> UkemiVariants() {
        with([](SimulationSettings& s) { s.integrator = IntegratorKind::kRungeKuttaMerson; })},
       {"ukemi/record_5ms", with([](SimulationSettings& s) { s.record_period_s = 0.005; })},
       {"ukemi/accuracy_1e-3", with([](SimulationSettings& s) { s.accuracy = 1e-3; })},
+      {"ukemi/jvrc1", base, &Jvrc1()},
   };
 }
 
 /// Times World::Run only; building (and destroying) the World and its Recording is paused out
 /// and reported as build_ms.
 void UkemiDrop(benchmark::State& state, const UkemiVariant& variant) {
-  const WorldSpec spec = DropSpec(variant.sim);
+  const WorldSpec spec = DropSpec(*variant.robot, variant.sim);
   Timed timed;
   Repetition physics;  // Of the last run (every run is the same deterministic simulation).
   double sim_s = 0, build_s = 0, steps = 0;
   for (auto _ : state) {
     state.PauseTiming();
     const auto t_build = Clock::now();
-    auto world = std::make_unique<World>(Hrp4like(), spec);
+    auto world = std::make_unique<World>(variant.robot->robot, spec);
     build_s += SecondsSince(t_build);
     std::optional<Recording> rec;
     state.ResumeTiming();
@@ -180,19 +182,19 @@ void UkemiDrop(benchmark::State& state, const UkemiVariant& variant) {
 
 /// Building the drop World alone (URDF already parsed): Simbody system, contact, initial state.
 void UkemiBuildWorld(benchmark::State& state) {
-  const WorldSpec spec = DropSpec(SimulationSettings{});
+  const WorldSpec spec = DropSpec(Hrp4like(), SimulationSettings{});
   for (auto _ : state) {
-    World world(Hrp4like(), spec);
+    World world(Hrp4like().robot, spec);
     benchmark::DoNotOptimize(&world);
   }
 }
 
-void MujocoDropBench(benchmark::State& state, const std::string& key, double timestep_s,
-                     ServoDamping damping) {
+void MujocoDropBench(benchmark::State& state, const std::string& key, const BenchRobot& robot,
+                     double timestep_s, ServoDamping damping) {
   std::unique_ptr<MujocoDrop> drop;
   const auto t_load = Clock::now();
   try {
-    drop = std::make_unique<MujocoDrop>(Hrp4like(), HalfSitting(), kDropHeight, timestep_s,
+    drop = std::make_unique<MujocoDrop>(robot.robot, robot.posture, kDropHeight, timestep_s,
                                         damping);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
@@ -243,17 +245,22 @@ void RegisterAll(int repetitions) {
       ->Unit(benchmark::kMillisecond);
   struct MujocoVariant {
     std::string name;
+    const BenchRobot* robot;
     double timestep_s;
     ServoDamping damping;
   };
   const MujocoVariant mujoco[] = {
-      {"mujoco/dt_0.002", 0.002, ServoDamping::kExplicit},  // MuJoCo's default timestep.
-      {"mujoco/dt_0.001", 0.001, ServoDamping::kExplicit},
-      {"mujoco/dt_0.002_implicit_damping", 0.002, ServoDamping::kImplicit},
+      // MuJoCo's default timestep.
+      {"mujoco/dt_0.002", &Hrp4like(), 0.002, ServoDamping::kExplicit},
+      {"mujoco/dt_0.001", &Hrp4like(), 0.001, ServoDamping::kExplicit},
+      {"mujoco/dt_0.002_implicit_damping", &Hrp4like(), 0.002, ServoDamping::kImplicit},
+      {"mujoco/dt_0.001_implicit_clamped", &Hrp4like(), 0.001, ServoDamping::kImplicitClamped},
+      {"mujoco/jvrc1_dt_0.001", &Jvrc1(), 0.001, ServoDamping::kExplicit},
+      {"mujoco/jvrc1_dt_0.001_implicit_clamped", &Jvrc1(), 0.001, ServoDamping::kImplicitClamped},
   };
   for (const MujocoVariant& v : mujoco) {
     benchmark::RegisterBenchmark(v.name.c_str(), [v](benchmark::State& s) {
-      MujocoDropBench(s, v.name, v.timestep_s, v.damping);
+      MujocoDropBench(s, v.name, *v.robot, v.timestep_s, v.damping);
     })
         ->Iterations(3)  // A 3 s MuJoCo run is short: average three per repetition.
         ->Repetitions(repetitions)
@@ -293,14 +300,20 @@ void PrintSummary() {
                  Median(impact), Median(qd), Median(z), Median(slide),
                  ImpactLabel(Median(impact)).c_str());
   }
-  const auto ukemi = median_rtf.find("ukemi/default");
-  for (const char* mj :
-       {"mujoco/dt_0.002", "mujoco/dt_0.001", "mujoco/dt_0.002_implicit_damping"}) {
+  const std::pair<const char*, const char*> ratios[] = {
+      {"ukemi/default", "mujoco/dt_0.002"},
+      {"ukemi/default", "mujoco/dt_0.001"},
+      {"ukemi/default", "mujoco/dt_0.002_implicit_damping"},
+      {"ukemi/default", "mujoco/dt_0.001_implicit_clamped"},
+      {"ukemi/jvrc1", "mujoco/jvrc1_dt_0.001"},
+      {"ukemi/jvrc1", "mujoco/jvrc1_dt_0.001_implicit_clamped"},
+  };
+  for (const auto& [uk, mj] : ratios) {
+    const auto u = median_rtf.find(uk);
     const auto m = median_rtf.find(mj);
-    if (ukemi == median_rtf.end() || m == median_rtf.end()) continue;
-    std::fprintf(stderr, "  ukemi/default / %-32s rtf ratio %.4f, rtf_cpu ratio %.4f\n", mj,
-                 ukemi->second / m->second,
-                 median_rtf_cpu.at(ukemi->first) / median_rtf_cpu.at(mj));
+    if (u == median_rtf.end() || m == median_rtf.end()) continue;
+    std::fprintf(stderr, "  %s / %-38s rtf ratio %.4f, rtf_cpu ratio %.4f\n", uk, mj,
+                 u->second / m->second, median_rtf_cpu.at(uk) / median_rtf_cpu.at(mj));
   }
 }
 

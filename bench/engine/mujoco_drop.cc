@@ -12,18 +12,11 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "bench/engine/sphere_urdf.h"
 #include "engine/world/world.h"
 
 namespace ukemi::bench {
 namespace {
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // MuJoCo's default warning handler also appends to MUJOCO_LOG.TXT in the working directory.
 void WarnToStderr(const char* message) { std::fprintf(stderr, "mujoco warning: %s\n", message); }
@@ -53,14 +46,15 @@ std::string FloatingBaseWrapperUrdf(const std::string& urdf, const std::string& 
 }
 
 MujocoDrop::MujocoDrop(const RobotDescription& robot, const std::map<std::string, double>& posture,
-                       double drop_height, double timestep_s, ServoDamping damping)
+                       double drop_height, double timestep_s, ServoDamping damping,
+                       double effort_scale)
     : damping_(damping) {
   mju_user_warning = WarnToStderr;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("ukemi_engine_bench_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = dir / "floating_base.urdf";
-  std::ofstream(path) << FloatingBaseWrapperUrdf(ReadFile(robot.urdf_path),
+  std::ofstream(path) << FloatingBaseWrapperUrdf(SphereModelUrdf(robot),
                                                  robot.bodies.front().name);
 
   char error[1000] = "";
@@ -88,10 +82,16 @@ MujocoDrop::MujocoDrop(const RobotDescription& robot, const std::map<std::string
   for (int g = 0; g < m_->ngeom; ++g) {
     if (m_->geom_bodyid[g] == 0) continue;
     if (m_->geom_type[g] != mjGEOM_SPHERE)
-      throw std::runtime_error("expected sphere collisions only (ukemi's hrp4like)");
+      throw std::runtime_error("expected sphere collisions only (SphereModelUrdf)");
     lowest = std::min(lowest, d_->geom_xpos[3 * g + 2] - m_->geom_size[3 * g]);
   }
   d_->qpos[free_qpos_ + 2] += drop_height - lowest;
+  for (const auto& body : robot.bodies) {
+    if (body.joint.armature <= 0) continue;
+    const int id = mj_name2id(m_.get(), mjOBJ_JOINT, body.joint.name.c_str());
+    if (id < 0) throw std::runtime_error("MuJoCo model has no joint '" + body.joint.name + "'");
+    m_->dof_armature[m_->jnt_dofadr[id]] = body.joint.armature;
+  }
   mj_forward(m_.get(), d_.get());
 
   std::vector<double> M(static_cast<size_t>(m_->nv) * static_cast<size_t>(m_->nv));
@@ -111,8 +111,11 @@ MujocoDrop::MujocoDrop(const RobotDescription& robot, const std::map<std::string
     const Gains g = DefaultStiffGains(jd, M[diagonal]);
     s.K = g.K;
     s.B = g.B;
-    s.effort = jd.effort;
-    if (damping_ == ServoDamping::kImplicit) m_->dof_damping[s.dof_adr] = s.B;
+    s.effort = jd.effort * effort_scale;
+    s.has_limits = jd.has_limits;
+    s.lower = jd.lower;
+    s.upper = jd.upper;
+    if (damping_ != ServoDamping::kExplicit) m_->dof_damping[s.dof_adr] = s.B;
     servos_.push_back(s);
   }
   qpos0_.assign(d_->qpos, d_->qpos + m_->nq);
@@ -127,18 +130,39 @@ void MujocoDrop::Reset() {
   std::copy(qpos0_.begin(), qpos0_.end(), d_->qpos);
 }
 
-MujocoRunResult MujocoDrop::Run(double duration_s) {
+MujocoRunResult MujocoDrop::Run(double duration_s, const std::vector<double>& probe_times) {
   MujocoRunResult r;
   const double dt = m_->opt.timestep;
   double x_impact = 0, y_impact = 0;
+  r.saturated_s.assign(servos_.size(), 0.0);
+  r.hit_limit.assign(servos_.size(), false);
+  size_t next_probe = 0;
   while (d_->time < duration_s - 0.5 * dt) {
     const bool falling = r.first_impact_s < 0;
-    for (const Servo& s : servos_) {
+    if (next_probe < probe_times.size() && d_->time >= probe_times[next_probe] - 0.5 * dt) {
+      MujocoRunResult::Probe p;
+      p.t = d_->time;
+      p.base_p = Eigen::Vector3d(d_->qpos[free_qpos_], d_->qpos[free_qpos_ + 1], d_->qpos[free_qpos_ + 2]);
+      // z axis of the base from its quaternion (w, x, y, z): R(2,2) = 1 − 2(x² + y²).
+      const double* quat = d_->qpos + free_qpos_ + 3;
+      p.tilt_rad = std::acos(std::clamp(1 - 2 * (quat[1] * quat[1] + quat[2] * quat[2]), -1.0, 1.0));
+      for (const Servo& s : servos_) p.q.push_back(d_->qpos[s.qpos_adr]);
+      r.probes.push_back(p);
+      ++next_probe;
+    }
+    for (size_t i = 0; i < servos_.size(); ++i) {
+      const Servo& s = servos_[i];
+      const double q = d_->qpos[s.qpos_adr];
       const double qd = d_->qvel[s.dof_adr];
-      double tau = s.K * (s.q_ref - d_->qpos[s.qpos_adr]);
-      if (damping_ == ServoDamping::kExplicit) tau -= s.B * qd;
-      if (s.effort > 0) tau = std::clamp(tau, -s.effort, s.effort);
+      double tau = s.K * (s.q_ref - q);
+      if (damping_ != ServoDamping::kImplicit) tau -= s.B * qd;
+      if (s.effort > 0) {
+        if (std::abs(tau) >= s.effort) r.saturated_s[i] += dt;
+        tau = std::clamp(tau, -s.effort, s.effort);
+      }
+      if (damping_ == ServoDamping::kImplicitClamped) tau += s.B * qd;  // Cancels the damping's explicit part.
       d_->qfrc_applied[s.dof_adr] = tau;
+      if (s.has_limits && (q < s.lower || q > s.upper)) r.hit_limit[i] = true;
       if (falling) r.fall_qd_max = std::max(r.fall_qd_max, std::abs(qd));
     }
     const double t = d_->time;

@@ -1,18 +1,25 @@
 #pragma once
-// The benchmarked drop (drop_scenario.h) in MuJoCo, for scale. MuJoCo imports the hrp4like URDF
-// itself (mj_loadXML); a wrapper URDF adds what URDF alone cannot say: a `world` root link
+// The benchmarked drop (drop_scenario.h) in MuJoCo, for scale. MuJoCo imports ukemi's model of
+// the robot written as URDF (SphereModelUrdf: the same bodies, inertias, joints and contact
+// spheres) with mj_loadXML; a wrapper URDF adds what URDF alone cannot say: a `world` root link
 // (MuJoCo's world body) carrying a floor box, and a `floating` joint (MuJoCo: a free joint) to
-// the waist. The servos are ukemi's law, τ = K(q_ref − q) − B·q̇ clamped to ±effort with
-// DefaultStiffGains(joint, M_jj), M_jj from MuJoCo's own mass matrix at the initial pose,
-// applied through qfrc_applied every step (ServoDamping::kExplicit). With MuJoCo's fixed-step
-// semi-implicit Euler that law is unstable for the light wrist and ankle links (the joints
-// chatter from round-off on), so ServoDamping::kImplicit moves B into the joints' `damping`,
-// which Euler integrates implicitly, and clamps only K(q_ref − q). MuJoCo's headers stay in
-// mujoco_drop.cc.
+// the root body. Each joint's armature (rotor_inertia.txt) becomes MuJoCo's `dof_armature`.
+// The servos are ukemi's law, τ = K(q_ref − q) − B·q̇ clamped to ±effort (× effort scale) with
+// DefaultStiffGains(joint, M_jj), M_jj from MuJoCo's own mass matrix (with armature) at the
+// initial pose, through qfrc_applied every step:
+//  - kExplicit: the whole law explicit.
+//  - kImplicit: B moved into the joints' `damping` (integrated implicitly by MuJoCo's Euler),
+//    only K(q_ref − q) clamped: the damping torque is unbounded (not a saturated robot).
+//  - kImplicitClamped: `damping` = B as well, and qfrc_applied = clamp(K e − B q̇) + B q̇, so the
+//    torque at the step's start velocity is exactly the saturated law while the damping is still
+//    integrated implicitly (its difference from the clamped law is B·(q̇ₜ − q̇ₜ₊ₕ)).
+// MuJoCo's headers stay in mujoco_drop.cc.
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "engine/robot/robot_description.h"
 
@@ -33,9 +40,19 @@ struct MujocoRunResult {
   double end_base_z = 0;  ///< Height of the base (waist) origin at the end [m].
   /// Horizontal distance the base moved from the first impact to the end [m] (slip and rocking).
   double slide_m = 0;
+  /// The state at each requested probe time (first step at or after it).
+  struct Probe {
+    double t = 0;
+    Eigen::Vector3d base_p = Eigen::Vector3d::Zero();
+    double tilt_rad = 0;           ///< Angle of the base's z axis from the vertical.
+    std::vector<double> q;         ///< Per servoed joint, in RobotDescription::JointNames order.
+  };
+  std::vector<Probe> probes;
+  std::vector<double> saturated_s;   ///< Per servoed joint: time with |τ| at the effort limit.
+  std::vector<bool> hit_limit;       ///< Per servoed joint: q went past a limit.
 };
 
-enum class ServoDamping { kExplicit, kImplicit };
+enum class ServoDamping { kExplicit, kImplicit, kImplicitClamped };
 
 class MujocoDrop {
  public:
@@ -44,20 +61,23 @@ class MujocoDrop {
   /// floor and computes the servo gains. Throws std::runtime_error with MuJoCo's message if the
   /// model does not load.
   MujocoDrop(const RobotDescription& robot, const std::map<std::string, double>& posture,
-             double drop_height, double timestep_s, ServoDamping damping);
+             double drop_height, double timestep_s, ServoDamping damping,
+             double effort_scale = 1.0);
   ~MujocoDrop();
   MujocoDrop(const MujocoDrop&) = delete;
   MujocoDrop& operator=(const MujocoDrop&) = delete;
 
   /// Restores the initial state (cheap; not part of a timed run).
   void Reset();
-  /// Steps from the current state until `duration_s` of simulated time.
-  MujocoRunResult Run(double duration_s);
+  /// Steps from the current state until `duration_s` of simulated time, probing the state at
+  /// `probe_times` (ascending).
+  MujocoRunResult Run(double duration_s, const std::vector<double>& probe_times = {});
 
  private:
   struct Servo {
     int qpos_adr = 0, dof_adr = 0;
-    double q_ref = 0, K = 0, B = 0, effort = 0;
+    double q_ref = 0, K = 0, B = 0, effort = 0, lower = 0, upper = 0;
+    bool has_limits = false;
   };
   struct ModelDeleter {
     void operator()(mjModel_* m) const;

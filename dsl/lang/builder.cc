@@ -195,6 +195,8 @@ void ScenarioBuilder::ApplyRobot(const Statement& s) {
       r.base_angular_velocity = Vec3(std::get<VectorValue>(d));
     } else if (p.key == "gain_scale") {
       r.gain_scale = std::get<double>(d);
+    } else if (p.key == "effort_scale") {
+      r.effort_scale = std::get<double>(d);
     } else if (p.key == "imu") {
       r.imu_frame = std::get<std::string>(d);
       scenario_.robot_names.push_back(Ref(RobotNameRef::Kind::kFrame, r.imu_frame, p.value.where));
@@ -221,6 +223,12 @@ void ScenarioBuilder::ApplyJoint(const Statement& s) {
                                             : RobotNameRef::Kind::kRevoluteJoint;
   }
   if (const GainsValue* g = s.Get<GainsValue>("gains")) r.gains[name] = Gains{g->K, g->B};
+  if (const Quantity* a = s.Get<Quantity>("armature")) {
+    r.armature[name] = a->si;
+    if (kind == RobotNameRef::Kind::kJoint)
+      kind = a->dim == Dimension::kMass ? RobotNameRef::Kind::kPrismaticJoint
+                                        : RobotNameRef::Kind::kRevoluteJoint;
+  }
   scenario_.robot_names.push_back(Ref(kind, name, name_prop->value.where));
 }
 
@@ -384,6 +392,7 @@ void ScenarioBuilder::ApplySimulate(const Statement& s) {
     if (*name == "semi_explicit_euler2") sim.integrator = IntegratorKind::kSemiExplicitEuler2;
     if (*name == "rk3") sim.integrator = IntegratorKind::kRungeKutta3;
     if (*name == "verlet") sim.integrator = IntegratorKind::kVerlet;
+    if (*name == "semi_explicit_euler") sim.integrator = IntegratorKind::kSemiExplicitEuler;
   }
   sim.max_step_s = Si(s, "max_step", sim.max_step_s);
   sim.record_period_s = Si(s, "record_every", sim.record_period_s);

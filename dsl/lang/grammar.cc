@@ -135,7 +135,7 @@ std::vector<StatementSpec> MakeGrammar() {
       Statement(StatementKind::kRobot, "robot", true,
                 "robot [\"FILE.urdf\"] [posture NAME] [at (x, y[, z]) m] [rotated (r, p, y) deg] "
                 "[velocity (vx, vy, vz) m/s] [angular velocity (wx, wy, wz) rad/s] [gain scale F] "
-                "[imu FRAME] [material ...]");
+                "[effort scale F] [imu FRAME] [material ...]");
   SetPositional(robot, Positional("urdf", Of(ValueType::kString, "the URDF file"), "\"FILE.urdf\""),
                 false);
   robot.clauses = {
@@ -152,13 +152,16 @@ std::vector<StatementSpec> MakeGrammar() {
           "angular velocity (wx, wy, wz) rad/s"),
       Clause("gain scale", "gain_scale",
              Of(ValueType::kNumber, "the gain scale", Range::kNonNegative), "gain scale 0.5"),
+      Clause("effort scale", "effort_scale",
+             Of(ValueType::kNumber, "the effort scale", Range::kPositive), "effort scale 3"),
       Clause("imu", "imu", Of(ValueType::kName, "the IMU frame"), "imu FRAME"),
   };
   AddMaterialClauses(robot.clauses);
   g.push_back(robot);
 
   StatementSpec joint = Statement(StatementKind::kJoint, "joint", false,
-                                  "joint NAME [= 30 deg] [velocity 1 rad/s] [gains K 400 B 20]");
+                                  "joint NAME [= 30 deg] [velocity 1 rad/s] [gains K 400 B 20] "
+                                  "[armature 0.1 kg*m^2]");
   SetPositional(joint, Name("the joint name"), true);
   joint.clauses = {
       Clause("=", "angle", Quantity(kAngle | kLength, Range::kAny, "the joint position"),
@@ -169,6 +172,10 @@ std::vector<StatementSpec> MakeGrammar() {
              "velocity 1 rad/s"),
       Clause("gains", "gains", Of(ValueType::kGains, "the joint gains", Range::kNonNegative),
              "gains K 400 B 20"),
+      Clause("armature", "armature",
+             Quantity(Dim(Dimension::kInertia) | Dim(Dimension::kMass), Range::kNonNegative,
+                      "the joint armature"),
+             "armature 0.1 kg*m^2"),
   };
   g.push_back(joint);
 
@@ -333,7 +340,7 @@ std::vector<StatementSpec> MakeGrammar() {
 
   StatementSpec simulate = Statement(
       StatementKind::kSimulate, "simulate", true,
-      "simulate 3 s [accuracy 1e-3] [integrator semi_explicit_euler2|rk_merson|rk3|verlet] "
+      "simulate 3 s [accuracy 1e-3] [integrator semi_explicit_euler2|rk_merson|rk3|verlet|semi_explicit_euler] "
       "[max step 1 ms] [record every 1 ms] [friction transition 0.05 m/s] [gravity 9.81 m/s^2]");
   SetPositional(simulate,
                 Positional("duration",
@@ -343,7 +350,8 @@ std::vector<StatementSpec> MakeGrammar() {
       Clause("accuracy", "accuracy", Of(ValueType::kNumber, "the accuracy", Range::kPositive),
              "accuracy 1e-3"),
       Clause("integrator", "integrator",
-             Choice({"semi_explicit_euler2", "rk_merson", "rk3", "verlet"}, "integrator"),
+             Choice({"semi_explicit_euler2", "rk_merson", "rk3", "verlet", "semi_explicit_euler"},
+                    "integrator"),
              "integrator rk_merson"),
       Clause("max step", "max_step", Quantity(kDuration, Range::kPositive, "the maximum step"),
              "max step 1 ms"),

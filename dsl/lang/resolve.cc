@@ -4,6 +4,7 @@
 #include "dsl/lang/robot_names.h"
 #include "dsl/lang/suggest.h"
 #include "engine/common/error.h"
+#include "engine/robot/joint_table.h"
 #include "engine/robot/urdf_loader.h"
 
 namespace ukemi {
@@ -22,12 +23,15 @@ std::string FindPosture(const RobotNameRef& ref, const std::string& urdf, Diagno
   const std::vector<fs::path> dirs = {here, here.parent_path()};
   std::vector<std::string> found;
   for (const fs::path& dir : dirs) {
+    // The actuator file (rotor_inertia.txt) lives beside the postures but is not one.
     const fs::path candidate = dir / (ref.name + ".txt");
     std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    if (candidate.filename() != kRotorInertiaFile && fs::is_regular_file(candidate, ec))
+      return candidate.string();
     fs::directory_iterator it(dir.empty() ? "." : dir, ec);
     for (; !ec && it != fs::directory_iterator(); it.increment(ec))
-      if (it->path().extension() == ".txt") found.push_back(it->path().stem().string());
+      if (it->path().extension() == ".txt" && it->path().filename() != kRotorInertiaFile)
+        found.push_back(it->path().stem().string());
   }
   diags.Error(ref.where,
               "cannot find posture '" + ref.name + "': no " + ref.name +

@@ -29,6 +29,7 @@ const std::vector<Unit>& Units() {
       {"Hz", Dimension::kFrequency, 1.0},
       {"fps", Dimension::kFrequency, 1.0},
       {"s/m", Dimension::kDissipation, 1.0},
+      {"kg*m^2", Dimension::kInertia, 1.0},
   };
   return kUnits;
 }
@@ -69,6 +70,8 @@ std::string_view DimensionName(Dimension d) {
       return "a frequency";
     case Dimension::kDissipation:
       return "a dissipation";
+    case Dimension::kInertia:
+      return "an inertia";
   }
   return "a quantity";
 }
@@ -103,6 +106,8 @@ std::string_view SiUnit(Dimension d) {
       return "Hz";
     case Dimension::kDissipation:
       return "s/m";
+    case Dimension::kInertia:
+      return "kg*m^2";
   }
   return "";
 }

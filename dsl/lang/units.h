@@ -23,6 +23,7 @@ enum class Dimension {
   kAngularVelocity,  ///< rad/s
   kFrequency,        ///< Hz
   kDissipation,      ///< s/m (Hunt–Crossley c, viscous friction)
+  kInertia,          ///< kg·m² (joint armature, reflected rotor inertia)
 };
 
 /// A set of dimensions, one bit per Dimension (a value may accept several: Pa or N/m).

@@ -20,7 +20,8 @@ Eigen::MatrixXd ToEigen(const SimTK::Matrix& M) {
 
 SimbodyRobotModel::SimbodyRobotModel(const SimTK::SimbodyMatterSubsystem& matter,
                                      const RobotDescription& robot,
-                                     std::vector<SimTK::MobilizedBodyIndex> mobods, double gravity)
+                                     std::vector<SimTK::MobilizedBodyIndex> mobods, double gravity,
+                                     double effort_scale)
     : matter_(matter), mobods_(std::move(mobods)), gravity_(gravity), fixed_base_(robot.fixed_base) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> lo, hi, ef, ve;
@@ -32,7 +33,7 @@ SimbodyRobotModel::SimbodyRobotModel(const SimTK::SimbodyMatterSubsystem& matter
     joint_mobods_.push_back(mobods_[b]);
     lo.push_back(j.has_limits ? j.lower : -inf);
     hi.push_back(j.has_limits ? j.upper : inf);
-    ef.push_back(j.effort > 0 ? j.effort : inf);
+    ef.push_back(j.effort > 0 ? j.effort * effort_scale : inf);
     ve.push_back(j.velocity > 0 ? j.velocity : inf);
   }
   auto vec = [](const std::vector<double>& v) {

@@ -14,8 +14,10 @@ class SimbodyRobotModel final : public RobotModel {
  public:
   /// `mobods[b]` is the mobilized body of robot.bodies[b]; `state` must outlive the model and
   /// be realized to at least Stage::Velocity before queries (World does this at each tick).
+  /// `effort_scale` multiplies the joints' effort limits (RobotSpec::effort_scale).
   SimbodyRobotModel(const SimTK::SimbodyMatterSubsystem& matter, const RobotDescription& robot,
-                    std::vector<SimTK::MobilizedBodyIndex> mobods, double gravity);
+                    std::vector<SimTK::MobilizedBodyIndex> mobods, double gravity,
+                    double effort_scale = 1.0);
   void set_state(const SimTK::State* state) { state_ = state; }
 
   int nv() const override;

@@ -69,6 +69,9 @@ struct JointDescription {
   double lower = 0, upper = 0;  ///< [rad] or [m]
   double effort = 0;            ///< Max |τ| [N·m] or |f| [N]; 0 means unlimited.
   double velocity = 0;          ///< Max |q̇| [rad/s] or [m/s]; 0 means unlimited.
+  /// Reflected rotor inertia N²J [kg·m²] or [kg] that the joint's motor adds to the joint's own
+  /// diagonal of the mass matrix (rotor_inertia.txt, docs/engine.md). 0: none.
+  double armature = 0;
   SourceLocation where;         ///< The <joint> element in the URDF.
 };
 
@@ -97,6 +100,9 @@ struct RobotDescription {
   std::vector<BodyDescription> bodies;  ///< Parents before children; bodies[0] is the root.
   std::vector<NamedFrame> frames;       ///< Includes one frame per body, named like the body.
   std::vector<LockedMimic> locked_mimics;
+  /// The actuator file that gave the joints' armature (rotor_inertia.txt); "" if the robot has
+  /// none (every armature 0, and a note says so).
+  std::string rotor_inertia_file;
   std::vector<Diagnostic> warnings;
 
   /// Index of the body with this name, or of the body a merged link was welded into; -1 if none.

@@ -20,6 +20,7 @@
 
 #include "engine/common/error.h"
 #include "engine/robot/contact_spheres.h"
+#include "engine/robot/joint_table.h"
 #include "engine/robot/mesh_loader.h"
 #include "engine/robot/package_uri.h"
 
@@ -412,39 +413,22 @@ RobotDescription LoadUrdf(const std::string& path) {
                                 {}, LineOf(ctx.text, b.LinkLoc(body.name).line)});
     }
   }
+  b.out.rotor_inertia_file = ApplyRotorInertiaFile(b.out);
+  if (b.out.rotor_inertia_file.empty())
+    b.out.warnings.push_back({Severity::kNote, SourceLocation{path},
+                              std::string("no ") + kRotorInertiaFile +
+                                  " beside the URDF: joints have no armature (rotor inertia 0)",
+                              {}, {}});
   return std::move(b.out);
 }
 
 std::map<std::string, double> LoadPosture(const std::string& path, const RobotDescription& robot) {
   if (!fs::is_regular_file(path))
     throw InputError(SourceLocation{path}, "cannot open posture file '" + path + "'");
-  const std::string text = ReadFile(path);
   std::map<std::string, double> posture;
-  std::vector<Diagnostic> errors;
-  std::istringstream lines(text);
-  std::string line;
-  for (int n = 1; std::getline(lines, line); ++n) {
-    const std::string content = line.substr(0, line.find('#'));
-    std::istringstream is(content);
-    std::string joint;
-    if (!(is >> joint)) continue;
-    const int col = static_cast<int>(content.find(joint)) + 1;
-    double value = 0;
-    std::string extra;
-    if (!(is >> value) || (is >> extra)) {
-      errors.push_back({Severity::kError, {path, n, col, static_cast<int>(joint.size())},
-                        "expected 'JOINT VALUE' (radians or metres)", {}, LineOf(text, n)});
-      continue;
-    }
-    if (robot.FindJoint(joint) < 0) {
-      errors.push_back({Severity::kError, {path, n, col, static_cast<int>(joint.size())},
-                        "unknown joint '" + joint + "' for robot '" + robot.name + "'", {},
-                        LineOf(text, n)});
-      continue;
-    }
-    posture[joint] = value;
-  }
-  if (!errors.empty()) throw InputError(errors);
+  for (const JointTableRow& row :
+       ReadJointTable(path, robot, 1, 1, "'JOINT VALUE' (radians or metres)"))
+    posture[row.joint] = row.values[0];
   return posture;
 }
 

@@ -36,7 +36,7 @@ struct FirstContact {
 struct Recording {
   // Layout, fixed at the start of the run.
   std::vector<std::string> joint_names;    ///< Movable joints, generalized-coordinate order.
-  std::vector<double> joint_effort;        ///< τ_max per joint (0: unlimited).
+  std::vector<double> joint_effort;        ///< τ_max per joint, after effort scale (0: unlimited).
   std::vector<std::string> body_names;     ///< All bodies.
   std::vector<std::string> contact_bodies; ///< Bodies that carry collision spheres.
 
@@ -61,6 +61,9 @@ struct Recording {
   // Events.
   std::vector<StopHit> stop_hits;
   std::vector<FirstContact> first_contacts;  ///< Ordered by time.
+
+  /// One-line notes for the report about how the world was modelled (e.g. armature ignored).
+  std::vector<std::string> notes;
 
   // How the run ended.
   bool complete = false;     ///< Reached the requested duration.

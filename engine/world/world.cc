@@ -2,10 +2,11 @@
 // Simbody's TaskSpaceControl-Atlas and ExampleTwoBoxCollide examples).
 #include "engine/world/world.h"
 
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <cmath>
 
 #include "engine/common/error.h"
-#include "engine/world/box_contact_tracker_internal.h"
 #include "engine/world/world_impl_internal.h"
 
 namespace ukemi {
@@ -32,14 +33,6 @@ namespace {
 
 Transform ToTransform(const Pose& X) { return Transform(ToRotation(X.R), ToVec3(X.p)); }
 
-SimTK::ContactMaterial ToContactMaterial(const Material& m) {
-  return SimTK::ContactMaterial(m.stiffness_pa,          // Hertz stiffness E [Pa]
-                                m.dissipation_s_per_m,   // Hunt–Crossley c [s/m]
-                                m.static_friction,       // μs
-                                m.dynamic_friction,      // μd
-                                m.viscous_friction);     // μv [s/m]
-}
-
 /// Stop stiffness [N·m/rad or N/m]: stiff enough that the joint's full effort pushes it at most
 /// ~0.5° past the limit (docs/engine.md).
 double StopStiffness(const JointDescription& j, double override_value) {
@@ -63,21 +56,22 @@ Gains DefaultStiffGains(const JointDescription& joint, double joint_inertia) {
 
 World::Impl::Impl(const RobotDescription& r, const WorldSpec& s) : robot(r), spec(s) {
   SimTK::Force::UniformGravity(forces, matter, Vec3(0, 0, -spec.sim.gravity));
-  contact.setTransitionVelocity(spec.sim.friction_transition_velocity);
-  tracker.adoptContactTracker(new SphereBrickTracker());
   BuildRobot();
   BuildSurfaces();
+  auto* contact_impl =
+      new SphereContactForceImpl(matter, contact_spheres, spec.robot.material, contact_surfaces,
+                                 spec.sim.friction_transition_velocity);
+  contact = contact_impl;
+  SimTK::Force::Custom(forces, contact_impl);  // Takes ownership.
   ResolveTimeline();
   system.realizeTopology();
-  MapSurfaces();
   SetInitialState();
 }
 
 void World::Impl::BuildRobot() {
   if (robot.bodies.empty()) throw InputError(SourceLocation{robot.urdf_path}, "robot has no bodies");
-  const SimTK::ContactMaterial robot_material = ToContactMaterial(spec.robot.material);
-  const SimTK::ContactCliqueId clique = SimTK::ContactSurface::createNewContactClique();
   std::vector<ServoJoint> servo_joints;
+  std::vector<std::pair<size_t, const CollisionSphere*>> spheres;  // (body, sphere)
   for (size_t b = 0; b < robot.bodies.size(); ++b) {
     const BodyDescription& bd = robot.bodies[b];
     const Eigen::Vector3d& c = bd.com;
@@ -87,15 +81,11 @@ void World::Impl::BuildRobot() {
         bd.mass, ToVec3(c),
         SimTK::Inertia(SimTK::Mat33(I_o(0, 0), I_o(0, 1), I_o(0, 2), I_o(1, 0), I_o(1, 1),
                                     I_o(1, 2), I_o(2, 0), I_o(2, 1), I_o(2, 2)))));
-    if (!bd.collisions.empty()) contact_bodies.push_back(bd.name);
     for (const auto& sph : bd.collisions) {
       if (!(sph.radius > 0))
         throw InputError(SourceLocation{robot.urdf_path}, "collision sphere '" + sph.name +
                          "' on '" + bd.name + "' has a non-positive radius");
-      body.addContactSurface(Transform(ToVec3(sph.p_BS)),
-                             SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(sph.radius),
-                                                   robot_material)
-                                 .joinClique(clique));
+      spheres.push_back({b, &sph});
     }
     MobilizedBody& parent =
         bd.parent < 0 ? matter.updGround() : matter.updMobilizedBody(mobods[static_cast<size_t>(bd.parent)]);
@@ -127,9 +117,29 @@ void World::Impl::BuildRobot() {
       }
     }
     mobods.push_back(index);
+    if (!bd.collisions.empty()) {
+      // The robot's spheres never touch each other (one clique): only the environment.
+      const int k = static_cast<int>(contact_bodies.size());
+      contact_bodies.push_back(bd.name);
+      for (const auto& [body_index, sph] : spheres)
+        if (body_index == b) contact_spheres.push_back({index, ToVec3(sph->p_BS), sph->radius, k});
+    }
     if (j.type == JointType::kFree || j.type == JointType::kWeld) continue;
     joints.push_back({static_cast<int>(b), index, &j});
-    servo_joints.push_back({index, j.effort});
+    const double effort = j.effort * spec.robot.effort_scale;
+    effort_limits.push_back(effort);
+    servo_joints.push_back({index, effort});
+    const auto over = spec.robot.armature.find(j.name);
+    const double armature = over != spec.robot.armature.end() ? over->second : j.armature;
+    if (armature > 0) {
+#ifdef SimTK_SIMBODY_HAS_ARMATURE
+      // Reflected rotor inertia on the joint's own diagonal of M (the patched articulated-body
+      // pass, engine/simbody/armature.patch; docs/engine.md).
+      matter.updMobilizedBody(index).setArmature(0, armature);
+#else
+      armature_ignored = true;
+#endif
+    }
     if (j.has_limits) {
       const double k = StopStiffness(j, spec.sim.stop_stiffness);
       SimTK::Force::MobilityLinearStop(forces, matter.getMobilizedBody(index),
@@ -139,6 +149,9 @@ void World::Impl::BuildRobot() {
                                        j.lower, j.upper);
     }
   }
+  if (armature_ignored)
+    notes.push_back("joint armature ignored: this build uses a Simbody without ukemi's armature "
+                    "patch (see docs/engine.md, Simbody build)");
   const size_t nj = joints.size();
   commands.q_ref.assign(nj, 0.0);
   commands.qd_ref.assign(nj, 0.0);
@@ -150,36 +163,35 @@ void World::Impl::BuildRobot() {
 }
 
 void World::Impl::BuildSurfaces() {
-  SimTK::Body& ground = matter.updGround().updBody();
   for (size_t i = 0; i < spec.surfaces.size(); ++i) {
     const SurfaceSpec& s = spec.surfaces[i];
-    const SimTK::ContactMaterial material = ToContactMaterial(s.material);
+    ContactSurfaceSpec cs;
+    cs.material = s.material;
     switch (s.kind) {
       case SurfaceKind::kGround:
       case SurfaceKind::kPlane: {
-        // Simbody's half-space fills x > 0 of its frame (outward normal −x): point −x along n.
         const Eigen::Vector3d n = s.kind == SurfaceKind::kGround ? Eigen::Vector3d::UnitZ() : s.normal.normalized();
         const Eigen::Vector3d p = s.kind == SurfaceKind::kGround ? Eigen::Vector3d(0, 0, s.height) : s.position;
-        const SimTK::Rotation R(SimTK::UnitVec3(ToVec3(-n)), SimTK::XAxis);
-        ground.addContactSurface(Transform(R, ToVec3(p)),
-                                 SimTK::ContactSurface(SimTK::ContactGeometry::HalfSpace(), material));
+        cs.normal = SimTK::UnitVec3(ToVec3(n));
+        cs.point = ToVec3(p);
         break;
       }
       case SurfaceKind::kBox: {
         if (!(s.size.minCoeff() > 0))
           throw InputError(s.where, "box '" + s.name + "' needs a positive size");
-        ground.addContactSurface(
-            Transform(ToRotation(s.R_WS), ToVec3(s.position)),
-            SimTK::ContactSurface(SimTK::ContactGeometry::Brick(ToVec3(0.5 * s.size)), material));
+        cs.is_box = true;
+        cs.X_WB = Transform(ToRotation(s.R_WS), ToVec3(s.position));
+        cs.half = ToVec3(0.5 * s.size);
         break;
       }
       case SurfaceKind::kMesh:
-        // Seen with Simbody 3.7: a TriangleMesh on Ground yields no contact with spheres at all,
-        // so the robot would fall through silently. Refuse instead.
+        // Sphere-vs-mesh contact is not modelled (SphereContactForceImpl: half-spaces and
+        // boxes): the robot would fall through silently. Refuse instead.
         throw InputError(s.where, "surface '" + s.name + "': contact between the robot's spheres "
                          "and a triangle mesh is not supported",
                          "use a box, a plane or the ground");
     }
+    contact_surfaces.push_back(cs);
   }
 }
 
@@ -209,26 +221,6 @@ void World::Impl::ResolveTimeline() {
   X_B_imu = ToTransform(imu->X_BF);
 }
 
-void World::Impl::MapSurfaces() {
-  surface_owner.assign(static_cast<size_t>(tracker.getNumSurfaces()), SurfaceOwner{});
-  std::vector<int> body_of_mobod(static_cast<size_t>(matter.getNumBodies()), -1);
-  for (size_t b = 0; b < mobods.size(); ++b) body_of_mobod[mobods[b]] = static_cast<int>(b);
-  int env = 0;
-  for (int i = 0; i < tracker.getNumSurfaces(); ++i) {
-    const SimTK::ContactSurfaceIndex sx(i);
-    SurfaceOwner& o = surface_owner[static_cast<size_t>(i)];
-    const SimTK::MobilizedBodyIndex mbx = tracker.getMobilizedBody(sx).getMobilizedBodyIndex();
-    if (mbx == SimTK::GroundIndex) {
-      o.env_surface = env++;
-      continue;
-    }
-    o.robot_body = body_of_mobod[mbx];
-    const std::string& name = robot.bodies[static_cast<size_t>(o.robot_body)].name;
-    for (size_t k = 0; k < contact_bodies.size(); ++k)
-      if (contact_bodies[k] == name) o.contact_body = static_cast<int>(k);
-  }
-}
-
 void World::Impl::SetInitialState() {
   SimTK::State s = system.getDefaultState();
   // Joint positions and servo references from the posture.
@@ -242,22 +234,59 @@ void World::Impl::SetInitialState() {
   const MobilizedBody& root = matter.getMobilizedBody(mobods.front());
   if (floating) {
     const Eigen::Vector3d& rpy = spec.robot.base_rpy;
-    root.setQToFitTransform(s, Transform(ToRotation(RotationFromRpy(rpy.x(), rpy.y(), rpy.z())),
-                                         ToVec3(spec.robot.base_position)));
+    SimTK::Rotation R_WB = ToRotation(RotationFromRpy(rpy.x(), rpy.y(), rpy.z()));
+    root.setQToFitTransform(s, Transform(R_WB, ToVec3(spec.robot.base_position)));
     if (spec.robot.ground_clearance) {
-      system.realize(s, SimTK::Stage::Position);
+      // Sphere bottoms in the world at the current base pose.
+      auto bottoms = [&] {
+        system.realize(s, SimTK::Stage::Position);
+        std::vector<Eigen::Vector3d> out;
+        for (const ContactSphere& sph : contact_spheres)
+          out.push_back(FromVec3(matter.getMobilizedBody(sph.mobod).findStationLocationInGround(s, sph.p_BS)) -
+                        sph.radius * Eigen::Vector3d::UnitZ());
+        return out;
+      };
+      if (spec.robot.base_rpy.isZero()) {
+        // Stand on the support, not on its lowest corner: a posture whose soles are not parallel
+        // to the base (JVRC-1's half-sitting pitches them 0.57°) would otherwise start on a heel
+        // or toe and rock onto the soles. Tilt the base so that the plane fitted to the sphere
+        // bottoms within kSupportBand of the lowest one is horizontal (twice: the set may change).
+        constexpr double kSupportBand = 0.01;  // [m]
+        for (int pass = 0; pass < 2; ++pass) {
+          const std::vector<Eigen::Vector3d> p = bottoms();
+          if (p.empty()) break;
+          double low = SimTK::Infinity;
+          for (const auto& x : p) low = std::min(low, x.z());
+          Eigen::MatrixXd A(0, 3);
+          Eigen::VectorXd z(0);
+          for (const auto& x : p) {
+            if (x.z() > low + kSupportBand) continue;
+            A.conservativeResize(A.rows() + 1, 3);
+            z.conservativeResize(z.size() + 1);
+            A.row(A.rows() - 1) << x.x(), x.y(), 1.0;
+            z(z.size() - 1) = x.z();
+          }
+          // A plane needs three points spread in both directions (two feet, four corners each).
+          const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+          if (A.rows() < 3 || svd.singularValues()(2) < 1e-3) break;
+          const Eigen::Vector3d abc = A.colPivHouseholderQr().solve(z);
+          const SimTK::UnitVec3 n(-abc(0), -abc(1), 1.0);  // Fitted plane's normal.
+          const SimTK::Vec3 axis = n % SimTK::Vec3(0, 0, 1);
+          const double angle = std::asin(std::min(1.0, axis.norm()));
+          if (angle < 1e-9) break;
+          R_WB = SimTK::Rotation(angle, SimTK::UnitVec3(axis)) * R_WB;
+          root.setQToFitTransform(s, Transform(R_WB, ToVec3(spec.robot.base_position)));
+        }
+      }
       double lowest = SimTK::Infinity;
-      for (size_t b = 0; b < robot.bodies.size(); ++b)
-        for (const auto& sph : robot.bodies[b].collisions)
-          lowest = std::min(lowest, matter.getMobilizedBody(mobods[b]).findStationLocationInGround(
-                                        s, ToVec3(sph.p_BS))[2] - sph.radius);
+      for (const auto& x : bottoms()) lowest = std::min(lowest, x.z());
       double ground_z = 0;
       for (const auto& surf : spec.surfaces)
         if (surf.kind == SurfaceKind::kGround) ground_z = surf.height;
       if (std::isfinite(lowest)) {
         Eigen::Vector3d p = spec.robot.base_position;
         p.z() += ground_z + *spec.robot.ground_clearance - lowest;
-        root.setQToFitTransform(s, Transform(ToRotation(RotationFromRpy(rpy.x(), rpy.y(), rpy.z())), ToVec3(p)));
+        root.setQToFitTransform(s, Transform(R_WB, ToVec3(p)));
       }
     }
     system.realize(s, SimTK::Stage::Position);
@@ -271,7 +300,8 @@ void World::Impl::SetInitialState() {
   }
   system.realize(s, SimTK::Stage::Velocity);
 
-  model = std::make_unique<SimbodyRobotModel>(matter, robot, mobods, spec.sim.gravity);
+  model = std::make_unique<SimbodyRobotModel>(matter, robot, mobods, spec.sim.gravity,
+                                              spec.robot.effort_scale);
   initial_state = s;
   system.realize(initial_state, SimTK::Stage::Velocity);  // A copied State has its cache reset.
   model->set_state(&initial_state);

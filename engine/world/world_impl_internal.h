@@ -7,6 +7,7 @@
 
 #include "engine/model/simbody_robot_model_internal.h"
 #include "engine/world/servo_force_internal.h"
+#include "engine/world/sphere_contact_internal.h"
 #include "engine/world/world.h"
 
 namespace ukemi {
@@ -18,13 +19,6 @@ struct JointSlot {
   const JointDescription* desc = nullptr;
 };
 
-/// A robot collision sphere as Simbody knows it.
-struct SurfaceOwner {
-  int robot_body = -1;    ///< -1: an environment surface.
-  int contact_body = -1;  ///< Index in Recording::contact_bodies.
-  int env_surface = -1;   ///< Index in WorldSpec::surfaces.
-};
-
 struct World::Impl {
   Impl(const RobotDescription& r, const WorldSpec& s);
 
@@ -34,13 +28,16 @@ struct World::Impl {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  SimTK::ContactTrackerSubsystem tracker{system};
-  SimTK::CompliantContactSubsystem contact{system, tracker};
 
   std::vector<SimTK::MobilizedBodyIndex> mobods;  ///< Per robot body.
   std::vector<JointSlot> joints;                  ///< Per movable joint.
+  std::vector<double> effort_limits;              ///< Per movable joint, after effort scale.
+  bool armature_ignored = false;  ///< The robot has armature this Simbody cannot model.
+  std::vector<std::string> notes;  ///< For the report (Recording::notes).
   std::vector<std::string> contact_bodies;
-  std::vector<SurfaceOwner> surface_owner;        ///< Per ContactSurfaceIndex (after topology).
+  std::vector<ContactSphere> contact_spheres;       ///< The robot's, in body order.
+  std::vector<ContactSurfaceSpec> contact_surfaces;  ///< Per WorldSpec::surfaces entry.
+  const SphereContactForceImpl* contact = nullptr;   // Owned by its Force::Custom handle.
   ServoCommands commands;
   ServoCommands initial_commands;
   const ServoForceImpl* servo = nullptr;  // Owned by the Force::Custom handle.
@@ -54,7 +51,6 @@ struct World::Impl {
   void BuildSurfaces();
   void ResolveTimeline();
   void SetInitialState();
-  void MapSurfaces();
   /// Frame by name → (body index, X_BF); throws InputError at `where` when unknown.
   std::pair<int, Pose> ResolveFrame(const std::string& name, const SourceLocation& where) const;
   Recording Run(ControlHook* hook, const std::function<bool(double)>& progress);

@@ -13,8 +13,10 @@ namespace ukemi {
 namespace {
 
 std::unique_ptr<SimTK::Integrator> MakeIntegrator(const SimTK::MultibodySystem& system,
-                                                  IntegratorKind kind) {
+                                                  IntegratorKind kind, double max_step_s) {
   switch (kind) {
+    case IntegratorKind::kSemiExplicitEuler:
+      return std::make_unique<SimTK::SemiExplicitEulerIntegrator>(system, max_step_s);
     case IntegratorKind::kRungeKuttaMerson:
       return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
     case IntegratorKind::kRungeKutta3:
@@ -84,10 +86,9 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
   const SimulationSettings& sim = spec.sim;
   const size_t nj = joints.size();
   Recording rec;
-  for (const auto& j : joints) {
-    rec.joint_names.push_back(j.desc->name);
-    rec.joint_effort.push_back(j.desc->effort);
-  }
+  for (const auto& j : joints) rec.joint_names.push_back(j.desc->name);
+  rec.joint_effort = effort_limits;
+  rec.notes = notes;
   for (const auto& b : robot.bodies) rec.body_names.push_back(b.name);
   rec.contact_bodies = contact_bodies;
   // Reserve every series once: growing them sample by sample costs reallocations and page
@@ -107,9 +108,14 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
   }
 
   commands = initial_commands;
-  auto integ = MakeIntegrator(system, sim.integrator);
+  auto integ = MakeIntegrator(system, sim.integrator, sim.max_step_s);
   integ->setAccuracy(sim.accuracy);
   integ->setMaximumStepSize(sim.max_step_s);
+  // The recorder does not cut the integrator's steps: steps end only at control ticks that can
+  // change the commands, timeline events and the end, and samples between two steps are taken
+  // on a scratch state interpolated by cubic Hermite from both ends' y and ẏ (Simbody's own
+  // interpolation copies the whole State, caches included, per sample: 30 % of a run). Every
+  // internal step is returned (stop hits, first contacts, divergence are checked at each).
   integ->setAllowInterpolation(false);
   integ->setReturnEveryInternalStep(true);
   integ->initialize(initial_state);
@@ -131,33 +137,15 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
   double next_record = 0, next_control = 0, next_progress = 0;
   long long record_index = 0, control_index = 0;
 
+  std::vector<SphereContact> found;  // Reused: no allocation per sample.
   auto contact_forces = [&](const SimTK::State& s, std::vector<double>& per_body,
                             std::vector<ContactSample>* points) {
     per_body.assign(contact_bodies.size(), 0.0);
-    const SimTK::ContactSnapshot& snap = tracker.getActiveContacts(s);
-    const int n = contact.getNumContactForces(s);
-    for (int i = 0; i < n; ++i) {
-      const SimTK::ContactForce& f = contact.getContactForce(s, i);
-      if (!snap.hasContact(f.getContactId())) continue;
-      const SimTK::Contact& c = snap.getContactById(f.getContactId());
-      const SurfaceOwner& o1 = surface_owner[c.getSurface1()];
-      const SurfaceOwner& o2 = surface_owner[c.getSurface2()];
-      const SurfaceOwner& robot_side = o2.robot_body >= 0 ? o2 : o1;
-      if (robot_side.contact_body < 0) continue;
-      SimTK::Vec3 normal_G(0, 0, 1);
-      if (SimTK::CircularPointContact::isInstance(c)) {
-        const auto& pc = SimTK::CircularPointContact::getAs(c);
-        const SimTK::MobilizedBody& mb1 = tracker.getMobilizedBody(c.getSurface1());
-        const SimTK::Transform X_GS1 = mb1.getBodyTransform(s) * tracker.getContactSurfaceTransform(c.getSurface1());
-        normal_G = (X_GS1.R() * pc.getNormal()).asVec3();
-      }
-      const double fn = std::abs(SimTK::dot(f.getForceOnSurface2()[1], normal_G));
-      per_body[static_cast<size_t>(robot_side.contact_body)] += fn;
-      if (points) {
-        // The normal points from surface 1 to surface 2: flip it when the robot is surface 1.
-        const SimTK::Vec3 toward_robot = o2.robot_body >= 0 ? normal_G : SimTK::Vec3(-normal_G);
-        points->push_back({robot_side.contact_body, FromVec3(f.getContactPoint()), FromVec3(toward_robot), fn});
-      }
+    contact->FindContacts(s, found);
+    for (const SphereContact& c : found) {
+      const int k = contact_spheres[static_cast<size_t>(c.sphere)].contact_body;
+      per_body[static_cast<size_t>(k)] += c.normal_force;
+      if (points) points->push_back({k, FromVec3(c.point_W), FromVec3(c.normal_W), c.normal_force});
     }
   };
 
@@ -180,22 +168,14 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
       }
     }
     if (rs.untouched > 0) {
-      // Touching = an active contact (penetration > 0); no force evaluation needed.
-      const SimTK::ContactSnapshot& snap = tracker.getActiveContacts(s);
-      for (int i = 0; i < snap.getNumContacts(); ++i) {
-        const SimTK::Contact& c = snap.getContact(i);
-        const SurfaceOwner& o1 = surface_owner[c.getSurface1()];
-        const SurfaceOwner& o2 = surface_owner[c.getSurface2()];
-        const SurfaceOwner& robot_side = o2.robot_body >= 0 ? o2 : o1;
-        const SurfaceOwner& env_side = o2.robot_body >= 0 ? o1 : o2;
-        if (robot_side.contact_body < 0) continue;
-        const auto k = static_cast<size_t>(robot_side.contact_body);
+      // Touching = an active contact (penetration > 0).
+      contact->FindContacts(s, found);
+      for (const SphereContact& c : found) {
+        const auto k = static_cast<size_t>(contact_spheres[static_cast<size_t>(c.sphere)].contact_body);
         if (rs.touched[k]) continue;
         rs.touched[k] = true;
         --rs.untouched;
-        const int env_ix = env_side.env_surface;
-        rec.first_contacts.push_back({contact_bodies[k],
-                                      env_ix >= 0 ? spec.surfaces[static_cast<size_t>(env_ix)].name : "",
+        rec.first_contacts.push_back({contact_bodies[k], spec.surfaces[static_cast<size_t>(c.surface)].name,
                                       s.getTime(), s.getTime() < eps});
       }
     }
@@ -357,11 +337,39 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
     }
   }
 
+  // The last step's end, for interpolating samples inside the next step.
+  SimTK::State scratch = initial_state;
+  double t_prev = 0;
+  SimTK::Vector y_prev, ydot_prev, y_interp;
+  auto remember_step = [&](const SimTK::State& s) {
+    system.realize(s, SimTK::Stage::Acceleration);  // Done by the integrator already: no cost.
+    t_prev = s.getTime();
+    y_prev = s.getY();
+    ydot_prev = s.getYDot();
+  };
+  auto Interpolated = [&](const SimTK::State& s, double t) -> const SimTK::State& {
+    system.realize(s, SimTK::Stage::Acceleration);
+    const double h = s.getTime() - t_prev;
+    const double x = (t - t_prev) / h;
+    const double h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x);
+    const double h01 = x * x * (3 - 2 * x), h11 = x * x * (x - 1);
+    const SimTK::Vector& y1 = s.getY();
+    const SimTK::Vector& ydot1 = s.getYDot();
+    y_interp.resize(y1.size());
+    for (int i = 0; i < y1.size(); ++i)
+      y_interp[i] = h00 * y_prev[i] + h * h10 * ydot_prev[i] + h01 * y1[i] + h * h11 * ydot1[i];
+    scratch.setTime(t);
+    scratch.updY() = y_interp;
+    return scratch;
+  };
+
   try {
     while (true) {
       const double t = integ->getTime();
       bool modified = false;
-      if (t >= next_control - eps) {
+      // Without a hook nothing happens at a tick, so the integrator does not stop there and
+      // several ticks may pass in one step: count them all.
+      while (t >= next_control - eps) {
         if (hook) {
           tick(integ->getState());
           modified = true;
@@ -392,6 +400,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
         sample(integ->getState());
         next_record = static_cast<double>(++record_index) * sim.record_period_s;
       }
+      remember_step(integ->getState());
       if (t >= sim.duration_s - eps) {
         rec.complete = true;
         break;
@@ -403,15 +412,23 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
         }
         next_progress += 0.05;
       }
-      double stop = std::min({next_record, next_control, sim.duration_s});
+      // Hard stops (no step crosses them): ticks of a hook, timeline events, the end.
+      double hard_stop = hook ? std::min(next_control, sim.duration_s) : sim.duration_s;
       auto ev = events.upper_bound(t + eps);
-      if (ev != events.end()) stop = std::min(stop, *ev);
-      while (integ->getTime() < stop - eps) {
-        integ->stepTo(stop, stop);
+      if (ev != events.end()) hard_stop = std::min(hard_stop, *ev);
+      // Step until the next record time is reached or passed, sampling the record times that
+      // fall inside each step on the interpolated scratch state.
+      while (integ->getTime() < std::min(next_record, hard_stop) - eps) {
+        integ->stepTo(hard_stop, hard_stop);
         const SimTK::State& s = integ->getState();
         const std::string why = diverged(s);
         if (!why.empty()) throw RuntimeFailure(s.getTime(), why);
         check_step(s);
+        while (next_record < s.getTime() - eps) {
+          sample(Interpolated(s, next_record));
+          next_record = static_cast<double>(++record_index) * sim.record_period_s;
+        }
+        if (s.getTime() < hard_stop - eps) remember_step(s);
       }
     }
   } catch (const RuntimeFailure& e) {

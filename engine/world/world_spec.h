@@ -72,13 +72,23 @@ struct Gains {
   double B = 0;  ///< [N·m·s/rad] or [N·s/m]
 };
 
-enum class IntegratorKind { kRungeKuttaMerson, kSemiExplicitEuler2, kRungeKutta3, kVerlet };
+/// Simbody's integrators. kSemiExplicitEuler is the only fixed-step one: steps of exactly
+/// SimulationSettings::max_step_s, no error control (accuracy is ignored).
+enum class IntegratorKind {
+  kRungeKuttaMerson,
+  kSemiExplicitEuler2,
+  kRungeKutta3,
+  kVerlet,
+  kSemiExplicitEuler,
+};
 
 struct SimulationSettings {
   double duration_s = 3.0;
-  double accuracy = 1e-4;  // Tighter is cleaner (IMU) and, here, faster: fewer rejected steps.
+  /// Error control (docs/engine.md, Integrator: the metrics stay within 3.3 % of RK-Merson at
+  /// 1e-6 on the reference scenes).
+  double accuracy = 1e-3;
   IntegratorKind integrator = IntegratorKind::kSemiExplicitEuler2;
-  double max_step_s = 1e-3;
+  double max_step_s = 5e-3;  ///< Also the fixed step of kSemiExplicitEuler.
   double control_period_s = 0.005;
   double record_period_s = 0.001;   ///< Recorder and IMU sample period.
   double friction_transition_velocity = 0.05;  ///< Simbody's v_t [m/s].
@@ -100,6 +110,12 @@ struct RobotSpec {
   std::map<std::string, double> joint_velocity;                     ///< Joint → q̇.
   std::map<std::string, Gains> gains;  ///< Per-joint overrides of the default stiff gains.
   double gain_scale = 1.0;  ///< Multiplies the default K (B by its square root: still critical).
+  /// Multiplies every joint's effort limit (the servo's saturation), not its gains: "what if the
+  /// motors were stronger" (docs/engine.md, the stiff drop).
+  double effort_scale = 1.0;
+  /// Joint → armature (reflected rotor inertia N²J) [kg·m² or kg], over the robot's
+  /// rotor_inertia.txt.
+  std::map<std::string, double> armature;
   std::string imu_frame = "imu";       ///< Named frame of the IMU (falls back to the root body).
   Material material;                   ///< Of the robot's collision spheres.
 };

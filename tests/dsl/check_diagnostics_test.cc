@@ -242,7 +242,7 @@ TEST(CheckDiagnostic, JointSetsNothing) {
   EXPECT_EQ(p.text(), R"(t.fall:2:1: error: 'joint R_KNEE_P' sets nothing
   joint R_KNEE_P
   ^~~~~
-  hint: syntax: joint NAME [= 30 deg] [velocity 1 rad/s] [gains K 400 B 20]
+  hint: syntax: joint NAME [= 30 deg] [velocity 1 rad/s] [gains K 400 B 20] [armature 0.1 kg*m^2]
 )");
 }
 

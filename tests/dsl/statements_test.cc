@@ -97,6 +97,11 @@ TEST(Robot, GainScaleAndImu) {
   EXPECT_EQ(s.robot_names[0].name, "chest_imu");
 }
 
+TEST(Robot, EffortScale) {
+  EXPECT_EQ(MustParse("robot effort scale 3\n").world.robot.effort_scale, 3.0);
+  EXPECT_EQ(MustParse("robot gain scale 2\n").world.robot.effort_scale, 1.0);
+}
+
 TEST(Robot, Material) {
   const Material m =
       MustParse(
@@ -131,6 +136,16 @@ TEST(Joint, VelocityAndGains) {
   EXPECT_NEAR(s.world.robot.joint_velocity.at("R_KNEE_P"), std::numbers::pi, 1e-12);
   EXPECT_EQ(s.world.robot.gains.at("R_KNEE_P").K, 400);
   EXPECT_EQ(s.world.robot.gains.at("R_KNEE_P").B, 20);
+  EXPECT_TRUE(s.joint_overrides.empty());
+}
+
+TEST(Joint, ArmatureOfARevoluteOrAPrismaticJoint) {
+  const Scenario s = MustParse("joint R_KNEE_P armature 0.13 kg*m^2\njoint slider armature 2 kg\n");
+  EXPECT_EQ(s.world.robot.armature.at("R_KNEE_P"), 0.13);
+  EXPECT_EQ(s.world.robot.armature.at("slider"), 2.0);
+  ASSERT_EQ(s.robot_names.size(), 2u);
+  EXPECT_EQ(s.robot_names[0].kind, RobotNameRef::Kind::kRevoluteJoint);
+  EXPECT_EQ(s.robot_names[1].kind, RobotNameRef::Kind::kPrismaticJoint);
   EXPECT_TRUE(s.joint_overrides.empty());
 }
 

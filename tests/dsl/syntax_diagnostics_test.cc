@@ -141,6 +141,16 @@ TEST(SyntaxDiagnostic, UnitInsideAVector) {
 )");
 }
 
+TEST(SyntaxDiagnostic, ArmatureOfTheWrongDimension) {
+  const dsl_test::Parsed p = dsl_test::Parse(kRobotLine + "joint R_KNEE_P armature 0.1 N*m\n");
+  EXPECT_FALSE(p.scenario.has_value());
+  EXPECT_EQ(p.text(), R"(t.fall:2:29: error: expected a mass or an inertia (kg, kg*m^2), got 'N*m'
+  joint R_KNEE_P armature 0.1 N*m
+                              ^~~
+  hint: 'N*m' is a torque
+)");
+}
+
 TEST(SyntaxDiagnostic, ExpectationWordMisspelt) {
   const dsl_test::Parsed p = dsl_test::Parse(kRobotLine + "expect imu peek < 8 g\n");
   EXPECT_FALSE(p.scenario.has_value());
@@ -206,7 +216,7 @@ TEST(SyntaxDiagnostic, UnknownChoiceDidYouMeanAndList) {
   EXPECT_EQ(p.text(), R"(t.fall:2:25: error: unknown integrator 'rk4'
   simulate 3 s integrator rk4
                           ^~~
-  hint: did you mean 'rk3'? integrators: semi_explicit_euler2, rk_merson, rk3, verlet
+  hint: did you mean 'rk3'? integrators: semi_explicit_euler2, rk_merson, rk3, verlet, semi_explicit_euler
 )");
 }
 

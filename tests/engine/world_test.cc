@@ -119,12 +119,14 @@ TEST(World, Jvrc1StandsInHalfSittingAndSurvivesADrop) {
     World world(robot, spec);
     const Recording rec = world.Run(nullptr);
     ASSERT_TRUE(rec.complete) << rec.failure;
-    // With the default servos (its URDF gives every joint 100 N·m for 62 kg) JVRC-1 settles
-    // back 2–4 cm as the servos take the load, rocks once on its heels and holds: it must stay
-    // upright (< 4°), not walk away (< 5 cm) and not sink (< 2 cm).
+    // Placed on its soles (the base tilted 0.59° so that the support plane is level), JVRC-1
+    // still settles back ≈2 cm and ≈1.1° as its servos (every joint 100 N·m, K = 2000 N·m/rad,
+    // for 62 kg) sag under the load (knee +0.013 rad) and the contact spheres sink 3–6 mm
+    // (docs/engine.md, JVRC-1 standing): it must stay upright (< 3°), not walk away (< 3 cm)
+    // and not sink (< 2 cm).
     for (size_t k = 0; k < rec.t.size(); ++k) {
-      ASSERT_GT(rec.base[k].R(2, 2), std::cos(4 * M_PI / 180)) << rec.t[k];
-      ASSERT_LT((rec.base[k].p - rec.base.front().p).head<2>().norm(), 0.05) << rec.t[k];
+      ASSERT_GT(rec.base[k].R(2, 2), std::cos(3 * M_PI / 180)) << rec.t[k];
+      ASSERT_LT((rec.base[k].p - rec.base.front().p).head<2>().norm(), 0.03) << rec.t[k];
       ASSERT_GT(rec.base[k].p.z(), rec.base.front().p.z() - 0.02) << rec.t[k];
     }
     EXPECT_TRUE(rec.stop_hits.empty());
