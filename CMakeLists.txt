@@ -52,7 +52,11 @@ get_filename_component(UKEMI_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared AB
 add_subdirectory(engine)
 add_subdirectory(controller)
 add_subdirectory(dsl)
+add_subdirectory(api)
 add_subdirectory(tests)
 if(UKEMI_BUILD_BENCH AND NOT UKEMI_SANITIZE)
   add_subdirectory(bench)
 endif()
+
+# Install rules, ukemiConfig.cmake and the .deb (docs/library.md).
+include(cmake/UkemiInstall.cmake)

@@ -25,6 +25,12 @@ struct ControllerSpec {
   double mpc_step_s = 0.015;
   bool impact_anticipation = true;
   SourceLocation where;
+  /// `controller external NAME`: a controller the embedding program registered
+  /// (ukemi::ControllerRegistry, docs/library.md); `strategy` is then "external". Empty for a
+  /// built-in strategy.
+  std::string external;
+  SourceLocation external_where;     ///< Where NAME is written.
+  std::string external_source_line;  ///< That line, for the diagnostic's caret.
 };
 
 enum class ExpectationKind {

@@ -1,10 +1,15 @@
-# The `ukemi` tool (docs/cli.md): build/bin/ukemi.
+# The `ukemi` tool (docs/cli.md): build/bin/ukemi, a client of the public API (api/).
+# Strategy name → built-in controller; used by the API (api/simulate.cc).
+add_library(ukemi_builtin_controllers control_hook_factory.cc)
+target_include_directories(ukemi_builtin_controllers PUBLIC ${UKEMI_SOURCE_DIR})
+target_link_libraries(ukemi_builtin_controllers
+  PUBLIC ukemi_controller ukemi_engine PRIVATE ukemi_warnings)
+
 add_library(ukemi_dsl_cli
   exit_status.cc
   interrupt.cc
   progress_bar.cc
   search_dirs.cc
-  control_hook_factory.cc
   ordered_parallel.cc
   command_options.cc
   scene_runner.cc
@@ -16,7 +21,7 @@ target_include_directories(ukemi_dsl_cli PUBLIC ${UKEMI_SOURCE_DIR})
 target_compile_definitions(ukemi_dsl_cli PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(ukemi_dsl_cli
-  PUBLIC ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller ukemi_engine
+  PUBLIC ukemi_api ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller ukemi_engine
   PRIVATE ukemi_warnings fmt::fmt Threads::Threads)
 if(TARGET ukemi_render)
   target_link_libraries(ukemi_dsl_cli PRIVATE ukemi_render)

@@ -1,14 +1,14 @@
 #pragma once
-// Where `ukemi` looks for robots (ParseOptions::search_dirs): the folders of $UKEMI_ROBOT_PATH
-// (colon-separated) first, then <repo>/robots and <repo>/../shared/robots. <repo> is found from
-// the executable (build/bin/ukemi → ../../) when that folder has a robots/ folder, otherwise it
-// is the source tree the tool was built from (UKEMI_SOURCE_DIR).
+// Where `ukemi` looks for robots (ParseOptions::search_dirs): ukemi::StandardRobotDirs()
+// (include/ukemi/data_dirs.h): the folders of $UKEMI_ROBOT_PATH, then DIR/robots and
+// DIR/../shared/robots for each data folder (installed PREFIX/share/ukemi next to the
+// executable, the build tree's repository, the source tree the tool was built from).
 #include <string>
 #include <vector>
 
 namespace ukemi {
 
-/// The repository root the tool belongs to.
+/// The first data folder (holding robots/ and scenes/) the tool finds.
 std::string RepoDir();
 
 /// The robot search folders, in order, without duplicates.

@@ -358,6 +358,13 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   if (const Property* p = s.Find("strategy")) {
     c.strategy = std::get<std::string>(p->value.data);
     c.where = p->value.where;
+    c.external.clear();
+  } else if (const Property* e = s.Find("external")) {
+    c.strategy = "external";
+    c.where = e->value.where;
+    c.external = std::get<std::string>(e->value.data);
+    c.external_where = e->value.where;
+    c.external_source_line = reporter_.sources().Line(e->value.where.file, e->value.where.line);
   } else if (c.where.line == 0 && c.where.file.empty()) {
     c.where = s.where;
   }

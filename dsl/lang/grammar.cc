@@ -304,7 +304,7 @@ std::vector<StatementSpec> MakeGrammar() {
 
   StatementSpec controller = Statement(
       StatementKind::kController, "controller", true,
-      "controller STRATEGY [period 5 ms] [detect tilt > 15 deg | detect com > 0.05 m] "
+      "controller STRATEGY|external NAME [period 5 ms] [detect tilt > 15 deg | detect com > 0.05 m] "
       "[landing on|off] [weight TASK W] [mpc horizon 15 step 15 ms] [anticipation on|off]");
   SetPositional(controller,
                 Positional("strategy", Of(ValueType::kName, "the strategy"), "STRATEGY"), false);
@@ -314,6 +314,8 @@ std::vector<StatementSpec> MakeGrammar() {
   weight.repeatable = true;
   ValueSpec horizon = Of(ValueType::kInteger, "the MPC horizon", Range::kPositive);
   controller.clauses = {
+      Clause("external", "external", Of(ValueType::kName, "the external controller's name"),
+             "external NAME"),
       Clause("period", "period", Quantity(kDuration, Range::kPositive, "the control period"),
              "period 5 ms"),
       Clause("detect", "detect",

@@ -167,6 +167,27 @@ TEST_F(CliTest, CheckGoodSceneExitsZeroAndBrokenTwo) {
   EXPECT_NE(r.err.find("broken.fall:"), std::string::npos) << r.err;
 }
 
+TEST_F(CliTest, ExternalControllerIsUnknownToTheToolWithAnExactDiagnostic) {
+  const fs::path scene = dir_ / "mine.fall";
+  std::ofstream(scene) << "scenario \"mine\"\nrobot \"hrp4like/hrp4like.urdf\"\n"
+                          "controller external crouch\nsimulate 0.1 s\n";
+  for (const char* command : {"check", "run"}) {
+    SCOPED_TRACE(command);
+    std::vector<std::string> args = {command, scene.string()};
+    if (std::string(command) == "run") args.insert(args.end(), {"--out", (dir_ / "out").string()});
+    const Result r = Ukemi(args);
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_EQ(r.err, scene.string() +
+                         ":3:21: error: no external controller named 'crouch' is registered\n"
+                         "  controller external crouch\n"
+                         "                      ^~~~~~\n"
+                         "  hint: this program registers no external controllers: 'controller "
+                         "external' names a controller registered by a program that embeds ukemi "
+                         "(docs/library.md)\n");
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+  }
+}
+
 TEST_F(CliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(Ukemi({}).code, 2);
   EXPECT_EQ(Ukemi({"frobnicate"}).code, 2);

@@ -23,6 +23,25 @@ std::string FallDetectionHint() {
                            : "strategies that detect falls: " + JoinNames(detecting);
 }
 
+TEST(CheckDiagnostic, StrategyAndExternal) {
+  const dsl_test::Parsed p = dsl_test::Parse(kRobotLine + "controller stiff external mine\n");
+  EXPECT_FALSE(p.scenario);
+  EXPECT_EQ(p.text(), R"(t.fall:2:18: error: a controller is either a strategy or 'external NAME', not both
+  controller stiff external mine
+                   ^~~~~~~~
+  hint: drop 'stiff' or the external clause
+)");
+}
+
+TEST(CheckDiagnostic, ExternalWithoutName) {
+  const dsl_test::Parsed p = dsl_test::Parse(kRobotLine + "controller external\n");
+  EXPECT_FALSE(p.scenario);
+  EXPECT_EQ(p.text(), R"(t.fall:2:20: error: expected a name, got end of line
+  controller external
+                     ^
+)");
+}
+
 TEST(CheckDiagnostic, NegativeDuration) {
   const dsl_test::Parsed p = dsl_test::Parse(kRobotLine + "simulate -1 s\n");
   EXPECT_FALSE(p.scenario.has_value());

@@ -329,6 +329,25 @@ TEST(Controller, LandingWeightsMpcAnticipation) {
   EXPECT_DOUBLE_EQ(MustParse("controller mpc step 20 ms\n").controller.mpc_step_s, 0.02);
 }
 
+TEST(Controller, External) {
+  const ControllerSpec c = MustParse("controller external crouch_on_tilt period 2 ms\n").controller;
+  EXPECT_EQ(c.strategy, "external");
+  EXPECT_EQ(c.external, "crouch_on_tilt");
+  EXPECT_DOUBLE_EQ(c.period_s, 0.002);
+  EXPECT_EQ(c.external_where.line, 2);
+  EXPECT_EQ(c.external_where.column, 21);
+  EXPECT_EQ(c.external_source_line, "controller external crouch_on_tilt period 2 ms");
+}
+
+TEST(Controller, LaterStrategyReplacesExternal) {
+  const ControllerSpec c = MustParse("controller external mine\ncontroller stiff\n").controller;
+  EXPECT_EQ(c.strategy, "stiff");
+  EXPECT_EQ(c.external, "");
+  const ControllerSpec e = MustParse("controller stiff\ncontroller external mine\n").controller;
+  EXPECT_EQ(e.strategy, "external");
+  EXPECT_EQ(e.external, "mine");
+}
+
 TEST(Controller, DefaultsAreNone) {
   const Scenario s = MustParse("");
   EXPECT_EQ(s.controller.strategy, "none");

@@ -1,0 +1,29 @@
+# The public C++ API (include/ukemi/, docs/library.md): load a scenario, check it, simulate it
+# with a built-in strategy, an external controller or a caller's ControlHook, write the
+# standard outputs. The `ukemi` tool (dsl/cli) is a client of it. Exported as ukemi::ukemi.
+include(GNUInstallDirs)
+configure_file(${UKEMI_SOURCE_DIR}/include/ukemi/version.h.in
+               ${CMAKE_BINARY_DIR}/include/ukemi/version.h @ONLY)
+
+add_library(ukemi_api
+  controller_registry.cc
+  data_dirs.cc
+  loaded_scene.cc
+  outputs.cc
+  simulate.cc
+  version.cc
+)
+set_target_properties(ukemi_api PROPERTIES EXPORT_NAME ukemi)
+target_include_directories(ukemi_api PUBLIC
+  $<BUILD_INTERFACE:${UKEMI_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ukemi>)
+target_compile_definitions(ukemi_api PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
+target_link_libraries(ukemi_api
+  PUBLIC ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller ukemi_engine
+  PRIVATE ukemi_builtin_controllers ukemi_warnings fmt::fmt)
+if(TARGET ukemi_render)
+  target_link_libraries(ukemi_api PRIVATE ukemi_render)
+  target_compile_definitions(ukemi_api PRIVATE UKEMI_HAVE_RENDER=1)
+endif()
+add_library(ukemi::ukemi ALIAS ukemi_api)

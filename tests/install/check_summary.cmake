@@ -1,0 +1,33 @@
+# cmake -DSUMMARY=FILE -DEXIT_CODE=N -P check_summary.cmake: the example's summary.json says
+# it ran front_fall.fall to the end with its own controller, that the controller crouched
+# (its phase "falling" marks the fall) after the push began at 0.5 s, and that `passed`
+# agrees with the program's exit code.
+file(READ ${SUMMARY} json)
+macro(expect what got want)
+  if(NOT "${got}" STREQUAL "${want}")
+    message(FATAL_ERROR "check_summary: ${what} is '${got}', expected '${want}'")
+  endif()
+endmacro()
+string(JSON strategy GET "${json}" strategy)
+expect("strategy" "${strategy}" "external:crouch_on_tilt")
+string(JSON complete GET "${json}" complete)
+expect("complete" "${complete}" "ON")
+string(JSON sim GET "${json}" sim_time_s)
+if(NOT sim EQUAL 3)
+  message(FATAL_ERROR "check_summary: sim_time_s is '${sim}', expected 3")
+endif()
+string(JSON n LENGTH "${json}" expectations)
+expect("expectation count" "${n}" "1")
+string(JSON text GET "${json}" expectations 0 text)
+expect("expectation" "${text}" "at rest by 3 s")
+string(JSON ticks GET "${json}" metrics control_ticks)
+expect("control_ticks" "${ticks}" "601")  # t = 0, 5 ms, ..., 3 s
+string(JSON fall GET "${json}" metrics fall_detected_s)
+if(fall STREQUAL "NOTFOUND" OR fall LESS 0.5 OR fall GREATER 1.5)
+  message(FATAL_ERROR "check_summary: fall_detected_s is '${fall}', expected 0.5..1.5 s")
+endif()
+string(JSON passed GET "${json}" passed)
+if((passed AND NOT EXIT_CODE EQUAL 0) OR (NOT passed AND NOT EXIT_CODE EQUAL 1))
+  message(FATAL_ERROR "check_summary: passed=${passed} but the program exited ${EXIT_CODE}")
+endif()
+message(STATUS "check_summary: ok (fall detected at ${fall} s, passed=${passed})")
