@@ -183,7 +183,8 @@ void Checker::CheckStrategy() {
     const Property* p = s.Find("strategy");
     if (!p) continue;
     if (const Property* e = s.Find("external")) {
-      reporter_.Error(e->key_where, "a controller is either a strategy or 'external NAME', not both",
+      reporter_.Error(e->key_where,
+                      "a controller is either a strategy or 'external NAME', not both",
                       "drop '" + std::get<std::string>(p->value.data) + "' or the external clause");
       continue;
     }
@@ -196,12 +197,13 @@ void Checker::CheckStrategy() {
 
 void Checker::CheckExpectations() {
   std::string strategy = "none";
-  for (const Statement& s : ast_.statements)
-    if (s.kind == StatementKind::kController)
-      if (const std::string* name = s.Get<std::string>("strategy"))
-        strategy = *name;
-      else if (s.Find("external"))
-        strategy = "external";  // What an external controller provides is not known here.
+  for (const Statement& s : ast_.statements) {
+    if (s.kind != StatementKind::kController) continue;
+    if (const std::string* name = s.Get<std::string>("strategy"))
+      strategy = *name;
+    else if (s.Find("external"))
+      strategy = "external";  // What an external controller provides is not known here.
+  }
   const std::vector<std::string>& known = KnownStrategies();
   const bool strategy_known = std::find(known.begin(), known.end(), strategy) != known.end();
   std::vector<std::string> detecting;

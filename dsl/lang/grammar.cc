@@ -304,8 +304,9 @@ std::vector<StatementSpec> MakeGrammar() {
 
   StatementSpec controller = Statement(
       StatementKind::kController, "controller", true,
-      "controller STRATEGY|external NAME [period 5 ms] [detect tilt > 15 deg | detect com > 0.05 m] "
-      "[landing on|off] [weight TASK W] [mpc horizon 15 step 15 ms] [anticipation on|off]");
+      "controller STRATEGY|external NAME [period 5 ms] "
+      "[detect tilt > 15 deg | detect com > 0.05 m] [landing on|off] [weight TASK W] "
+      "[mpc horizon 15 step 15 ms] [anticipation on|off]");
   SetPositional(controller,
                 Positional("strategy", Of(ValueType::kName, "the strategy"), "STRATEGY"), false);
   ClauseSpec weight =

@@ -8,7 +8,7 @@
 namespace ukemi {
 
 struct LoadOptions {
-  /// `--set KEY=VALUE` overrides as written on the command line ("simulate=1.5 s",
+  /// `--set KEY=VALUE` overrides as written on the command line ("duration=1.5 s",
   /// "push.1.start=0.6 s"), applied in order after the whole file is read. The keys are listed
   /// in docs/scenario-language.md; errors point into the pseudo-file `--set`.
   std::vector<std::string> sets;

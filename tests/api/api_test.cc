@@ -70,7 +70,7 @@ TEST(ControllerRegistry, NamesAreWordsRegisteredOnce) {
 
 TEST(LoadScene, MalformedSetIsADiagnostic) {
   LoadOptions o;
-  o.sets = {"simulate=1 s", "noequals"};
+  o.sets = {"duration=1 s", "noequals"};
   const LoadedScene s = LoadSceneText(Standing("controller stiff"), kName, o);
   EXPECT_FALSE(s.ok());
   EXPECT_EQ(s.FormatDiagnostics(),
@@ -79,7 +79,7 @@ TEST(LoadScene, MalformedSetIsADiagnostic) {
 
 TEST(LoadScene, SetAndStrategyApply) {
   LoadOptions o;
-  o.sets = {"simulate=0.1 s", "controller.period=2 ms"};
+  o.sets = {"duration=0.1 s", "controller.period=2 ms"};
   o.strategy = "none";
   const LoadedScene s = LoadSceneText(Standing("controller stiff"), kName, o);
   ASSERT_TRUE(s.ok()) << s.FormatDiagnostics();
