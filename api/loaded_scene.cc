@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "api/load_scene_internal.h"
 #include "dsl/lang/parse.h"
 #include "engine/common/error.h"
 #include "ukemi/data_dirs.h"
@@ -36,11 +37,10 @@ ParseOptions ToParseOptions(const LoadOptions& options, std::vector<Diagnostic>&
 }
 
 template <typename ParseFn>
-LoadedScene Load(const std::string& path, const LoadOptions& options, ParseFn parse_fn) {
+LoadedScene Load(const std::string& path, const ParseOptions& parse, std::vector<Diagnostic> errors,
+                 ParseFn parse_fn) {
   LoadedScene scene;
   scene.path = path;
-  std::vector<Diagnostic> errors;
-  const ParseOptions parse = ToParseOptions(options, errors);
   if (!errors.empty()) {
     scene.diagnostics = std::move(errors);
     return scene;
@@ -71,6 +71,12 @@ LoadedScene Load(const std::string& path, const LoadOptions& options, ParseFn pa
   return scene;
 }
 
+auto FromFile(const std::string& path) {
+  return [&path](const ParseOptions& parse, DiagnosticList& diags) {
+    return ParseScenarioFile(path, parse, diags);
+  };
+}
+
 }  // namespace
 
 std::string LoadedScene::FormatDiagnostics() const {
@@ -80,16 +86,23 @@ std::string LoadedScene::FormatDiagnostics() const {
 }
 
 LoadedScene LoadScene(const std::string& path, const LoadOptions& options) {
-  return Load(path, options, [&path](const ParseOptions& parse, DiagnosticList& diags) {
-    return ParseScenarioFile(path, parse, diags);
-  });
+  std::vector<Diagnostic> errors;
+  const ParseOptions parse = ToParseOptions(options, errors);
+  return Load(path, parse, std::move(errors), FromFile(path));
 }
 
 LoadedScene LoadSceneText(const std::string& text, const std::string& name,
                           const LoadOptions& options) {
-  return Load(name, options, [&text, &name](const ParseOptions& parse, DiagnosticList& diags) {
-    return ParseScenarioText(text, name, parse, diags);
-  });
+  std::vector<Diagnostic> errors;
+  const ParseOptions parse = ToParseOptions(options, errors);
+  return Load(name, parse, std::move(errors),
+              [&text, &name](const ParseOptions& p, DiagnosticList& diags) {
+                return ParseScenarioText(text, name, p, diags);
+              });
+}
+
+LoadedScene LoadSceneWithParseOptions(const std::string& path, const ParseOptions& parse) {
+  return Load(path, parse, {}, FromFile(path));
 }
 
 }  // namespace ukemi

@@ -130,8 +130,11 @@ if(TARGET ukemi_render)
   string(APPEND _ukemi_dev_depends ", libegl-dev, libgl-dev")
 endif()
 if(UKEMI_BUNDLED_SIMBODY)
+  # Relative to the package tree, where dpkg-shlibdeps runs: the bundled libraries need each
+  # other (the tool finds them through its $ORIGIN RPATH, which dpkg-shlibdeps resolves).
+  string(REGEX REPLACE "^/" "" _ukemi_pkg_prefix "${CPACK_PACKAGING_INSTALL_PREFIX}")
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
-      ${CPACK_PACKAGING_INSTALL_PREFIX}/${UKEMI_INSTALL_PRIVATE_LIBDIR})
+      ${_ukemi_pkg_prefix}/${UKEMI_INSTALL_PRIVATE_LIBDIR})
 else()
   string(APPEND _ukemi_dev_depends ", libsimbody-dev")
 endif()

@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "api/load_scene_internal.h"
 #include "dsl/cli/exit_status.h"
 #include "dsl/cli/interrupt.h"
 #include "ukemi/outputs.h"
@@ -35,12 +36,7 @@ SceneOutcome ToOutcome(const ParsedScene& parsed, RunResult& result) {
 }  // namespace
 
 ParsedScene ParseScene(const std::string& path, const ParseOptions& options) {
-  LoadOptions load;
-  for (const auto& [key, value] : options.overrides) load.sets.push_back(key + "=" + value);
-  load.strategy = options.strategy;
-  load.robot_dirs = options.search_dirs;
-  load.standard_robot_dirs = false;
-  LoadedScene scene = LoadScene(path, load);
+  LoadedScene scene = LoadSceneWithParseOptions(path, options);
   ParsedScene parsed;
   parsed.path = path;
   parsed.scenario = std::move(scene.scenario);
