@@ -123,6 +123,21 @@ TEST(Simulate, UserHookRunsEveryControlPeriod) {
   EXPECT_EQ(r.robot->JointNames().size(), r.recording.joint_names.size());
 }
 
+TEST(Simulate, OwnHookReplacesTheScenariosController) {
+  // The scenario names a controller nobody registered: RunOptions::hook takes its place.
+  const LoadedScene scene = LoadSceneText(Standing("controller external nobody"), kName);
+  ASSERT_TRUE(scene.ok()) << scene.FormatDiagnostics();
+  EXPECT_EQ(Check(scene).code, ExitCode::kInvalidInput);
+  CountingHook hook;
+  RunOptions o;
+  o.hook = &hook;
+  o.hook_name = "mine";
+  const RunResult r = Simulate(scene, o);
+  EXPECT_EQ(r.code, ExitCode::kOk) << r.messages;
+  EXPECT_EQ(r.report.strategy, "external:mine");
+  EXPECT_GT(hook.ticks, 0);
+}
+
 TEST(Simulate, ExternalControllerFromTheScenarioGetsItsSpec) {
   ControllerRegistry registry;
   int made = 0;
