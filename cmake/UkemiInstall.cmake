@@ -130,11 +130,11 @@ if(TARGET ukemi_render)
   string(APPEND _ukemi_dev_depends ", libegl-dev, libgl-dev")
 endif()
 if(UKEMI_BUNDLED_SIMBODY)
-  # Relative to the package tree, where dpkg-shlibdeps runs: the bundled libraries need each
-  # other (the tool finds them through its $ORIGIN RPATH, which dpkg-shlibdeps resolves).
-  string(REGEX REPLACE "^/" "" _ukemi_pkg_prefix "${CPACK_PACKAGING_INSTALL_PREFIX}")
+  # The bundled libraries need each other and have no RPATH: dpkg-shlibdeps looks for them in
+  # this installed path inside the package tree (the tool's $ORIGIN RPATH it resolves itself),
+  # so that they count as part of the package, not as the system's libsimbody3.7.
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
-      ${_ukemi_pkg_prefix}/${UKEMI_INSTALL_PRIVATE_LIBDIR})
+      ${CPACK_PACKAGING_INSTALL_PREFIX}/${UKEMI_INSTALL_PRIVATE_LIBDIR})
 else()
   string(APPEND _ukemi_dev_depends ", libsimbody-dev")
 endif()

@@ -20,6 +20,8 @@ for p in libc6 libstdc++6 liburdfdom libassimp libtinyxml libfmt libeigen3-dev n
 done
 if echo "$contents" | grep -q '/usr/lib/ukemi/libSimTKsimbody'; then
   echo "$contents" | grep -q '/usr/lib/ukemi/libSimTKcommon' || fail "bundled Simbody is partial"
+  # Shipped, so not also taken from the system.
+  ! echo "$depends" | grep -q 'libsimbody' || fail "Simbody both shipped and in Depends: $depends"
 else
   echo "$depends" | grep -q 'libsimbody' || fail "Simbody neither shipped nor in Depends: $depends"
 fi
