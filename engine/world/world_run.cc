@@ -429,6 +429,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
           next_record = static_cast<double>(++record_index) * sim.record_period_s;
         }
         if (s.getTime() < hard_stop - eps) remember_step(s);
+        if (progress && s.getTime() >= next_progress - eps) break;  // Report (and maybe stop).
       }
     }
   } catch (const RuntimeFailure& e) {
