@@ -183,6 +183,8 @@ RunResult Simulate(const LoadedScene& scene, const RunOptions& options) {
   report.wall_time_s = rec.wall_time_s;
   report.metrics = ComputeMetrics(rec, MetricOptionsFor(p.scenario));
   report.expectations = EvaluateExpectations(p.scenario, rec, report.metrics, &*p.robot);
+  for (const Diagnostic& d : p.robot->warnings) report.notes.push_back(d.message);
+  report.notes.insert(report.notes.end(), rec.notes.begin(), rec.notes.end());
 
   if (stopped && !rec.complete) {
     result.code = ExitCode::kInterrupted;

@@ -42,6 +42,7 @@ std::string FormatConsoleSummary(const RunReport& r, bool unicode) {
   metrics.AddRow({"simulated", fmt::format("{:.4g} s in {:.3g} s wall ({}x real time)", r.sim_time_s,
                                            r.wall_time_s, FormatQuantity(m.realtime_factor, ""))});
   out += metrics.Format("  ");
+  for (const std::string& note : r.notes) out += fmt::format("  note: {}\n", note);
   size_t failed = 0;
   for (const ExpectationResult& e : r.expectations) failed += e.passed ? 0 : 1;
   if (!r.complete)

@@ -21,6 +21,9 @@ struct RunReport {
   double wall_time_s = 0;  ///< Wall-clock time of the simulation [s].
   std::vector<ExpectationResult> expectations;
   Metrics metrics;
+  /// One-line notes on how the run was modelled (a robot without rotor_inertia.txt, armature a
+  /// system Simbody cannot model, ...): printed with the console summary.
+  std::vector<std::string> notes;
 
   /// The run completed, its input was valid and every expectation held.
   bool passed() const;

@@ -414,7 +414,7 @@ RobotDescription LoadUrdf(const std::string& path) {
     }
   }
   b.out.rotor_inertia_file = ApplyRotorInertiaFile(b.out);
-  if (b.out.rotor_inertia_file.empty())
+  if (b.out.rotor_inertia_file.empty() && !b.out.JointNames().empty())
     b.out.warnings.push_back({Severity::kNote, SourceLocation{path},
                               std::string("no ") + kRotorInertiaFile +
                                   " beside the URDF: joints have no armature (rotor inertia 0)",

@@ -24,6 +24,16 @@ TEST(ConsoleSummaryTest, OneRowPerExpectationWithMarksMeasuredLimitAndLine) {
   EXPECT_NE(utf8.find("\u2713"), std::string::npos);
 }
 
+TEST(ConsoleSummaryTest, NotesOneLineEach) {
+  RunReport report = testing::MakeReport();
+  EXPECT_EQ(FormatConsoleSummary(report, false).find("note:"), std::string::npos);
+  report.notes = {"no rotor_inertia.txt beside the URDF: joints have no armature (rotor inertia 0)"};
+  EXPECT_NE(FormatConsoleSummary(report, false)
+                .find("  note: no rotor_inertia.txt beside the URDF: joints have no armature "
+                      "(rotor inertia 0)\n"),
+            std::string::npos);
+}
+
 TEST(ConsoleSummaryTest, CompareTableHasAColumnPerStrategy) {
   CompareEntry a{testing::MakeReport(), "out/none"};
   a.report.strategy = "none";

@@ -120,10 +120,17 @@ TEST(Armature, RobotsTakeTheirActuatorFiles) {
   EXPECT_EQ(jvrc1.bodies[static_cast<size_t>(jvrc1.FindJoint("L_ANKLE_R"))].joint.armature, 0.0653);
   const RobotDescription hrp4 = LoadUrdf(test::Hrp4likeUrdf());
   EXPECT_GT(hrp4.bodies[static_cast<size_t>(hrp4.FindJoint("R_KNEE_P"))].joint.armature, 0.05);
+  // A robot with joints and no file: armature 0 and a note (no note for a jointless ball).
   const RobotDescription ball = LoadUrdf(test::BallUrdf());
-  EXPECT_TRUE(ball.rotor_inertia_file.empty());
+  EXPECT_TRUE(ball.warnings.empty());
+  const std::filesystem::path bare_dir = std::filesystem::temp_directory_path() / "ukemi_tests" / "no_actuators";
+  std::filesystem::create_directories(bare_dir);
+  std::filesystem::copy_file(PendulumUrdf(), bare_dir / "robot.urdf",
+                             std::filesystem::copy_options::overwrite_existing);
+  const RobotDescription bare = LoadUrdf((bare_dir / "robot.urdf").string());
+  EXPECT_TRUE(bare.rotor_inertia_file.empty());
   bool noted = false;
-  for (const Diagnostic& d : ball.warnings)
+  for (const Diagnostic& d : bare.warnings)
     noted = noted || (d.severity == Severity::kNote &&
                       d.message.find("no rotor_inertia.txt") != std::string::npos);
   EXPECT_TRUE(noted);
