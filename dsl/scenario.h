@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/variation.h"
 #include "engine/common/diagnostic.h"
 #include "engine/render/video_spec.h"
 #include "engine/world/world_spec.h"
@@ -84,6 +85,9 @@ struct Scenario {
   std::map<std::string, double> joint_overrides;
   /// Every body, joint and frame name the scenario uses, for ResolveScenario.
   std::vector<RobotNameRef> robot_names;
+  /// The `vary` lines, then `--vary`, in order: the dimensions of `ukemi sweep` (one run of the
+  /// scenario itself ignores them).
+  std::vector<Variation> variations;
 };
 
 }  // namespace ukemi

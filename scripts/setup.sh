@@ -16,6 +16,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg libmujoco-dev
+  zlib1g-dev parallel slurm-wlm munge
 )
 
 missing=()

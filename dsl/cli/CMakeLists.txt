@@ -11,12 +11,15 @@ add_library(ukemi_dsl_cli
   run_command.cc
   check_command.cc
   compare_command.cc
+  sweep_progress.cc
+  sweep_command.cc
+  merge_command.cc
 )
 target_include_directories(ukemi_dsl_cli PUBLIC ${UKEMI_SOURCE_DIR})
 target_compile_definitions(ukemi_dsl_cli PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(ukemi_dsl_cli
-  PUBLIC ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller ukemi_engine
+  PUBLIC ukemi_dsl_sweep ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller ukemi_engine
   PRIVATE ukemi_warnings fmt::fmt Threads::Threads)
 if(TARGET ukemi_render)
   target_link_libraries(ukemi_dsl_cli PRIVATE ukemi_render)

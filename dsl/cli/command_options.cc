@@ -17,6 +17,8 @@ std::optional<ParseOptions> MakeParseOptions(const CommandOptions& options, std:
     parse.overrides.emplace_back(set.substr(0, eq), set.substr(eq + 1));
   }
   parse.strategy = options.strategy;
+  parse.variations = options.variations;
+  parse.max_runs = options.max_runs;
   parse.search_dirs = RobotSearchDirs();
   return parse;
 }

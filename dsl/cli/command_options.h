@@ -1,6 +1,7 @@
 #pragma once
 // The flags of `ukemi run`, `check` and `compare` (docs/cli.md), as parsed by main.cc, and the
 // helpers the three commands share.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,10 @@ struct CommandOptions {
   std::string junit;                     ///< --junit FILE (run).
   bool quiet = false;
   int jobs = 1;
+  std::vector<std::string> variations;  ///< --vary 'KEY ...' (sweep, check, run).
+  std::uint64_t max_runs = 1000000;     ///< --max-runs N
+  std::string shard;                    ///< --shard K/N (sweep), as written.
+  std::string metric = "imu_peak_mps2"; ///< --metric NAME (sweep, merge): the map's metric.
 };
 
 /// ParseOptions for these flags (overrides, strategy, RobotSearchDirs()). Returns nullopt and

@@ -1,4 +1,4 @@
-// The `ukemi` tool (docs/cli.md): run, check and compare scenario files.
+// The `ukemi` tool (docs/cli.md): run, check, compare and sweep scenario files; merge sweeps.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <string>
@@ -7,7 +7,9 @@
 #include "dsl/cli/check_command.h"
 #include "dsl/cli/command_options.h"
 #include "dsl/cli/compare_command.h"
+#include "dsl/cli/merge_command.h"
 #include "dsl/cli/run_command.h"
+#include "dsl/cli/sweep_command.h"
 
 namespace {
 
@@ -26,6 +28,11 @@ void AddCommon(CLI::App& cmd, ukemi::CommandOptions& o) {
   cmd.add_option("-j,--jobs", o.jobs, "Scenes (or strategies) simulated in parallel")
       ->check(CLI::PositiveNumber)
       ->default_val(1);
+  cmd.add_option("--vary", o.variations, "Add a sweep dimension: 'KEY from A to B step S'")
+      ->type_name("'KEY ...'");
+  cmd.add_option("--max-runs", o.max_runs, "Allow a sweep of more runs than 1000000")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
 }
 
 }  // namespace
@@ -36,7 +43,7 @@ int main(int argc, char** argv) {
   app.footer(StrategiesHelp() +
              "Exit codes: 0 all expectations held, 1 an expectation failed, 2 invalid input,\n"
              "3 runtime failure, 130 interrupted. See docs/cli.md and docs/outputs.md.");
-  ukemi::CommandOptions run, check, compare;
+  ukemi::CommandOptions run, check, compare, sweep, merge;
 
   CLI::App* run_cmd = app.add_subcommand("run", "Simulate, check expectations, write outputs");
   run_cmd->add_option("scenes", run.scenes, "Scenario files")->required()->type_name("SCENE");
@@ -67,10 +74,31 @@ int main(int argc, char** argv) {
       ->type_name("FILE.mp4");
   AddCommon(*compare_cmd, compare);
 
-  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run" &&
-      std::string(argv[1]) != "check" && std::string(argv[1]) != "compare") {
+  CLI::App* sweep_cmd =
+      app.add_subcommand("sweep", "Run every variation of a scenario's vary lines");
+  sweep_cmd->add_option("scene", sweep.scenes, "Scenario file")->required()->expected(1)
+      ->type_name("SCENE");
+  sweep_cmd->add_option("-o,--out", sweep.out, "Output folder (default results/<scenario>/)");
+  sweep_cmd->add_option("-s,--strategy", sweep.strategy, "Replace the scenario's strategy");
+  sweep_cmd->add_option("--shard", sweep.shard, "Run only the K-th of N slices (0 <= K < N)")
+      ->type_name("K/N");
+  sweep_cmd->add_option("--metric", sweep.metric, "Metric of the map (default imu_peak_mps2)");
+  AddCommon(*sweep_cmd, sweep);
+
+  CLI::App* merge_cmd =
+      app.add_subcommand("merge", "Combine the shards of one sweep into sweep.csv and maps");
+  merge_cmd->add_option("dirs", merge.scenes, "Sweep output folders")->required()
+      ->type_name("DIR");
+  merge_cmd->add_option("-o,--out", merge.out, "Where to write (default the first DIR)");
+  merge_cmd->add_option("--metric", merge.metric, "Metric of the map (default imu_peak_mps2)");
+  merge_cmd->add_flag("-q,--quiet", merge.quiet, "Do not list the files written");
+
+  const std::string command = argc > 1 ? argv[1] : "";
+  if (argc > 1 && argv[1][0] != '-' && command != "run" && command != "check" &&
+      command != "compare" && command != "sweep" && command != "merge") {
     std::fprintf(stderr,
-                 "ukemi: error: unknown command '%s' (commands: run, check, compare)\n"
+                 "ukemi: error: unknown command '%s' (commands: run, check, compare, sweep, "
+                 "merge)\n"
                  "Run with --help for more information.\n",
                  argv[1]);
     return static_cast<int>(ukemi::ExitCode::kInvalidInput);
@@ -85,6 +113,8 @@ int main(int argc, char** argv) {
   if (*run_cmd) code = ukemi::RunCommand(run);
   else if (*check_cmd) code = ukemi::CheckCommand(check);
   else if (*compare_cmd) code = ukemi::CompareCommand(compare);
+  else if (*sweep_cmd) code = ukemi::SweepCommand(sweep);
+  else if (*merge_cmd) code = ukemi::MergeCommand(merge);
   std::fflush(stdout);
   return static_cast<int>(code);
 }

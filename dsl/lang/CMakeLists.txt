@@ -21,6 +21,8 @@ add_library(ukemi_dsl_lang
   token.cc
   units.cc
   value_parser.cc
+  vary_parser.cc
+  vary_resolver.cc
 )
 target_include_directories(ukemi_dsl_lang PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_dsl_lang

@@ -9,6 +9,7 @@
 
 #include "dsl/lang/grammar.h"
 #include "dsl/lang/units.h"
+#include "dsl/lang/vary_node.h"
 #include "dsl/scenario.h"
 #include "engine/common/diagnostic.h"
 
@@ -79,6 +80,7 @@ struct Statement {
   std::vector<Property> props;
   bool broken = false;  ///< A syntax error cut it short (its other checks are skipped).
   std::optional<ExpectNode> expect;
+  std::optional<VaryNode> vary;  ///< kVary
 
   const Property* Find(std::string_view key) const {
     for (const Property& p : props)

@@ -16,10 +16,12 @@ class Checker {
   /// `cross_checks`: also the checks that would only repeat an earlier syntax error's damage
   /// (a missing robot, or a statement cut short).
   void Check(bool cross_checks);
+  /// Reports `v` if it is outside `range` ("WHAT must be positive, got '...'"); also for the
+  /// values of `vary` lines.
+  void CheckRange(const Value& v, Range range, std::string_view what);
 
  private:
   void CheckRanges(const Statement& s);
-  void CheckRange(const Value& v, Range range, std::string_view what);
   void CheckRequired(const Statement& s);
   void CheckTimeline();
   void CheckSurfaceNames();

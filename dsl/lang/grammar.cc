@@ -400,6 +400,9 @@ std::vector<StatementSpec> MakeGrammar() {
   g.push_back(snapshot);
 
   g.push_back(Statement(StatementKind::kExpect, "expect", false, "expect EXPECTATION"));
+  g.push_back(Statement(StatementKind::kVary, "vary", false,
+                        "vary KEY from A to B step S | vary KEY in {v1, v2, ...} | "
+                        "vary KEY uniform A .. B samples N seed S"));
   return g;
 }
 

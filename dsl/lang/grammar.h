@@ -30,6 +30,7 @@ enum class StatementKind {
   kVideo,
   kSnapshot,
   kExpect,
+  kVary,  ///< `vary KEY ...`: a sweep dimension (dsl/lang/vary_parser.h), not a setting.
 };
 
 enum class ValueType {

@@ -39,6 +39,8 @@ SourceLocation Lexer::Here(size_t start) const {
 }
 
 void Lexer::Emit(TokenKind kind, size_t start) {
+  if (tokens_.empty() || tokens_.back().kind == TokenKind::kNewline)
+    line_first_token_ = tokens_.size();
   Token t;
   t.kind = kind;
   t.text = std::string(text_.substr(start, pos_ - start));
@@ -66,6 +68,27 @@ void Lexer::LexWord() {
     while (IsAlnum(At(pos_))) ++pos_;
   }
   Emit(TokenKind::kWord, start);
+}
+
+bool Lexer::LexVaryToken() {
+  size_t first = tokens_.size();
+  if (first > 0 && tokens_.back().kind != TokenKind::kNewline) first = line_first_token_;
+  const size_t on_line = tokens_.size() - first;
+  const bool vary = vary_lines_ || (on_line >= 1 && tokens_[first].IsWord("vary"));
+  if (!vary) return false;
+  const size_t key_position = vary_lines_ ? 0 : 1;
+  const size_t start = pos_;
+  if (on_line == key_position && IsAlpha(At(pos_))) {
+    while (IsAlnum(At(pos_)) || (At(pos_) == '.' && IsAlnum(At(pos_ + 1)))) ++pos_;
+    Emit(TokenKind::kWord, start);
+    return true;
+  }
+  if (At(pos_) == '.' && At(pos_ + 1) == '.') {
+    pos_ += 2;
+    Emit(TokenKind::kPunct, start);
+    return true;
+  }
+  return false;
 }
 
 void Lexer::LexNumber() {
@@ -180,6 +203,8 @@ std::vector<Token> Lexer::Tokenize() {
       line_start_ = pos_;
       spaced_ = true;
     } else if (c == '\\' && SkipContinuation()) {
+      continue;
+    } else if ((IsAlpha(c) || c == '.') && LexVaryToken()) {
       continue;
     } else if (c == '"') {
       LexString();

@@ -20,12 +20,19 @@ class Lexer {
 
   /// All tokens; kNewline ends each non-empty line; the last token is kEnd.
   std::vector<Token> Tokenize();
+  /// Lexes every line as the rest of a `vary` line (the `--vary` pseudo-file: no keyword).
+  Lexer& VaryLines() {
+    vary_lines_ = true;
+    return *this;
+  }
 
  private:
   char At(size_t i) const { return i < text_.size() ? text_[i] : '\0'; }
   SourceLocation Here(size_t start) const;
   void Emit(TokenKind kind, size_t start);
   void LexWord();
+  /// On a `vary` line: the key (`push.1.start`) is one word, and `..` one punctuation token.
+  bool LexVaryToken();
   void LexNumber();
   void LexString();
   void LexStray();
@@ -40,6 +47,8 @@ class Lexer {
   size_t line_start_ = 0;
   int line_ = 1;
   bool spaced_ = true;
+  bool vary_lines_ = false;
+  size_t line_first_token_ = 0;  ///< Index of the first token of the current line.
 };
 
 }  // namespace ukemi

@@ -29,7 +29,8 @@ bool IsSurface(StatementKind k) {
 }
 
 bool Settable(const StatementSpec& s) {
-  return s.kind != StatementKind::kExpect && s.kind != StatementKind::kInclude;
+  return s.kind != StatementKind::kExpect && s.kind != StatementKind::kInclude &&
+         s.kind != StatementKind::kVary;
 }
 
 std::vector<std::string> Keys(const StatementSpec& spec) {
@@ -112,18 +113,20 @@ Statement* OverrideApplier::FindTarget(const StatementSpec& spec, const Segment&
   return nullptr;
 }
 
-void OverrideApplier::ApplyOne(int line, const std::string& key, const std::string& value) {
+std::optional<OverrideApplier::Target> OverrideApplier::Resolve(
+    const std::string& key, const SourceLocation& where, const std::vector<std::string>& extra) {
   std::vector<Segment> segs;
   for (size_t start = 0;;) {
     const size_t dot = key.find('.', start);
     const size_t end = dot == std::string::npos ? key.size() : dot;
     segs.push_back({key.substr(start, end - start),
-                    SourceLocation{kFile, line, static_cast<int>(start) + 1,
+                    SourceLocation{where.file, where.line, where.column + static_cast<int>(start),
                                    std::max(1, static_cast<int>(end - start))}});
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  const SourceLocation whole{kFile, line, 1, std::max(1, static_cast<int>(key.size()))};
+  const SourceLocation whole{where.file, where.line, where.column,
+                             std::max(1, static_cast<int>(key.size()))};
   if (segs.size() == 1 && (segs[0].text == "duration" || segs[0].text == "strategy")) {
     const Segment alias = segs[0];
     segs = {{segs[0].text == "duration" ? "simulate" : "controller", whole}, alias};
@@ -135,7 +138,7 @@ void OverrideApplier::ApplyOne(int line, const std::string& key, const std::stri
       if (Settable(s)) names.emplace_back(s.keyword);
     reporter_.Error(segs[0].where, "unknown statement '" + segs[0].text + "'",
                     SuggestOrList(segs[0].text, names, "statements"));
-    return;
+    return std::nullopt;
   }
   const std::string keyword(spec->keyword);
   const bool joint = spec->kind == StatementKind::kJoint;
@@ -147,26 +150,49 @@ void OverrideApplier::ApplyOne(int line, const std::string& key, const std::stri
                                   ? keyword + ".NAME.PROPERTY or " + keyword + ".N.PROPERTY"
                                   : keyword + ".N.PROPERTY (N counts from 1)";
     reporter_.Error(whole, "expected a key like '" + shape + "', got '" + key + "'");
-    return;
+    return std::nullopt;
   }
-  const std::string prop = joint && segs.size() == 2 ? "angle" : segs.back().text;
-  const ClauseSpec* clause = FindClause(*spec, prop);
-  const std::vector<std::string> keys = Keys(*spec);
-  if (!clause || std::find(keys.begin(), keys.end(), prop) == keys.end()) {
-    reporter_.Error(segs.back().where, "unknown property '" + prop + "' for '" + keyword + "'",
-                    SuggestOrList(prop, keys, "'" + keyword + "' has"));
-    return;
+  Target target;
+  target.spec = spec;
+  target.property = joint && segs.size() == 2 ? "angle" : segs.back().text;
+  target.clause = FindClause(*spec, target.property);
+  std::vector<std::string> keys = Keys(*spec);
+  const bool is_extra =
+      !spec->singular && !joint &&
+      std::find(extra.begin(), extra.end(), target.property) != extra.end();
+  if (!spec->singular && !joint) keys.insert(keys.end(), extra.begin(), extra.end());
+  if (is_extra) {
+    target.clause = nullptr;
+  } else if (!target.clause ||
+             std::find(keys.begin(), keys.end(), target.property) == keys.end()) {
+    reporter_.Error(segs.back().where,
+                    "unknown property '" + target.property + "' for '" + keyword + "'",
+                    SuggestOrList(target.property, keys, "'" + keyword + "' has"));
+    return std::nullopt;
   }
-  Statement* target = nullptr;
+  if (joint) {
+    target.joint = segs[1].text;
+    target.joint_where = segs[1].where;
+  } else if (!spec->singular && !(target.statement = FindTarget(*spec, segs[1]))) {
+    return std::nullopt;
+  }
+  return target;
+}
+
+void OverrideApplier::ApplyOne(int line, const std::string& key, const std::string& value) {
+  const SourceLocation whole{kFile, line, 1, std::max(1, static_cast<int>(key.size()))};
+  const std::optional<Target> t = Resolve(key, whole);
+  if (!t) return;
+  Statement* target = t->statement;
   Statement fresh;
-  if (spec->singular || joint) {
-    fresh.kind = spec->kind;
+  if (!target) {
+    fresh.kind = t->spec->kind;
     fresh.where = whole;
-    if (joint) fresh.props.push_back({"name", segs[1].where, Value{segs[1].text, segs[1].where}});
+    if (!t->joint.empty())
+      fresh.props.push_back({"name", t->joint_where, Value{t->joint, t->joint_where}});
     target = &fresh;
-  } else if (!(target = FindTarget(*spec, segs[1]))) {
-    return;
   }
+  const ClauseSpec* clause = t->clause;
   std::optional<Value> v = ParseValue(*clause, line, static_cast<int>(key.size()) + 2, value, key);
   if (!v) return;
   if (Property* p = target->Find(clause->key); p && target != &fresh) {

@@ -23,6 +23,20 @@ class OverrideApplier {
 
   void Apply(const std::vector<std::pair<std::string, std::string>>& overrides);
 
+  /// What a key names: the clause it sets and the statement holding it.
+  struct Target {
+    const StatementSpec* spec = nullptr;
+    const ClauseSpec* clause = nullptr;  ///< nullptr: one of the `extra` properties.
+    std::string property;                ///< The clause key, or the extra property.
+    Statement* statement = nullptr;      ///< nullptr: a singular statement or a joint.
+    std::string joint;                   ///< joint.NAME: NAME
+    SourceLocation joint_where;
+  };
+  /// Resolves `key` as `--set` does, reporting errors at its characters (it starts at `where`).
+  /// `extra`: properties a list statement also accepts here (`vary push.1.magnitude`).
+  std::optional<Target> Resolve(const std::string& key, const SourceLocation& where,
+                                const std::vector<std::string>& extra = {});
+
  private:
   struct Segment {
     std::string text;

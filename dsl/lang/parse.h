@@ -1,6 +1,7 @@
 #pragma once
 // Entry points of the scenario language: text → checked Scenario, with every error of a file
 // reported at once (file:line:col, source line, caret, hint).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,6 +21,11 @@ struct ParseOptions {
   /// Folders searched, in order, for a relative robot URDF or include path that is not found
   /// relative to the scenario file (the repo's robots/, then ../shared/robots/).
   std::vector<std::string> search_dirs;
+  /// `--vary 'KEY from A to B step S'`: more `vary` lines, after the file's (pseudo-file
+  /// `--vary`, line N = the N-th).
+  std::vector<std::string> variations;
+  /// A scenario whose `vary` lines make more runs than this is an error (`--max-runs`).
+  std::uint64_t max_runs = 1000000;
 };
 
 /// Reads, parses and checks a scenario file (and its includes). Syntax, units, ranges and

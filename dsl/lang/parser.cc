@@ -4,6 +4,7 @@
 
 #include "dsl/lang/expectation_parser.h"
 #include "dsl/lang/suggest.h"
+#include "dsl/lang/vary_parser.h"
 
 namespace ukemi {
 
@@ -52,6 +53,12 @@ std::optional<Statement> Parser::ParseStatement() {
     std::optional<ExpectNode> node = ExpectationParser(cursor_, reporter_).Parse(keyword);
     if (!node) return std::nullopt;
     s.expect = std::move(node);
+    return s;
+  }
+  if (spec->kind == StatementKind::kVary) {
+    std::optional<VaryNode> node = VaryParser(cursor_, reporter_).Parse();
+    if (!node) return std::nullopt;
+    s.vary = std::move(node);
     return s;
   }
   if (spec->has_positional && !ParsePositional(*spec, keyword, s)) {

@@ -9,6 +9,7 @@
 #include "dsl/lang/overrides.h"
 #include "dsl/lang/parser.h"
 #include "dsl/lang/suggest.h"
+#include "dsl/lang/vary_resolver.h"
 
 namespace ukemi {
 
@@ -30,6 +31,7 @@ std::optional<Scenario> ScenarioReader::ReadText(const std::string& text, const 
   const int syntax_errors = reporter_.errors();
   OverrideApplier(ast_, reporter_).Apply(options_.overrides);
   ApplyStrategyOption();
+  variations_ = VaryResolver(ast_, reporter_, options_).Resolve();
   ResolveUrdfs();
   Checker(ast_, reporter_).Check(syntax_errors == 0);
   return Finish(file);
@@ -136,6 +138,7 @@ void ScenarioReader::ResolveUrdfs() {
 
 std::optional<Scenario> ScenarioReader::Finish(const std::string& file) {
   Scenario scenario = ScenarioBuilder(ast_, reporter_).Build(file);
+  scenario.variations = std::move(variations_);
   reporter_.Flush();
   if (reporter_.errors() > 0) return std::nullopt;
   return scenario;

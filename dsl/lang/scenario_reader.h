@@ -42,6 +42,7 @@ class ScenarioReader {
   Ast ast_;
   std::vector<std::string> stack_;  ///< Identities of the files being read, outermost first.
   std::vector<std::string> names_;  ///< Their names, for cycle messages.
+  std::vector<Variation> variations_;  ///< The checked `vary` lines and `--vary`.
 };
 
 }  // namespace ukemi

@@ -11,7 +11,7 @@ enum class TokenKind {
   kWord,     ///< posture, R_KNEE_P, m/s^2 (a word may hold '/', '*', '^' between letters).
   kNumber,   ///< -0.1, 3, 1e-3
   kString,   ///< "a quoted string"
-  kPunct,    ///< one of ( ) , { } [ ] = < >
+  kPunct,    ///< one of ( ) , { } [ ] = < >, and `..` on a `vary` line
   kNewline,  ///< end of a statement
   kEnd,      ///< end of the text
   kInvalid,  ///< a lexical error, already reported

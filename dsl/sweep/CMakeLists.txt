@@ -1,0 +1,21 @@
+# Sweeps (docs/cli.md "ukemi sweep"): a scenario's variations → per-run `--set` overrides,
+# shards, run records, and the merged outputs (sweep.csv, sweep.json, junit.xml, PNG maps).
+find_package(ZLIB REQUIRED)
+add_library(ukemi_dsl_sweep
+  variation_value.cc
+  sweep_plan.cc
+  shard.cc
+  run_record.cc
+  sweep_results.cc
+  push_boundary.cc
+  sweep_csv.cc
+  sweep_json.cc
+  sweep_junit.cc
+  image.cc
+  png_writer.cc
+  sweep_maps.cc
+)
+target_include_directories(ukemi_dsl_sweep PUBLIC ${UKEMI_SOURCE_DIR})
+target_link_libraries(ukemi_dsl_sweep
+  PUBLIC ukemi_dsl_report nlohmann_json::nlohmann_json
+  PRIVATE ukemi_warnings fmt::fmt ZLIB::ZLIB)
