@@ -167,7 +167,7 @@ std::optional<Variation> VaryResolver::ResolveOne(const VaryNode& node) {
       }
       if ((last - out.first) * out.step < 0) {
         reporter_.Error(values[2].where,
-                        "the step goes away from the end: from " +
+                        "the step has the wrong sign: from " +
                             reporter_.sources().Text(values[0].where) + " to " +
                             reporter_.sources().Text(values[1].where) + " needs a " +
                             (out.step < 0 ? "positive" : "negative") + " step, got '" +

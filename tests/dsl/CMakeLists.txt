@@ -14,6 +14,8 @@ add_executable(dsl_tests
   statements_test.cc
   syntax_diagnostics_test.cc
   units_test.cc
+  vary_diagnostics_test.cc
+  vary_test.cc
 )
 target_link_libraries(dsl_tests PRIVATE ukemi_dsl_lang GTest::gtest_main ukemi_warnings)
 target_compile_definitions(dsl_tests PRIVATE

@@ -26,7 +26,7 @@ TEST(SyntaxDiagnostic, UnknownStatementListsStatements) {
   EXPECT_EQ(p.text(), R"(t.fall:2:1: error: unknown statement 'frobnicate'
   frobnicate 3
   ^~~~~~~~~~
-  hint: statements: scenario, include, robot, joint, drop, ground, box, table, plane, wall, mattress, push, impulse, controller, simulate, camera, video, snapshot, expect
+  hint: statements: scenario, include, robot, joint, drop, ground, box, table, plane, wall, mattress, push, impulse, controller, simulate, camera, video, snapshot, expect, vary
 )");
 }
 
