@@ -1,0 +1,226 @@
+// Merging a sweep's run folders (dsl/sweep): collecting shards, refusing mixed sweeps, missing
+// runs, sweep.csv / junit.xml text, push boundaries, and the PNG maps' bytes.
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dsl/sweep/png_writer.h"
+#include "dsl/sweep/push_boundary.h"
+#include "dsl/sweep/sweep_maps.h"
+#include "dsl/sweep/sweep_outputs.h"
+#include "tests/sweep/synthetic_sweep.h"
+
+namespace ukemi {
+namespace {
+
+namespace fs = std::filesystem;
+using sweep_test::SyntheticSweep;
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("ukemi_sweep_" + std::string(info->name()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string Sub(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SweepMerge, ShardsCombine) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  for (size_t i = 0; i < sweep.runs(); ++i) sweep.Write(tmp.Sub(i % 2 ? "b" : "a"), i);
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a"), tmp.Sub("b")}, error);
+  ASSERT_TRUE(results) << error;
+  EXPECT_TRUE(results->complete());
+  EXPECT_EQ(results->found.size(), 12u);
+  for (size_t i = 0; i < results->found.size(); ++i) EXPECT_EQ(results->found[i].record.index, i);
+  EXPECT_EQ(results->metric_keys,
+            (std::vector<std::string>{"imu_peak_mps2", "joint_limit_hits", "first_impact_bodies",
+                                      "rest_time_s"}));  // realtime_factor is timing.
+}
+
+TEST(SweepMerge, MissingRunsAreListed) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  for (size_t i : {0, 1, 2, 5, 6, 7, 8, 9, 10}) sweep.Write(tmp.Sub("a"), i);
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  EXPECT_FALSE(results->complete());
+  EXPECT_EQ(results->missing, (std::vector<size_t>{3, 4, 11}));
+}
+
+TEST(SweepMerge, InterruptedRunsAreNotFinished) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  std::string error;
+  auto record = ReadRunRecord(tmp.Sub("a/runs/4/run.json"), error);
+  ASSERT_TRUE(record) << error;
+  record->exit_code = 130;
+  WriteRunRecord(tmp.Sub("a/runs/4/run.json"), *record);
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  EXPECT_EQ(results->missing, (std::vector<size_t>{4}));
+}
+
+TEST(SweepMerge, RefusesMixedSweeps) {
+  TempDir tmp;
+  SyntheticSweep one, other;
+  other.id = "0123456789abcdef";
+  other.scenario = "other";
+  one.Write(tmp.Sub("a"), 0);
+  other.Write(tmp.Sub("b"), 1);
+  std::string error;
+  EXPECT_FALSE(CollectSweepResults({tmp.Sub("a"), tmp.Sub("b")}, error));
+  EXPECT_EQ(error, "refusing to merge different sweeps: " + tmp.Sub("b") +
+                       "/runs/1/run.json is of sweep 0123456789abcdef ('other', 12 runs), " +
+                       tmp.Sub("a") + " of sweep 00000000deadbeef ('synthetic', 12 runs)");
+}
+
+TEST(SweepMerge, NoRuns) {
+  TempDir tmp;
+  std::string error;
+  EXPECT_FALSE(CollectSweepResults({tmp.Sub("nothing")}, error));
+  EXPECT_EQ(error, "no finished sweep runs in " + tmp.Sub("nothing") +
+                       " (looked for runs/<index>/run.json)");
+}
+
+TEST(SweepMerge, MalformedRunRecord) {
+  TempDir tmp;
+  fs::create_directories(tmp.Sub("a/runs/0"));
+  std::ofstream(tmp.Sub("a/runs/0/run.json")) << "{\"sweep_id\": 3";
+  std::string error;
+  EXPECT_FALSE(CollectSweepResults({tmp.Sub("a")}, error));
+  EXPECT_EQ(error.rfind(tmp.Sub("a/runs/0/run.json") + ": not a run record: ", 0), 0u) << error;
+}
+
+TEST(SweepMerge, CsvText) {
+  TempDir tmp;
+  SyntheticSweep sweep;
+  sweep.magnitudes = 2;
+  sweep.directions = 1;
+  sweep.pass_up_to = 150;
+  sweep.WriteAll(tmp.Sub("a"));
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  WriteSweepCsv(tmp.Sub("sweep.csv"), *results);
+  EXPECT_EQ(Read(tmp.Sub("sweep.csv")),
+            "index,push.1.magnitude [N],push.1.direction [rad],passed,exit_code,complete,"
+            "imu_peak_mps2,joint_limit_hits,first_impact_bodies,rest_time_s\n"
+            "0,100,0,true,0,true,10,0,L_foot;R_foot,\n"
+            "1,200,0,false,1,true,20,0,L_foot;R_foot,\n");
+}
+
+TEST(SweepMerge, JunitHasOneCasePerRun) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  for (size_t i = 0; i < 11; ++i) sweep.Write(tmp.Sub("a"), i);
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  WriteSweepJunit(tmp.Sub("junit.xml"), *results);
+  const std::string xml = Read(tmp.Sub("junit.xml"));
+  EXPECT_NE(xml.find("<testsuites tests=\"12\" failures=\"5\" errors=\"1\">"), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("name=\"run 0: push.1.magnitude=100 N, push.1.direction=0 deg\"/>"),
+            std::string::npos);
+  EXPECT_NE(xml.find("expect imu peak &lt; 8 g (line 5): measured 30\n</failure>"), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("name=\"run 11\">\n      <error message=\"missing"), std::string::npos);
+}
+
+TEST(SweepMerge, PushBoundaryPerDirection) {
+  TempDir tmp;
+  SyntheticSweep sweep;
+  sweep.pass_up_to = 250;
+  sweep.WriteAll(tmp.Sub("a"));
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  const std::vector<PushBoundary> b = ComputePushBoundaries(*results);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[1].direction, "90 deg");
+  EXPECT_DOUBLE_EQ(b[1].direction_rad, M_PI / 2);
+  EXPECT_EQ(b[1].max_passed_N, 200.0);
+  EXPECT_EQ(b[1].min_failed_N, 300.0);
+}
+
+/// The chunks of a PNG, checked (signature, CRCs); returns the inflated IDAT size.
+size_t CheckPng(const std::string& png, uint32_t& width, uint32_t& height) {
+  EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
+  auto u32 = [&](size_t at) {
+    return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+           (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3]));
+  };
+  std::string idat;
+  for (size_t at = 8; at + 12 <= png.size();) {
+    const uint32_t n = u32(at);
+    const std::string type = png.substr(at + 4, 4);
+    const std::string body = png.substr(at + 4, 4 + n);
+    EXPECT_EQ(u32(at + 8 + n),
+              crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())))
+        << type;
+    if (type == "IHDR") {
+      width = u32(at + 8);
+      height = u32(at + 12);
+    }
+    if (type == "IDAT") idat += png.substr(at + 8, n);
+    at += 12 + n;
+  }
+  std::string raw(size_t(width) * height * 3 + height, '\0');
+  uLongf size = static_cast<uLongf>(raw.size());
+  EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
+                       reinterpret_cast<const Bytef*>(idat.data()), static_cast<uLong>(idat.size())),
+            Z_OK);
+  return size;
+}
+
+TEST(SweepMaps, PngIsValid) {
+  Image img(7, 3, {255, 0, 0});
+  img.Fill(1, 1, 2, 1, {0, 0, 255});
+  uint32_t w = 0, h = 0;
+  const size_t inflated = CheckPng(EncodePng(img), w, h);
+  EXPECT_EQ(inflated, 3u * (7 * 3 + 1));
+  EXPECT_EQ(w, 7u);
+  EXPECT_EQ(h, 3u);
+}
+
+TEST(SweepMaps, OneMapPerKindForTwoKeys) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  const std::vector<std::string> files = WriteSweepMaps(tmp.Sub("a"), *results, "imu_peak_mps2");
+  ASSERT_EQ(files, (std::vector<std::string>{tmp.Sub("a/map_passed.png"),
+                                             tmp.Sub("a/map_imu_peak_mps2.png")}));
+  for (const std::string& f : files) {
+    uint32_t w = 0, h = 0;
+    const size_t inflated = CheckPng(Read(f), w, h);
+    EXPECT_EQ(inflated, size_t(w) * h * 3 + h) << f;
+    EXPECT_GT(w, 100u);
+  }
+}
+
+}  // namespace
+}  // namespace ukemi
