@@ -1,5 +1,6 @@
 find_package(benchmark CONFIG REQUIRED)
 add_subdirectory(engine)
+add_subdirectory(sweep)
 if(TARGET ukemi_render)
   add_subdirectory(render)
 endif()

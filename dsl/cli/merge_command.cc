@@ -24,8 +24,12 @@ std::string Indices(const std::vector<size_t>& v, size_t shown = 20) {
   return s;
 }
 
-std::string Newtons(const std::optional<double>& f) {
-  return f ? fmt::format("{:g} N", *f) : std::string("-");
+std::string Boundary(const PushBoundary& b) {
+  if (b.max_passed_N && b.min_failed_N)
+    return fmt::format("passed up to {:g} N, failed from {:g} N", *b.max_passed_N, *b.min_failed_N);
+  if (b.max_passed_N) return fmt::format("passed up to {:g} N (no run failed)", *b.max_passed_N);
+  if (b.min_failed_N) return fmt::format("failed from {:g} N (none passed)", *b.min_failed_N);
+  return "no run";
 }
 
 }  // namespace
@@ -68,9 +72,8 @@ ExitCode MergeSweep(const std::vector<std::string>& dirs, const std::string& out
   std::printf("sweep '%s': %zu of %zu runs, %zu passed, %zu failed\n", results->scenario.c_str(),
               results->found.size(), results->runs, passed, results->found.size() - passed);
   for (const PushBoundary& b : boundaries)
-    std::printf("  push %d%s: passed up to %s, failed from %s\n", b.push,
-                b.direction.empty() ? "" : (" toward " + b.direction).c_str(),
-                Newtons(b.max_passed_N).c_str(), Newtons(b.min_failed_N).c_str());
+    std::printf("  push %d%s: %s\n", b.push,
+                b.direction.empty() ? "" : (" toward " + b.direction).c_str(), Boundary(b).c_str());
   if (!quiet) {
     std::string list;
     for (const std::string& f : files) list += (list.empty() ? "" : ", ") + f;

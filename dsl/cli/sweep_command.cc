@@ -139,8 +139,8 @@ ExitCode SweepCommand(const CommandOptions& options) {
   const SweepPlan plan(base.scenario->variations);
   const std::string name = base.scenario->name;
   const std::string id = plan.Id(name, parse->overrides, base.scenario->controller.strategy);
-  const std::string out = options.out.empty() ? (fs::path("results") / Slugify(name)).string()
-                                              : options.out;
+  const std::string out =
+      options.out.empty() ? (fs::path("results") / Slugify(name)).string() : options.out;
 
   // This shard's runs; those an earlier invocation finished are kept.
   std::vector<size_t> todo;
@@ -172,12 +172,12 @@ ExitCode SweepCommand(const CommandOptions& options) {
     }
   }
   if (!options.quiet)
-    std::printf("sweep '%s': %zu runs%s, %zu in this shard%s, %zu to run on %d thread%s\n",
-                name.c_str(), plan.runs(),
-                shard.count > 1 ? fmt::format(" (shard {}/{})", shard.index, shard.count).c_str()
-                                : "",
-                in_shard, already ? fmt::format(" ({} finished before)", already).c_str() : "",
-                todo.size(), options.jobs, options.jobs == 1 ? "" : "s");
+    std::printf(
+        "sweep '%s': %zu runs%s, %zu in this shard%s, %zu to run on %d thread%s\n", name.c_str(),
+        plan.runs(),
+        shard.count > 1 ? fmt::format(" (shard {}/{})", shard.index, shard.count).c_str() : "",
+        in_shard, already ? fmt::format(" ({} finished before)", already).c_str() : "", todo.size(),
+        options.jobs, options.jobs == 1 ? "" : "s");
   std::fflush(stdout);
 
   InstallInterruptHandler();
@@ -219,8 +219,9 @@ ExitCode SweepCommand(const CommandOptions& options) {
   }
   if (shard.count > 1) {
     if (!options.quiet)
-      std::printf("shard %zu/%zu: %zu runs, %zu failed; merge the shards with: ukemi merge %s ...\n",
-                  shard.index, shard.count, in_shard, failed, out.c_str());
+      std::printf(
+          "shard %zu/%zu: %zu runs, %zu failed; merge the shards with: ukemi merge %s ...\n",
+          shard.index, shard.count, in_shard, failed, out.c_str());
     return code;
   }
   return WorseExitCode(code, MergeSweep({out}, out, options.metric, options.quiet));

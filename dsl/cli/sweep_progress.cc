@@ -8,7 +8,10 @@
 namespace ukemi {
 
 SweepProgress::SweepProgress(bool enabled, size_t total, size_t already)
-    : enabled_(enabled), total_(total), already_(already), start_(std::chrono::steady_clock::now()) {
+    : enabled_(enabled),
+      total_(total),
+      already_(already),
+      start_(std::chrono::steady_clock::now()) {
   std::lock_guard<std::mutex> lock(mutex_);
   DrawLocked();
 }

@@ -116,10 +116,10 @@ std::optional<VaryNode> VaryParser::Parse() {
     return node;
   }
   if (form.kind == TokenKind::kInvalid) return std::nullopt;
-  reporter_.Error(form.where,
-                  "expected 'from', 'in' or 'uniform' after '" + node.key + "', got " +
-                      Describe(form),
-                  std::string("syntax: ") + kSyntax);
+  reporter_.Error(
+      form.where,
+      "expected 'from', 'in' or 'uniform' after '" + node.key + "', got " + Describe(form),
+      std::string("syntax: ") + kSyntax);
   return std::nullopt;
 }
 

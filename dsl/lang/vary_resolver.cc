@@ -89,9 +89,11 @@ std::optional<Value> VaryResolver::ParseValue(const std::vector<Token>& tokens,
 
 std::optional<Variation> VaryResolver::ResolveOne(const VaryNode& node) {
   const bool push_key = node.key.rfind("push.", 0) == 0;
-  std::optional<OverrideApplier::Target> target = OverrideApplier(ast_, reporter_).Resolve(
-      node.key, node.key_where,
-      push_key ? std::vector<std::string>{"magnitude", "direction"} : std::vector<std::string>{});
+  std::optional<OverrideApplier::Target> target =
+      OverrideApplier(ast_, reporter_)
+          .Resolve(node.key, node.key_where,
+                   push_key ? std::vector<std::string>{"magnitude", "direction"}
+                            : std::vector<std::string>{});
   if (!target) return std::nullopt;
   Variation out;
   out.key = node.key;
@@ -102,7 +104,8 @@ std::optional<Variation> VaryResolver::ResolveOne(const VaryNode& node) {
     spec = target->clause->value;
   } else {
     const bool magnitude = target->property == "magnitude";
-    out.derived = magnitude ? Variation::Derived::kPushMagnitude : Variation::Derived::kPushDirection;
+    out.derived =
+        magnitude ? Variation::Derived::kPushMagnitude : Variation::Derived::kPushDirection;
     out.set_key = node.key.substr(0, node.key.rfind('.')) + ".force";
     out.push = std::stoi(node.key.substr(5, node.key.rfind('.') - 5));
     const VectorValue* force = target->statement->Get<VectorValue>("force");
@@ -114,10 +117,10 @@ std::optional<Variation> VaryResolver::ResolveOne(const VaryNode& node) {
                             "the push direction");
   }
   if (node.form != VaryNode::Form::kList && !IsNumeric(spec)) {
-    reporter_.Error(node.form_where,
-                    "'" + FormName(node.form) + "' needs a number, and '" + node.key +
-                        "' is not one",
-                    "list its values: vary " + node.key + " in {v1, v2, ...}");
+    reporter_.Error(
+        node.form_where,
+        "'" + FormName(node.form) + "' needs a number, and '" + node.key + "' is not one",
+        "list its values: vary " + node.key + " in {v1, v2, ...}");
     return std::nullopt;
   }
   Checker checker(ast_, reporter_);
@@ -166,12 +169,11 @@ std::optional<Variation> VaryResolver::ResolveOne(const VaryNode& node) {
         return std::nullopt;
       }
       if ((last - out.first) * out.step < 0) {
-        reporter_.Error(values[2].where,
-                        "the step has the wrong sign: from " +
-                            reporter_.sources().Text(values[0].where) + " to " +
-                            reporter_.sources().Text(values[1].where) + " needs a " +
-                            (out.step < 0 ? "positive" : "negative") + " step, got '" +
-                            step_text + "'");
+        reporter_.Error(
+            values[2].where,
+            "the step has the wrong sign: from " + reporter_.sources().Text(values[0].where) +
+                " to " + reporter_.sources().Text(values[1].where) + " needs a " +
+                (out.step < 0 ? "positive" : "negative") + " step, got '" + step_text + "'");
         return std::nullopt;
       }
       const double steps = std::floor((last - out.first) / out.step * (1 + 1e-12) + 1e-9);
@@ -216,7 +218,8 @@ void VaryResolver::CheckCounts(const std::vector<Variation>& variations) {
         if (v.count != first_uniform->count)
           reporter_.Error(v.where,
                           "uniform lines are zipped by sample index and need the same number of "
-                          "samples: " + std::to_string(v.count) + " here, " +
+                          "samples: " +
+                              std::to_string(v.count) + " here, " +
                               std::to_string(first_uniform->count) + " at line " +
                               std::to_string(first_uniform->where.line),
                           "give every uniform line the same 'samples'");

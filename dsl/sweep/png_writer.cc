@@ -18,8 +18,8 @@ void Chunk(std::string& out, const char* type, const std::string& data) {
   Put32(out, static_cast<std::uint32_t>(data.size()));
   const std::string body = std::string(type, 4) + data;
   out += body;
-  Put32(out, static_cast<std::uint32_t>(
-                 crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  Put32(out, static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()),
+                                              static_cast<uInt>(body.size()))));
 }
 
 }  // namespace
@@ -45,7 +45,8 @@ std::string EncodePng(const Image& image) {
   std::string header;
   Put32(header, static_cast<std::uint32_t>(image.width()));
   Put32(header, static_cast<std::uint32_t>(image.height()));
-  header += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, no filter, no interlace.
+  header +=
+      std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, no filter, no interlace.
   Chunk(png, "IHDR", header);
   Chunk(png, "IDAT", packed);
   Chunk(png, "IEND", "");

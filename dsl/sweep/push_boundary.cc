@@ -15,8 +15,7 @@ int PushOf(const std::string& key, const std::string& property) {
       key.compare(key.size() - suffix.size(), suffix.size(), suffix) != 0)
     return 0;
   const std::string n = key.substr(5, key.size() - 5 - suffix.size());
-  if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos || n.size() > 6)
-    return 0;
+  if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos || n.size() > 6) return 0;
   return std::stoi(n);
 }
 

@@ -10,9 +10,9 @@
 namespace ukemi {
 
 struct PushBoundary {
-  int push = 0;               ///< 1-based push index.
-  std::string direction;      ///< As the sweep wrote it ("90 deg"); "" when not varied.
-  double direction_rad = 0;   ///< NaN when not varied.
+  int push = 0;                        ///< 1-based push index.
+  std::string direction;               ///< As the sweep wrote it ("90 deg"); "" when not varied.
+  double direction_rad = 0;            ///< NaN when not varied.
   std::optional<double> max_passed_N;  ///< Largest magnitude whose runs all passed.
   std::optional<double> min_failed_N;  ///< Smallest magnitude with a failed run.
 };

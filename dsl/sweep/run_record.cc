@@ -50,9 +50,9 @@ std::optional<RunRecord> ReadRunRecord(const std::string& path, std::string& err
       r.keys.push_back(v.at("key").get<std::string>());
       r.units.push_back(v.at("unit").get<std::string>());
       const nlohmann::json& si = v.at("si");
-      r.values.push_back({v.at("text").get<std::string>(),
-                          si.is_number() ? si.get<double>()
-                                         : std::numeric_limits<double>::quiet_NaN()});
+      r.values.push_back(
+          {v.at("text").get<std::string>(),
+           si.is_number() ? si.get<double>() : std::numeric_limits<double>::quiet_NaN()});
     }
     r.exit_code = j.at("exit_code").get<int>();
     r.passed = j.at("passed").get<bool>();

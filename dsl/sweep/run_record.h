@@ -14,13 +14,13 @@ namespace ukemi {
 struct RunRecord {
   std::string sweep_id;  ///< SweepPlan::Id
   std::string scenario;
-  size_t index = 0;  ///< 0-based run index.
-  size_t runs = 0;   ///< Runs in the whole sweep.
+  size_t index = 0;                ///< 0-based run index.
+  size_t runs = 0;                 ///< Runs in the whole sweep.
   std::vector<std::string> keys;   ///< Varied keys, in order.
   std::vector<std::string> units;  ///< SI unit of each key's values ("" if none).
   std::vector<VariationValue> values;
-  int exit_code = 0;    ///< Of the run (docs/outputs.md); 2: the run's scenario was invalid.
-  bool passed = false;  ///< Complete and every expectation held.
+  int exit_code = 0;     ///< Of the run (docs/outputs.md); 2: the run's scenario was invalid.
+  bool passed = false;   ///< Complete and every expectation held.
   std::string messages;  ///< What the run printed (diagnostics of an invalid run).
 
   bool finished() const { return exit_code != 130; }

@@ -24,7 +24,8 @@ std::string Cell(const nlohmann::ordered_json& v) {
   if (v.is_string()) return Quote(v.get<std::string>());
   if (v.is_array()) {
     std::string joined;
-    for (const auto& e : v) joined += (joined.empty() ? "" : ";") + (e.is_string() ? e.get<std::string>() : e.dump());
+    for (const auto& e : v)
+      joined += (joined.empty() ? "" : ";") + (e.is_string() ? e.get<std::string>() : e.dump());
     return Quote(joined);
   }
   return Quote(v.dump());
@@ -36,7 +37,7 @@ void WriteSweepCsv(const std::string& path, const SweepResults& results) {
   std::string csv = "index";
   for (size_t k = 0; k < results.keys.size(); ++k)
     csv += "," + Quote(results.units[k].empty() ? results.keys[k]
-                                                 : results.keys[k] + " [" + results.units[k] + "]");
+                                                : results.keys[k] + " [" + results.units[k] + "]");
   csv += ",passed,exit_code,complete";
   for (const std::string& m : results.metric_keys) csv += "," + m;
   csv += "\n";

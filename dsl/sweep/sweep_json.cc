@@ -53,8 +53,7 @@ void WriteSweepJson(const std::string& path, const SweepResults& results,
     e["exit_code"] = r.exit_code;
     if (run.summary) {
       e["complete"] = run.summary->value("complete", false);
-      if (run.summary->contains("expectations"))
-        e["expectations"] = (*run.summary)["expectations"];
+      if (run.summary->contains("expectations")) e["expectations"] = (*run.summary)["expectations"];
       if (run.summary->contains("metrics")) e["metrics"] = (*run.summary)["metrics"];
     } else {
       e["complete"] = false;
@@ -62,8 +61,8 @@ void WriteSweepJson(const std::string& path, const SweepResults& results,
     }
     j["results"].push_back(std::move(e));
   }
-  WriteFileAtomically(path,
-                      j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+  WriteFileAtomically(
+      path, j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace ukemi

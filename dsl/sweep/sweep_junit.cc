@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "dsl/report/atomic_write.h"
+#include "dsl/report/slug.h"
 #include "dsl/sweep/sweep_outputs.h"
 
 namespace ukemi {
@@ -11,10 +12,18 @@ std::string Escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') break;
         out += c;
@@ -39,7 +48,7 @@ std::string FailedExpectations(const SweepRun& run) {
 void WriteSweepJunit(const std::string& path, const SweepResults& results) {
   size_t failures = 0, errors = results.missing.size();
   std::string cases;
-  const std::string classname = "sweep." + results.scenario;
+  const std::string classname = "sweep." + Slugify(results.scenario);
   for (const SweepRun& run : results.found) {
     const RunRecord& r = run.record;
     cases += fmt::format("    <testcase classname=\"{}\" name=\"{}\"", Escape(classname),
@@ -51,13 +60,14 @@ void WriteSweepJunit(const std::string& path, const SweepResults& results) {
     if (r.exit_code == 1) {
       ++failures;
       const std::string failed = FailedExpectations(run);
-      cases += fmt::format(">\n      <failure message=\"expectation failed\">{}</failure>\n    </testcase>\n",
-                           Escape(failed));
+      cases += fmt::format(
+          ">\n      <failure message=\"expectation failed\">{}</failure>\n    </testcase>\n",
+          Escape(failed));
     } else {
       ++errors;
-      cases += fmt::format(
-          ">\n      <error message=\"{}\">{}</error>\n    </testcase>\n",
-          r.exit_code == 2 ? "invalid scenario" : "runtime failure", Escape(r.messages));
+      cases += fmt::format(">\n      <error message=\"{}\">{}</error>\n    </testcase>\n",
+                           r.exit_code == 2 ? "invalid scenario" : "runtime failure",
+                           Escape(r.messages));
     }
   }
   for (size_t index : results.missing)

@@ -24,15 +24,18 @@ class Axis {
  public:
   Axis(const SweepResults& results, size_t key) : name_(results.keys[key]) {
     numeric_ = true;
-    for (const SweepRun& r : results.found) numeric_ = numeric_ && std::isfinite(r.record.values[key].si);
+    for (const SweepRun& r : results.found)
+      numeric_ = numeric_ && std::isfinite(r.record.values[key].si);
     if (numeric_) {
       std::map<double, std::string> distinct;
-      for (const SweepRun& r : results.found) distinct.emplace(r.record.values[key].si, r.record.values[key].text);
+      for (const SweepRun& r : results.found)
+        distinct.emplace(r.record.values[key].si, r.record.values[key].text);
       if (distinct.size() > kMaxCells) {
         lo_ = distinct.begin()->first;
         hi_ = distinct.rbegin()->first;
         for (size_t b = 0; b < kMaxCells; ++b)
-          labels_.push_back(fmt::format("{:.4g}", lo_ + (static_cast<double>(b) + 0.5) * (hi_ - lo_) / kMaxCells));
+          labels_.push_back(fmt::format(
+              "{:.4g}", lo_ + (static_cast<double>(b) + 0.5) * (hi_ - lo_) / kMaxCells));
         binned_ = true;
         if (!results.units[key].empty()) name_ += " [" + results.units[key] + "]";
       } else {
@@ -52,12 +55,15 @@ class Axis {
   const std::string& name() const { return name_; }
   const std::vector<std::string>& labels() const { return labels_; }
   size_t Cell(const VariationValue& v) const {
-    if (!numeric_) return static_cast<size_t>(std::find(labels_.begin(), labels_.end(), v.text) - labels_.begin());
+    if (!numeric_)
+      return static_cast<size_t>(std::find(labels_.begin(), labels_.end(), v.text) -
+                                 labels_.begin());
     if (binned_) {
       const double f = (v.si - lo_) / (hi_ - lo_);
       return std::min(kMaxCells - 1, static_cast<size_t>(std::max(0.0, f * kMaxCells)));
     }
-    return static_cast<size_t>(std::lower_bound(values_.begin(), values_.end(), v.si) - values_.begin());
+    return static_cast<size_t>(std::lower_bound(values_.begin(), values_.end(), v.si) -
+                               values_.begin());
   }
 
  private:
@@ -76,20 +82,24 @@ struct CellState {
 
 Rgb Scale(double f) {
   // Dark blue → teal → green → yellow (viridis-like anchors).
-  static const Rgb kStops[] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  static const Rgb kStops[] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
   f = std::clamp(f, 0.0, 1.0) * 4;
   const int i = std::min(3, static_cast<int>(f));
   const double t = f - i;
   Rgb c;
   for (int k = 0; k < 3; ++k)
-    c[static_cast<size_t>(k)] = static_cast<std::uint8_t>(std::lround(kStops[i][static_cast<size_t>(k)] * (1 - t) + kStops[i + 1][static_cast<size_t>(k)] * t));
+    c[static_cast<size_t>(k)] = static_cast<std::uint8_t>(std::lround(
+        kStops[i][static_cast<size_t>(k)] * (1 - t) + kStops[i + 1][static_cast<size_t>(k)] * t));
   return c;
 }
 
 double MetricOf(const SweepRun& run, const std::string& metric) {
-  if (!run.summary || !run.summary->contains("metrics")) return std::numeric_limits<double>::quiet_NaN();
+  if (!run.summary || !run.summary->contains("metrics"))
+    return std::numeric_limits<double>::quiet_NaN();
   const auto& m = (*run.summary)["metrics"];
-  if (!m.contains(metric) || !m[metric].is_number()) return std::numeric_limits<double>::quiet_NaN();
+  if (!m.contains(metric) || !m[metric].is_number())
+    return std::numeric_limits<double>::quiet_NaN();
   return m[metric].get<double>();
 }
 
@@ -192,7 +202,8 @@ std::vector<std::string> WriteSweepMaps(const std::string& dir, const SweepResul
   for (char& c : safe)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
   const std::string metric_path = (d / ("map_" + safe + ".png")).string();
-  WritePng(metric_path, Draw(x, y ? &*y : nullptr, value, metric + " (largest in each cell)", legend));
+  WritePng(metric_path,
+           Draw(x, y ? &*y : nullptr, value, metric + " (largest in each cell)", legend));
   written.push_back(metric_path);
   return written;
 }

@@ -58,9 +58,9 @@ std::optional<SweepResults> CollectSweepResults(const std::vector<std::string>& 
         first_dir = dir;
       } else if (r->sweep_id != out.sweep_id || r->runs != out.runs || r->keys != out.keys) {
         error = "refusing to merge different sweeps: " + record_path.string() + " is of sweep " +
-                r->sweep_id + " ('" + r->scenario + "', " + std::to_string(r->runs) +
-                " runs), " + first_dir + " of sweep " + out.sweep_id + " ('" + out.scenario +
-                "', " + std::to_string(out.runs) + " runs)";
+                r->sweep_id + " ('" + r->scenario + "', " + std::to_string(r->runs) + " runs), " +
+                first_dir + " of sweep " + out.sweep_id + " ('" + out.scenario + "', " +
+                std::to_string(out.runs) + " runs)";
         return std::nullopt;
       }
       if (runs.count(r->index)) continue;

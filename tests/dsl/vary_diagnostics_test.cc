@@ -78,8 +78,9 @@ TEST(VaryDiagnostic, ValueOutOfRange) {
 }
 
 TEST(VaryDiagnostic, StepOfTheWrongSign) {
-  EXPECT_EQ(Errors("vary push.1.start from 0.5 s to 0.1 s step 0.1 s\n"),
-            R"(t.fall:3:44: error: the step has the wrong sign: from 0.5 s to 0.1 s needs a negative step, got '0.1 s'
+  EXPECT_EQ(
+      Errors("vary push.1.start from 0.5 s to 0.1 s step 0.1 s\n"),
+      R"(t.fall:3:44: error: the step has the wrong sign: from 0.5 s to 0.1 s needs a negative step, got '0.1 s'
   vary push.1.start from 0.5 s to 0.1 s step 0.1 s
                                              ^~~~~
 )");
@@ -94,8 +95,9 @@ TEST(VaryDiagnostic, ZeroStep) {
 }
 
 TEST(VaryDiagnostic, EmptyUniformRange) {
-  EXPECT_EQ(Errors("vary push.1.start uniform 0.5 s .. 0.1 s samples 10 seed 1\n"),
-            R"(t.fall:3:36: error: empty range: the upper bound '0.1 s' must be above the lower bound '0.5 s'
+  EXPECT_EQ(
+      Errors("vary push.1.start uniform 0.5 s .. 0.1 s samples 10 seed 1\n"),
+      R"(t.fall:3:36: error: empty range: the upper bound '0.1 s' must be above the lower bound '0.5 s'
   vary push.1.start uniform 0.5 s .. 0.1 s samples 10 seed 1
                                      ^~~~~
 )");
@@ -118,8 +120,9 @@ TEST(VaryDiagnostic, ZeroSamples) {
 }
 
 TEST(VaryDiagnostic, RangeOverAVector) {
-  EXPECT_EQ(Errors("vary push.1.force from 1 N to 2 N step 1 N\n"),
-            R"(t.fall:3:19: error: 'from ... to ... step' needs a number, and 'push.1.force' is not one
+  EXPECT_EQ(
+      Errors("vary push.1.force from 1 N to 2 N step 1 N\n"),
+      R"(t.fall:3:19: error: 'from ... to ... step' needs a number, and 'push.1.force' is not one
   vary push.1.force from 1 N to 2 N step 1 N
                     ^~~~
   hint: list its values: vary push.1.force in {v1, v2, ...}
@@ -148,9 +151,10 @@ TEST(VaryDiagnostic, TooManyRunsAllowedByMaxRuns) {
 }
 
 TEST(VaryDiagnostic, UniformSampleCountsDiffer) {
-  EXPECT_EQ(Errors("vary push.1.start uniform 0.1 s .. 0.5 s samples 10 seed 1\n"
-                   "vary push.1.magnitude uniform 10 N .. 50 N samples 20 seed 2\n"),
-            R"(t.fall:4:6: error: uniform lines are zipped by sample index and need the same number of samples: 20 here, 10 at line 3
+  EXPECT_EQ(
+      Errors("vary push.1.start uniform 0.1 s .. 0.5 s samples 10 seed 1\n"
+             "vary push.1.magnitude uniform 10 N .. 50 N samples 20 seed 2\n"),
+      R"(t.fall:4:6: error: uniform lines are zipped by sample index and need the same number of samples: 20 here, 10 at line 3
   vary push.1.magnitude uniform 10 N .. 50 N samples 20 seed 2
        ^~~~~~~~~~~~~~~~
   hint: give every uniform line the same 'samples'
@@ -178,8 +182,9 @@ TEST(VaryDiagnostic, MissingStep) {
 }
 
 TEST(VaryDiagnostic, UnknownForm) {
-  EXPECT_EQ(Errors("vary push.1.start between 0.1 s\n"),
-            R"(t.fall:3:19: error: expected 'from', 'in' or 'uniform' after 'push.1.start', got 'between'
+  EXPECT_EQ(
+      Errors("vary push.1.start between 0.1 s\n"),
+      R"(t.fall:3:19: error: expected 'from', 'in' or 'uniform' after 'push.1.start', got 'between'
   vary push.1.start between 0.1 s
                     ^~~~~~~
   hint: syntax: vary KEY from A to B step S | vary KEY in {v1, v2, ...} | vary KEY uniform A .. B samples N seed S

@@ -13,7 +13,8 @@ namespace {
 const std::string kPush = "push torso force (30, 40, -5) N at 0.5 s for 0.1 s\n";
 
 TEST(Vary, RangeInTheUnitWritten) {
-  const Scenario s = dsl_test::MustParse(kPush + "vary push.1.start from 100 ms to 300 ms step 50 ms\n");
+  const Scenario s =
+      dsl_test::MustParse(kPush + "vary push.1.start from 100 ms to 300 ms step 50 ms\n");
   ASSERT_EQ(s.variations.size(), 1u);
   const Variation& v = s.variations[0];
   EXPECT_EQ(v.key, "push.1.start");
@@ -53,8 +54,8 @@ TEST(Vary, ListKeepsTheValuesAsWritten) {
 }
 
 TEST(Vary, UniformSamples) {
-  const Scenario s = dsl_test::MustParse(
-      kPush + "vary push.1.start uniform 0.1 s .. 0.4 s samples 8 seed 42\n");
+  const Scenario s =
+      dsl_test::MustParse(kPush + "vary push.1.start uniform 0.1 s .. 0.4 s samples 8 seed 42\n");
   ASSERT_EQ(s.variations.size(), 1u);
   const Variation& v = s.variations[0];
   EXPECT_EQ(v.form, Variation::Form::kUniform);
@@ -65,8 +66,9 @@ TEST(Vary, UniformSamples) {
 }
 
 TEST(Vary, DerivedPushKeysKeepTheBaseForce) {
-  const Scenario s = dsl_test::MustParse(kPush + "vary push.1.magnitude in {100 N, 200 N}\n"
-                                                 "vary push.1.direction in {0 deg, 90 deg}\n");
+  const Scenario s = dsl_test::MustParse(kPush +
+                                         "vary push.1.magnitude in {100 N, 200 N}\n"
+                                         "vary push.1.direction in {0 deg, 90 deg}\n");
   ASSERT_EQ(s.variations.size(), 2u);
   EXPECT_EQ(s.variations[0].derived, Variation::Derived::kPushMagnitude);
   EXPECT_EQ(s.variations[1].derived, Variation::Derived::kPushDirection);
@@ -94,8 +96,7 @@ TEST(Vary, CommandLineVaryComesAfterTheFile) {
 }
 
 TEST(Vary, LineContinuation) {
-  const Scenario s =
-      dsl_test::MustParse(kPush + "vary push.1.start \\\n  in {0.1 s, 0.2 s}\n");
+  const Scenario s = dsl_test::MustParse(kPush + "vary push.1.start \\\n  in {0.1 s, 0.2 s}\n");
   ASSERT_EQ(s.variations.size(), 1u);
   EXPECT_EQ(s.variations[0].count, 2u);
 }

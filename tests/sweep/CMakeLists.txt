@@ -7,7 +7,10 @@ find_package(ZLIB REQUIRED)
 add_executable(sweep_unit_tests sweep_plan_test.cc sweep_merge_test.cc)
 target_link_libraries(sweep_unit_tests
   PRIVATE ukemi_dsl_sweep ZLIB::ZLIB fmt::fmt GTest::gtest_main ukemi_warnings)
-gtest_discover_tests(sweep_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "unit;sweep")
+# gtest_add_tests (not _discover_): the test names are known at configure time, so that every
+# label sticks (gtest_discover_tests keeps only the first of a list).
+gtest_add_tests(TARGET sweep_unit_tests TEST_LIST _sweep_unit)
+set_tests_properties(${_sweep_unit} PROPERTIES LABELS "unit;sweep")
 
 if(NOT TARGET ukemi)
   return()
@@ -18,11 +21,10 @@ target_compile_definitions(sweep_e2e_tests PRIVATE
 target_link_libraries(sweep_e2e_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main
   ukemi_warnings)
 add_dependencies(sweep_e2e_tests ukemi)
-gtest_discover_tests(sweep_e2e_tests DISCOVERY_TIMEOUT 30
-  PROPERTIES TIMEOUT 300 LABELS "e2e;sweep;long")
+gtest_add_tests(TARGET sweep_e2e_tests TEST_LIST _sweep_e2e)
+set_tests_properties(${_sweep_e2e} PROPERTIES TIMEOUT 300 LABELS "e2e;sweep;long")
 
 add_test(NAME sweep.slurm_array_job
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:ukemi>
           ${CMAKE_CURRENT_BINARY_DIR}/slurm)
-set_tests_properties(sweep.slurm_array_job PROPERTIES TIMEOUT 300 LABELS "e2e;sweep;slurm;long"
-  RUN_SERIAL TRUE)
+set_tests_properties(sweep.slurm_array_job PROPERTIES TIMEOUT 300 LABELS "e2e;sweep;slurm;long")

@@ -1,9 +1,8 @@
 // `ukemi sweep` and `ukemi merge` end to end, on tests/sweep/small_push_sweep.fall shortened to
 // 0.3 s (12 runs, about 3 s of CPU): sharded through GNU parallel == unsharded, resume after
 // SIGINT, refusing mixed sweeps, missing runs, `ukemi check`'s run count.
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -52,9 +52,9 @@ class SweepTest : public ::testing::Test {
   /// Runs a shell command line, capturing stdout and stderr.
   Result Shell(const std::string& command) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const int status = std::system((command + " >" + Quote(out.string()) + " 2>" +
-                                    Quote(err.string()) + " </dev/null")
-                                       .c_str());
+    const int status = std::system(
+        (command + " >" + Quote(out.string()) + " 2>" + Quote(err.string()) + " </dev/null")
+            .c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.out = Read(out);
@@ -98,8 +98,8 @@ TEST_F(SweepTest, ShardedThroughGnuParallelEqualsUnsharded) {
   const Result parallel = Shell("parallel --halt never -j 2 " + shard + " ::: 0 1 2 3");
   EXPECT_EQ(parallel.code, 4) << parallel.err;  // Every shard holds a failing run: 4 exit 1.
   for (int k = 0; k < 4; ++k) {
-    const std::string status = Read(dir_ / ("shard" + std::to_string(k)) /
-                                    ("shard-" + std::to_string(k) + "-of-4.json"));
+    const std::string status =
+        Read(dir_ / ("shard" + std::to_string(k)) / ("shard-" + std::to_string(k) + "-of-4.json"));
     EXPECT_NE(status.find("\"complete\": true"), std::string::npos) << status;
     EXPECT_FALSE(fs::exists(dir_ / ("shard" + std::to_string(k)) / "sweep.csv"));
   }
@@ -176,8 +176,8 @@ TEST_F(SweepTest, ResumesAfterCtrlC) {
 TEST_F(SweepTest, MergeRefusesMixedSweepsAndReportsMissingRuns) {
   // One run each (shard 0/12 and 1/12) of two sweeps that differ in a --set.
   ASSERT_EQ(Ukemi(Sweep({"--quiet", "--shard", "0/12", "--out", Path("a")})).code, 0);
-  const Result b = Ukemi({"sweep", kScene, "--set", "duration=0.25s", "--set",
-                          "push.1.start=0.05s", "--quiet", "--shard", "1/12", "--out", Path("b")});
+  const Result b = Ukemi({"sweep", kScene, "--set", "duration=0.25s", "--set", "push.1.start=0.05s",
+                          "--quiet", "--shard", "1/12", "--out", Path("b")});
   ASSERT_EQ(b.code, 0) << b.err;
   const Result mixed = Ukemi({"merge", Path("a"), Path("b")});
   EXPECT_EQ(mixed.code, 2);
@@ -200,9 +200,9 @@ TEST_F(SweepTest, MergeRefusesMixedSweepsAndReportsMissingRuns) {
   EXPECT_EQ(j["missing"].size(), 11u);
 
   // The folder of one sweep does not take the runs of another.
-  const Result other = Ukemi({"sweep", kScene, "--set", "duration=0.25s", "--set",
-                              "push.1.start=0.05s", "--quiet", "--shard", "0/12", "--out",
-                              Path("a")});
+  const Result other =
+      Ukemi({"sweep", kScene, "--set", "duration=0.25s", "--set", "push.1.start=0.05s", "--quiet",
+             "--shard", "0/12", "--out", Path("a")});
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("holds a run of another sweep"), std::string::npos) << other.err;
 }
@@ -233,9 +233,9 @@ TEST_F(SweepTest, NothingToSweepAndBadShard) {
   EXPECT_NE(shard.err.find("--shard expects K/N with 0 <= K < N (e.g. 3/100), got '4/4'"),
             std::string::npos);
   // --vary alone makes a plain scene a sweep: 2 runs, one in shard 1/2.
-  const Result vary = Ukemi({"sweep", plain, "--set", "duration=0.3s", "--set",
-                             "push.1.start=0.05s", "--vary", "push.1.magnitude in {40 N, 80 N}",
-                             "--shard", "1/2", "--out", Path("v")});
+  const Result vary =
+      Ukemi({"sweep", plain, "--set", "duration=0.3s", "--set", "push.1.start=0.05s", "--vary",
+             "push.1.magnitude in {40 N, 80 N}", "--shard", "1/2", "--out", Path("v")});
   EXPECT_EQ(vary.code, 0) << vary.err;
   EXPECT_TRUE(fs::exists(dir_ / "v" / "runs" / "1" / "run.json"));
   EXPECT_FALSE(fs::exists(dir_ / "v" / "runs" / "0"));

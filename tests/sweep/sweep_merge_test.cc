@@ -143,7 +143,8 @@ TEST(SweepMerge, JunitHasOneCasePerRun) {
       << xml;
   EXPECT_NE(xml.find("name=\"run 0: push.1.magnitude=100 N, push.1.direction=0 deg\"/>"),
             std::string::npos);
-  EXPECT_NE(xml.find("expect imu peak &lt; 8 g (line 5): measured 30\n</failure>"), std::string::npos)
+  EXPECT_NE(xml.find("expect imu peak &lt; 8 g (line 5): measured 30\n</failure>"),
+            std::string::npos)
       << xml;
   EXPECT_NE(xml.find("name=\"run 11\">\n      <error message=\"missing"), std::string::npos);
 }
@@ -188,9 +189,10 @@ size_t CheckPng(const std::string& png, uint32_t& width, uint32_t& height) {
   }
   std::string raw(size_t(width) * height * 3 + height, '\0');
   uLongf size = static_cast<uLongf>(raw.size());
-  EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
-                       reinterpret_cast<const Bytef*>(idat.data()), static_cast<uLong>(idat.size())),
-            Z_OK);
+  EXPECT_EQ(
+      uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
+                 reinterpret_cast<const Bytef*>(idat.data()), static_cast<uLong>(idat.size())),
+      Z_OK);
   return size;
 }
 

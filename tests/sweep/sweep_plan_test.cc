@@ -1,12 +1,13 @@
 // The runs of a sweep (dsl/sweep/sweep_plan.h): product order, zipped uniform lines, derived
 // push keys folded into one force, generated values, and the sweep identity.
+#include "dsl/sweep/sweep_plan.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
 #include "dsl/sweep/shard.h"
-#include "dsl/sweep/sweep_plan.h"
 
 namespace ukemi {
 namespace {
@@ -47,7 +48,8 @@ Variation Uniform(const std::string& key, double low, double high, size_t count,
 }
 
 TEST(SweepPlan, CartesianProductLastLineFastest) {
-  const SweepPlan plan({List("a", {"1", "2"}, {1, 2}), List("b", {"x", "y", "z"}, {NAN, NAN, NAN})});
+  const SweepPlan plan(
+      {List("a", {"1", "2"}, {1, 2}), List("b", {"x", "y", "z"}, {NAN, NAN, NAN})});
   ASSERT_EQ(plan.runs(), 6u);
   std::vector<std::string> seen;
   for (size_t i = 0; i < plan.runs(); ++i) {
@@ -128,7 +130,8 @@ TEST(SweepPlan, DerivedPushKeysMakeOneForce) {
 TEST(SweepPlan, IdDependsOnTheSweepNotOnThePath) {
   const SweepPlan a({List("a", {"1", "2"}, {1, 2})});
   const SweepPlan b({List("a", {"1", "3"}, {1, 3})});
-  EXPECT_EQ(a.Id("s", {}, "stiff"), SweepPlan({List("a", {"1", "2"}, {1, 2})}).Id("s", {}, "stiff"));
+  EXPECT_EQ(a.Id("s", {}, "stiff"),
+            SweepPlan({List("a", {"1", "2"}, {1, 2})}).Id("s", {}, "stiff"));
   EXPECT_NE(a.Id("s", {}, "stiff"), b.Id("s", {}, "stiff"));
   EXPECT_NE(a.Id("s", {}, "stiff"), a.Id("s", {{"duration", "1 s"}}, "stiff"));
   EXPECT_NE(a.Id("s", {}, "stiff"), a.Id("s", {}, "none"));
