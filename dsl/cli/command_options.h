@@ -21,10 +21,10 @@ struct CommandOptions {
   std::string junit;                     ///< --junit FILE (run).
   bool quiet = false;
   int jobs = 1;
-  std::vector<std::string> variations;  ///< --vary 'KEY ...' (sweep, check, run).
-  std::uint64_t max_runs = 1000000;     ///< --max-runs N
-  std::string shard;                    ///< --shard K/N (sweep), as written.
-  std::string metric = "imu_peak_mps2"; ///< --metric NAME (sweep, merge): the map's metric.
+  std::vector<std::string> variations;   ///< --vary 'KEY ...' (sweep, check, run).
+  std::uint64_t max_runs = 1000000;      ///< --max-runs N
+  std::string shard;                     ///< --shard K/N (sweep), as written.
+  std::string metric = "imu_peak_mps2";  ///< --metric NAME (sweep, merge): the map's metric.
 };
 
 /// ParseOptions for these flags (overrides, strategy, RobotSearchDirs()). Returns nullopt and

@@ -157,14 +157,12 @@ std::optional<OverrideApplier::Target> OverrideApplier::Resolve(
   target.property = joint && segs.size() == 2 ? "angle" : segs.back().text;
   target.clause = FindClause(*spec, target.property);
   std::vector<std::string> keys = Keys(*spec);
-  const bool is_extra =
-      !spec->singular && !joint &&
-      std::find(extra.begin(), extra.end(), target.property) != extra.end();
+  const bool is_extra = !spec->singular && !joint &&
+                        std::find(extra.begin(), extra.end(), target.property) != extra.end();
   if (!spec->singular && !joint) keys.insert(keys.end(), extra.begin(), extra.end());
   if (is_extra) {
     target.clause = nullptr;
-  } else if (!target.clause ||
-             std::find(keys.begin(), keys.end(), target.property) == keys.end()) {
+  } else if (!target.clause || std::find(keys.begin(), keys.end(), target.property) == keys.end()) {
     reporter_.Error(segs.back().where,
                     "unknown property '" + target.property + "' for '" + keyword + "'",
                     SuggestOrList(target.property, keys, "'" + keyword + "' has"));
