@@ -23,6 +23,7 @@ struct CommandOptions {
   int jobs = 1;
   std::vector<std::string> variations;   ///< --vary 'KEY ...' (sweep, check, run).
   std::uint64_t max_runs = 1000000;      ///< --max-runs N
+  bool no_timeseries = false;            ///< --no-timeseries (sweep)
   std::string shard;                     ///< --shard K/N (sweep), as written.
   std::string metric = "imu_peak_mps2";  ///< --metric NAME (sweep, merge): the map's metric.
 };

@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("-s,--strategy", sweep.strategy, "Replace the scenario's strategy");
   sweep_cmd->add_option("--shard", sweep.shard, "Run only the K-th of N slices (0 <= K < N)")
       ->type_name("K/N");
+  sweep_cmd->add_flag("--no-timeseries", sweep.no_timeseries,
+                      "Keep no timeseries.csv per run (about 2 MB per simulated second each)");
   sweep_cmd->add_option("--metric", sweep.metric, "Metric of the map (default imu_peak_mps2)");
   AddCommon(*sweep_cmd, sweep);
 

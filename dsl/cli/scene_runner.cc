@@ -86,7 +86,8 @@ void WriteOutputs(const Recording& rec, const RobotDescription& robot,
   const std::filesystem::path dir(settings.out_dir);
   try {
     WriteSummaryJson((dir / "summary.json").string(), out.report);
-    WriteTimeseriesCsv((dir / "timeseries.csv").string(), rec, &robot);
+    if (settings.write_timeseries)
+      WriteTimeseriesCsv((dir / "timeseries.csv").string(), rec, &robot);
     WriteJunitXml((dir / "junit.xml").string(), {out.report});
     out.out_dir = settings.out_dir;
   } catch (const std::exception& e) {

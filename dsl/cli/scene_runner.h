@@ -34,6 +34,7 @@ struct SceneRunSettings {
   std::string video_path;  ///< MP4 to render; empty: none.
   std::vector<double> snapshot_times_s;  ///< PNGs to render into out_dir, besides the scenario's.
   bool keep_recording = false;           ///< Keep the recording and robot in the outcome.
+  bool write_timeseries = true;          ///< false: no timeseries.csv (`sweep --no-timeseries`).
 };
 
 /// What happened to one scene.

@@ -49,7 +49,7 @@ RunRecord BaseRecord(const SweepPlan& plan, const std::string& id, const std::st
 }
 
 RunResult RunOne(const std::string& scene, const ParseOptions& base, const SweepPlan& plan,
-                 RunRecord record, const std::string& dir, ProgressBar& silent) {
+                 RunRecord record, const std::string& dir, bool timeseries, ProgressBar& silent) {
   ParseOptions options = base;
   for (auto& set : plan.Overrides(record.index)) options.overrides.push_back(std::move(set));
   const ParsedScene parsed = ParseScene(scene, options);
@@ -63,6 +63,7 @@ RunResult RunOne(const std::string& scene, const ParseOptions& base, const Sweep
   } else {
     SceneRunSettings settings;
     settings.out_dir = dir;
+    settings.write_timeseries = timeseries;
     const SceneOutcome outcome = RunScene(parsed, settings, silent);
     record.exit_code = static_cast<int>(outcome.code);
     record.passed = outcome.code == ExitCode::kOk;
@@ -191,7 +192,8 @@ ExitCode SweepCommand(const CommandOptions& options) {
         if (InterruptRequested()) return;
         const size_t i = todo[k];
         const std::string dir = (fs::path(out) / "runs" / std::to_string(i)).string();
-        results[k] = RunOne(scene, *parse, plan, BaseRecord(plan, id, name, i), dir, silent);
+        results[k] = RunOne(scene, *parse, plan, BaseRecord(plan, id, name, i), dir,
+                            !options.no_timeseries, silent);
       },
       [&](size_t k) {
         const RunResult& r = results[k];

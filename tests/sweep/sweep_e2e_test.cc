@@ -233,11 +233,13 @@ TEST_F(SweepTest, NothingToSweepAndBadShard) {
   EXPECT_NE(shard.err.find("--shard expects K/N with 0 <= K < N (e.g. 3/100), got '4/4'"),
             std::string::npos);
   // --vary alone makes a plain scene a sweep: 2 runs, one in shard 1/2.
-  const Result vary =
-      Ukemi({"sweep", plain, "--set", "duration=0.3s", "--set", "push.1.start=0.05s", "--vary",
-             "push.1.magnitude in {40 N, 80 N}", "--shard", "1/2", "--out", Path("v")});
+  const Result vary = Ukemi({"sweep", plain, "--set", "duration=0.3s", "--set",
+                             "push.1.start=0.05s", "--vary", "push.1.magnitude in {40 N, 80 N}",
+                             "--shard", "1/2", "--no-timeseries", "--out", Path("v")});
   EXPECT_EQ(vary.code, 0) << vary.err;
   EXPECT_TRUE(fs::exists(dir_ / "v" / "runs" / "1" / "run.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "v" / "runs" / "1" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "v" / "runs" / "1" / "timeseries.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "v" / "runs" / "0"));
 }
 
