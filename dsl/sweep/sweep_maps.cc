@@ -118,7 +118,8 @@ Image Draw(const Axis& x, const Axis* y, const std::vector<Rgb>& colors, const s
   for (const auto& [c, text] : legend) legend_w = std::max(legend_w, 16 + Image::TextWidth(text));
   const int left = 16 + ylabel, top = 24 + (y ? th + 8 : 0);
   const int width = std::max(left + nx * cw + 24 + legend_w + 16, Image::TextWidth(title) + 32);
-  const int height = top + ny * ch + 8 + th + 10 + th + 16;
+  const int legend_h = static_cast<int>(legend.size()) * (th + 8);
+  const int height = std::max(top + ny * ch + 8 + th + 10 + th + 16, top + legend_h + 8);
   Image img(width, height, kWhite);
   img.Text(16, 8, title, kBlack);
   for (int j = 0; j < ny; ++j)

@@ -226,3 +226,38 @@ TEST(SweepMaps, OneMapPerKindForTwoKeys) {
 
 }  // namespace
 }  // namespace ukemi
+
+namespace ukemi {
+namespace {
+
+TEST(SweepMaps, ManyValuesAreBinned) {
+  TempDir tmp;
+  SyntheticSweep sweep;
+  sweep.magnitudes = 300;  // 300 distinct magnitudes on one axis: 200 bins.
+  sweep.directions = 1;
+  sweep.WriteAll(tmp.Sub("a"));
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  const std::vector<std::string> files = WriteSweepMaps(tmp.Sub("a"), *results, "imu_peak_mps2");
+  ASSERT_EQ(files.size(), 2u);
+  uint32_t w = 0, h = 0;
+  const size_t inflated = CheckPng(Read(files[0]), w, h);
+  EXPECT_EQ(inflated, size_t(w) * h * 3 + h);
+  EXPECT_GE(w, 200u * 3);  // 200 cells of at least 3 px.
+}
+
+TEST(SweepMaps, NoMapsForThreeKeys) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  std::string error;
+  auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  results->keys.push_back("ground.friction");
+  results->units.push_back("");
+  EXPECT_TRUE(WriteSweepMaps(tmp.Sub("a"), *results, "imu_peak_mps2").empty());
+}
+
+}  // namespace
+}  // namespace ukemi
