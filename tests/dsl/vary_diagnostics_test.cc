@@ -119,6 +119,14 @@ TEST(VaryDiagnostic, ZeroSamples) {
 )");
 }
 
+TEST(VaryDiagnostic, SeedTooLarge) {
+  EXPECT_EQ(Errors("vary push.1.start uniform 0.1 s .. 0.5 s samples 2 seed 100000000000\n"),
+            R"(t.fall:3:57: error: integer '100000000000' is too large
+  vary push.1.start uniform 0.1 s .. 0.5 s samples 2 seed 100000000000
+                                                          ^~~~~~~~~~~~
+)");
+}
+
 TEST(VaryDiagnostic, RangeOverAVector) {
   EXPECT_EQ(
       Errors("vary push.1.force from 1 N to 2 N step 1 N\n"),
