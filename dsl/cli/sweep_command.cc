@@ -63,8 +63,9 @@ RunResult RunOne(const std::string& scene, const ParseOptions& base, const Sweep
   } else {
     SceneRunSettings settings;
     settings.out_dir = dir;
-    settings.write_timeseries = timeseries;
     const SceneOutcome outcome = RunScene(parsed, settings, silent);
+    std::error_code ec;
+    if (!timeseries) fs::remove(fs::path(dir) / "timeseries.csv", ec);  // --no-timeseries
     record.exit_code = static_cast<int>(outcome.code);
     record.passed = outcome.code == ExitCode::kOk;
     record.messages = outcome.messages;

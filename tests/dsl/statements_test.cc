@@ -97,6 +97,11 @@ TEST(Robot, GainScaleAndImu) {
   EXPECT_EQ(s.robot_names[0].name, "chest_imu");
 }
 
+TEST(Robot, EffortScale) {
+  EXPECT_EQ(MustParse("robot effort scale 3\n").world.robot.effort_scale, 3.0);
+  EXPECT_EQ(MustParse("robot gain scale 2\n").world.robot.effort_scale, 1.0);
+}
+
 TEST(Robot, Material) {
   const Material m =
       MustParse(
@@ -131,6 +136,16 @@ TEST(Joint, VelocityAndGains) {
   EXPECT_NEAR(s.world.robot.joint_velocity.at("R_KNEE_P"), std::numbers::pi, 1e-12);
   EXPECT_EQ(s.world.robot.gains.at("R_KNEE_P").K, 400);
   EXPECT_EQ(s.world.robot.gains.at("R_KNEE_P").B, 20);
+  EXPECT_TRUE(s.joint_overrides.empty());
+}
+
+TEST(Joint, ArmatureOfARevoluteOrAPrismaticJoint) {
+  const Scenario s = MustParse("joint R_KNEE_P armature 0.13 kg*m^2\njoint slider armature 2 kg\n");
+  EXPECT_EQ(s.world.robot.armature.at("R_KNEE_P"), 0.13);
+  EXPECT_EQ(s.world.robot.armature.at("slider"), 2.0);
+  ASSERT_EQ(s.robot_names.size(), 2u);
+  EXPECT_EQ(s.robot_names[0].kind, RobotNameRef::Kind::kRevoluteJoint);
+  EXPECT_EQ(s.robot_names[1].kind, RobotNameRef::Kind::kPrismaticJoint);
   EXPECT_TRUE(s.joint_overrides.empty());
 }
 
@@ -327,6 +342,25 @@ TEST(Controller, LandingWeightsMpcAnticipation) {
   EXPECT_DOUBLE_EQ(c.mpc_step_s, 0.01);
   EXPECT_FALSE(c.impact_anticipation);
   EXPECT_DOUBLE_EQ(MustParse("controller mpc step 20 ms\n").controller.mpc_step_s, 0.02);
+}
+
+TEST(Controller, External) {
+  const ControllerSpec c = MustParse("controller external crouch_on_tilt period 2 ms\n").controller;
+  EXPECT_EQ(c.strategy, "external");
+  EXPECT_EQ(c.external, "crouch_on_tilt");
+  EXPECT_DOUBLE_EQ(c.period_s, 0.002);
+  EXPECT_EQ(c.external_where.line, 2);
+  EXPECT_EQ(c.external_where.column, 21);
+  EXPECT_EQ(c.external_source_line, "controller external crouch_on_tilt period 2 ms");
+}
+
+TEST(Controller, LaterStrategyReplacesExternal) {
+  const ControllerSpec c = MustParse("controller external mine\ncontroller stiff\n").controller;
+  EXPECT_EQ(c.strategy, "stiff");
+  EXPECT_EQ(c.external, "");
+  const ControllerSpec e = MustParse("controller stiff\ncontroller external mine\n").controller;
+  EXPECT_EQ(e.strategy, "external");
+  EXPECT_EQ(e.external, "mine");
 }
 
 TEST(Controller, DefaultsAreNone) {
