@@ -17,6 +17,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg libmujoco-dev
   dpkg-dev file
+  zlib1g-dev parallel slurm-wlm munge
 )
 
 missing=()
