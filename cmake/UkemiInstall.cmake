@@ -49,6 +49,7 @@ set(UKEMI_PUBLIC_DATA_HEADERS
   engine/world/world_spec.h
   engine/render/video_spec.h
   dsl/scenario.h
+  dsl/variation.h
   dsl/expect/expectation_result.h
   dsl/expect/metrics.h
   dsl/report/run_report.h

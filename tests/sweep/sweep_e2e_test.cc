@@ -222,7 +222,7 @@ TEST_F(SweepTest, CheckPrintsTheRunCountAndVaryOnTheCommandLine) {
 }
 
 TEST_F(SweepTest, NothingToSweepAndBadShard) {
-  const std::string plain = UKEMI_TEST_SOURCE_DIR "/scenes/small_push.fall";
+  const std::string plain = UKEMI_TEST_SOURCE_DIR "/tests/sweep/small_push_plain.fall";
   const Result none = Ukemi({"sweep", plain, "--out", Path("x")});
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("error: nothing to sweep: the scenario has no 'vary' line"),
