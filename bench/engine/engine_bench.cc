@@ -110,7 +110,7 @@ struct UkemiVariant {
 };
 
 std::vector<UkemiVariant> UkemiVariants() {
-  const SimulationSettings base;  // SemiExplicitEuler2, accuracy 1e-4, v_t 0.05, record 1 ms.
+  const SimulationSettings base;  // SemiExplicitEuler2, accuracy 1e-3, steps <= 5 ms, v_t 0.05, record 1 ms.
   auto with = [&](auto change) {
     SimulationSettings s = base;
     change(s);
