@@ -69,8 +69,9 @@ int main(int argc, char** argv) {
       work = argv[i + 1];
   }
   const std::string ukemi = UKEMI_EXE;
-  // 100 runs of small_push, each 0.3 s simulated: the push magnitude from 10 N to 1000 N.
-  const std::string sweep = ukemi + " sweep " UKEMI_SOURCE_DIR "/scenes/small_push.fall" +
+  // 100 runs of small_push (tests/sweep/small_push_plain.fall: scenes/small_push.fall asserts
+  // rest at 3 s, which 0.3 s runs cannot reach), each 0.3 s simulated: 10 N to 1000 N.
+  const std::string sweep = ukemi + " sweep " UKEMI_SOURCE_DIR "/tests/sweep/small_push_plain.fall" +
                             " --set duration=0.3s --set push.1.start=0.05s"
                             " --vary 'push.1.magnitude from 10 N to 1000 N step 10 N' --quiet";
   std::printf("sweep_bench: 100-run sweep (small_push, 0.3 s each), %d repetitions\n", repetitions);
