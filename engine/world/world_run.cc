@@ -347,7 +347,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
     y_prev = s.getY();
     ydot_prev = s.getYDot();
   };
-  auto Interpolated = [&](const SimTK::State& s, double t) -> const SimTK::State& {
+  auto interpolated = [&](const SimTK::State& s, double t) -> const SimTK::State& {
     system.realize(s, SimTK::Stage::Acceleration);
     const double h = s.getTime() - t_prev;
     const double x = (t - t_prev) / h;
@@ -425,7 +425,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
         if (!why.empty()) throw RuntimeFailure(s.getTime(), why);
         check_step(s);
         while (next_record < s.getTime() - eps) {
-          sample(Interpolated(s, next_record));
+          sample(interpolated(s, next_record));
           next_record = static_cast<double>(++record_index) * sim.record_period_s;
         }
         if (s.getTime() < hard_stop - eps) remember_step(s);
