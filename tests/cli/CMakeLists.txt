@@ -15,6 +15,7 @@ gtest_discover_tests(ukemi_cli_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 
 if(TARGET ukemi)
   add_executable(ukemi_cli_e2e_tests cli_e2e_test.cc)
+  target_include_directories(ukemi_cli_e2e_tests PRIVATE ${UKEMI_SOURCE_DIR})
   target_compile_definitions(ukemi_cli_e2e_tests PRIVATE
     UKEMI_EXE="$<TARGET_FILE:ukemi>"
     UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}")

@@ -10,26 +10,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/common/process_output.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string Quote(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using Result = ukemi::test::ProcessResult;
+using ukemi::test::ShellQuote;
+std::string Read(const fs::path& path) { return ukemi::test::ReadWholeFile(path); }
+std::string Quote(const std::string& arg) { return ShellQuote(arg); }
 
 class CliTest : public ::testing::Test {
  protected:

@@ -16,6 +16,7 @@ if(NOT TARGET ukemi)
   return()
 endif()
 add_executable(sweep_e2e_tests sweep_e2e_test.cc)
+target_include_directories(sweep_e2e_tests PRIVATE ${UKEMI_SOURCE_DIR})
 target_compile_definitions(sweep_e2e_tests PRIVATE
   UKEMI_EXE="$<TARGET_FILE:ukemi>" UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
 target_link_libraries(sweep_e2e_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main

@@ -15,26 +15,15 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/common/process_output.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string Quote(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using Result = ukemi::test::ProcessResult;
+using ukemi::test::ShellQuote;
+std::string Read(const fs::path& path) { return ukemi::test::ReadWholeFile(path); }
+std::string Quote(const std::string& arg) { return ShellQuote(arg); }
 
 const std::string kScene = UKEMI_TEST_SOURCE_DIR "/tests/sweep/small_push_sweep.fall";
 const std::vector<std::string> kShort = {"--set", "duration=0.3s", "--set", "push.1.start=0.05s"};
