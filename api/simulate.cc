@@ -129,16 +129,23 @@ bool Prepare(const LoadedScene& scene, const RunOptions& options, Prepared& p, R
   return true;
 }
 
+/// The shared start of Check and Simulate: an invalid scene or one that cannot be prepared
+/// leaves `result` invalid and returns false.
+bool Begin(const LoadedScene& scene, const RunOptions& options, Prepared& p, RunResult& result) {
+  result = BaseResult(scene, options);
+  if (!scene.ok()) {
+    MakeInvalid(result, {});
+    return false;
+  }
+  return Prepare(scene, options, p, result);
+}
+
 }  // namespace
 
 RunResult Check(const LoadedScene& scene, const RunOptions& options) {
-  RunResult result = BaseResult(scene, options);
-  if (!scene.ok()) {
-    MakeInvalid(result, {});
-    return result;
-  }
+  RunResult result;
   Prepared p;
-  if (!Prepare(scene, options, p, result)) return result;
+  if (!Begin(scene, options, p, result)) return result;
   p.owned_hook.reset();
   p.world.reset();
   result.robot = std::move(p.robot);
@@ -147,13 +154,9 @@ RunResult Check(const LoadedScene& scene, const RunOptions& options) {
 }
 
 RunResult Simulate(const LoadedScene& scene, const RunOptions& options) {
-  RunResult result = BaseResult(scene, options);
-  if (!scene.ok()) {
-    MakeInvalid(result, {});
-    return result;
-  }
+  RunResult result;
   Prepared p;
-  if (!Prepare(scene, options, p, result)) return result;
+  if (!Begin(scene, options, p, result)) return result;
 
   result.simulated = true;
   bool stopped = false;

@@ -16,9 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = ukemi::test::ProcessResult;
+using ukemi::test::ReadWholeFile;
 using ukemi::test::ShellQuote;
-std::string Read(const fs::path& path) { return ukemi::test::ReadWholeFile(path); }
-std::string Quote(const std::string& arg) { return ShellQuote(arg); }
 
 class CliTest : public ::testing::Test {
  protected:
@@ -30,15 +29,15 @@ class CliTest : public ::testing::Test {
   }
 
   Result Ukemi(const std::vector<std::string>& args) const {
-    std::string command = Quote(UKEMI_EXE);
-    for (const std::string& a : args) command += " " + Quote(a);
+    std::string command = ShellQuote(UKEMI_EXE);
+    for (const std::string& a : args) command += " " + ShellQuote(a);
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    command += " >" + Quote(out.string()) + " 2>" + Quote(err.string()) + " </dev/null";
+    command += " >" + ShellQuote(out.string()) + " 2>" + ShellQuote(err.string()) + " </dev/null";
     const int status = std::system(command.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Read(out);
-    r.err = Read(err);
+    r.out = ReadWholeFile(out);
+    r.err = ReadWholeFile(err);
     return r;
   }
 
@@ -49,7 +48,7 @@ class CliTest : public ::testing::Test {
   /// drop_1m.fall without its expectations, plus `extra` lines, in the test's folder; relative
   /// `include "..."` paths are made absolute so that they still resolve.
   fs::path DropSceneWith(const std::string& extra) const {
-    std::stringstream in(Read(Scene("drop_1m.fall")));
+    std::stringstream in(ReadWholeFile(Scene("drop_1m.fall")));
     std::string text;
     for (std::string line; std::getline(in, line);) {
       const size_t first = line.find_first_not_of(" \t");
@@ -75,7 +74,7 @@ TEST_F(CliTest, RunDropWritesTheThreeFilesAndExitsZero) {
   ASSERT_TRUE(fs::exists(out / "summary.json"));
   ASSERT_TRUE(fs::exists(out / "timeseries.csv"));
   ASSERT_TRUE(fs::exists(out / "junit.xml"));
-  const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(Read(out / "summary.json"));
+  const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(ReadWholeFile(out / "summary.json"));
   std::vector<std::string> keys;
   for (auto it = summary.begin(); it != summary.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "file", "strategy", "passed", "complete",
@@ -95,7 +94,7 @@ TEST_F(CliTest, RunDropWritesTheThreeFilesAndExitsZero) {
     for (auto it = e.begin(); it != e.end(); ++it) ek.push_back(it.key());
     EXPECT_EQ(ek, (std::vector<std::string>{"text", "line", "passed", "measured", "limit", "unit"}));
   }
-  std::stringstream csv(Read(out / "timeseries.csv"));
+  std::stringstream csv(ReadWholeFile(out / "timeseries.csv"));
   std::string header, row;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t_s,phase,", 0), 0u) << header;
@@ -117,14 +116,14 @@ TEST_F(CliTest, FailingExpectationExitsOneAndPointsAtItsLine) {
   const fs::path out = dir_ / "out";
   const Result r = Ukemi({"run", scene.string(), "--out", out.string()});
   ASSERT_EQ(r.code, 1) << r.out << r.err;
-  const nlohmann::json summary = nlohmann::json::parse(Read(out / "summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(ReadWholeFile(out / "summary.json"));
   EXPECT_EQ(summary["passed"], false);
   ASSERT_EQ(summary["expectations"].size(), 1u);
   EXPECT_EQ(summary["expectations"][0]["passed"], false);
   EXPECT_EQ(summary["expectations"][0]["unit"], "m/s^2");
   EXPECT_GT(summary["expectations"][0]["measured"].get<double>(), 9.0);
   EXPECT_NE(r.out.find("imu peak < 0.01 g"), std::string::npos) << r.out;
-  const std::string junit = Read(out / "junit.xml");
+  const std::string junit = ReadWholeFile(out / "junit.xml");
   EXPECT_NE(junit.find("<failure"), std::string::npos);
   EXPECT_NE(junit.find(scene.string() + ":"), std::string::npos) << junit;
 }
@@ -214,7 +213,7 @@ TEST_F(CliTest, CompareWritesOneFolderPerStrategyAndCompareJson) {
   EXPECT_TRUE(r.code == 0 || r.code == 1) << r.code << r.out << r.err;
   EXPECT_TRUE(fs::exists(out / "none" / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "stiff" / "summary.json"));
-  const nlohmann::json cmp = nlohmann::json::parse(Read(out / "compare.json"));
+  const nlohmann::json cmp = nlohmann::json::parse(ReadWholeFile(out / "compare.json"));
   ASSERT_EQ(cmp["runs"].size(), 2u);
   EXPECT_EQ(cmp["runs"][0]["strategy"], "none");
   EXPECT_EQ(cmp["runs"][1]["strategy"], "stiff");

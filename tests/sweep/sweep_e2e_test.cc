@@ -21,9 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = ukemi::test::ProcessResult;
+using ukemi::test::ReadWholeFile;
 using ukemi::test::ShellQuote;
-std::string Read(const fs::path& path) { return ukemi::test::ReadWholeFile(path); }
-std::string Quote(const std::string& arg) { return ShellQuote(arg); }
 
 const std::string kScene = UKEMI_TEST_SOURCE_DIR "/tests/sweep/small_push_sweep.fall";
 const std::vector<std::string> kShort = {"--set", "duration=0.3s", "--set", "push.1.start=0.05s"};
@@ -42,17 +41,17 @@ class SweepTest : public ::testing::Test {
   Result Shell(const std::string& command) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
     const int status = std::system(
-        (command + " >" + Quote(out.string()) + " 2>" + Quote(err.string()) + " </dev/null")
+        (command + " >" + ShellQuote(out.string()) + " 2>" + ShellQuote(err.string()) + " </dev/null")
             .c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Read(out);
-    r.err = Read(err);
+    r.out = ReadWholeFile(out);
+    r.err = ReadWholeFile(err);
     return r;
   }
   static std::string Command(const std::vector<std::string>& args) {
-    std::string command = Quote(UKEMI_EXE);
-    for (const std::string& a : args) command += " " + Quote(a);
+    std::string command = ShellQuote(UKEMI_EXE);
+    for (const std::string& a : args) command += " " + ShellQuote(a);
     return command;
   }
   Result Ukemi(const std::vector<std::string>& args) const { return Shell(Command(args)); }
@@ -88,25 +87,25 @@ TEST_F(SweepTest, ShardedThroughGnuParallelEqualsUnsharded) {
   EXPECT_EQ(parallel.code, 4) << parallel.err;  // Every shard holds a failing run: 4 exit 1.
   for (int k = 0; k < 4; ++k) {
     const std::string status =
-        Read(dir_ / ("shard" + std::to_string(k)) / ("shard-" + std::to_string(k) + "-of-4.json"));
+        ReadWholeFile(dir_ / ("shard" + std::to_string(k)) / ("shard-" + std::to_string(k) + "-of-4.json"));
     EXPECT_NE(status.find("\"complete\": true"), std::string::npos) << status;
     EXPECT_FALSE(fs::exists(dir_ / ("shard" + std::to_string(k)) / "sweep.csv"));
   }
   const Result merge = Ukemi({"merge", Path("shard0"), Path("shard1"), Path("shard2"),
                               Path("shard3"), "--out", Path("merged")});
   EXPECT_EQ(merge.code, 1) << merge.err;
-  const std::string csv = Read(dir_ / "whole" / "sweep.csv");
+  const std::string csv = ReadWholeFile(dir_ / "whole" / "sweep.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
-  EXPECT_EQ(Read(dir_ / "merged" / "sweep.csv"), csv);
+  EXPECT_EQ(ReadWholeFile(dir_ / "merged" / "sweep.csv"), csv);
 
-  const nlohmann::json j = nlohmann::json::parse(Read(dir_ / "merged" / "sweep.json"));
+  const nlohmann::json j = nlohmann::json::parse(ReadWholeFile(dir_ / "merged" / "sweep.json"));
   EXPECT_EQ(j["runs"], 12);
   EXPECT_EQ(j["complete"], true);
   EXPECT_EQ(j["passed"], 4);
   EXPECT_EQ(j["results"][4]["values"]["push.1.direction"], "90 deg");
   EXPECT_EQ(j["results"][4]["values"]["push.1.magnitude"], "600 N");
   EXPECT_EQ(j["push_boundaries"][0]["max_passed_N"], 200.0);
-  const std::string junit = Read(dir_ / "merged" / "junit.xml");
+  const std::string junit = ReadWholeFile(dir_ / "merged" / "junit.xml");
   EXPECT_NE(junit.find("<testsuites tests=\"12\" failures=\"8\" errors=\"0\">"), std::string::npos);
 }
 
@@ -135,14 +134,14 @@ TEST_F(SweepTest, ResumesAfterCtrlC) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_FALSE(fs::exists(dir_ / "s" / "sweep.csv"));
-  const std::string shard = Read(dir_ / "s" / "shard-0-of-1.json");
+  const std::string shard = ReadWholeFile(dir_ / "s" / "shard-0-of-1.json");
   EXPECT_NE(shard.find("\"complete\": false"), std::string::npos) << shard;
   size_t finished = 0;
   for (int i = 0; i < 12; ++i) {
     const fs::path run = dir_ / "s" / "runs" / std::to_string(i);
     if (!fs::exists(run / "run.json")) continue;
     ++finished;
-    const nlohmann::json summary = nlohmann::json::parse(Read(run / "summary.json"));
+    const nlohmann::json summary = nlohmann::json::parse(ReadWholeFile(run / "summary.json"));
     EXPECT_EQ(summary["complete"], true) << run;  // Finished runs are intact.
   }
   EXPECT_GE(finished, 3u);
@@ -158,8 +157,8 @@ TEST_F(SweepTest, ResumesAfterCtrlC) {
   EXPECT_EQ(fs::last_write_time(dir_ / "s" / "runs" / "0" / "run.json"), first_record);
   const Result fresh = Ukemi(Sweep({"--jobs", "2", "--quiet", "--out", Path("fresh")}));
   EXPECT_EQ(fresh.code, 1) << fresh.err;
-  EXPECT_EQ(Read(dir_ / "s" / "sweep.csv"), Read(dir_ / "fresh" / "sweep.csv"));
-  EXPECT_NE(Read(dir_ / "s" / "shard-0-of-1.json").find("\"complete\": true"), std::string::npos);
+  EXPECT_EQ(ReadWholeFile(dir_ / "s" / "sweep.csv"), ReadWholeFile(dir_ / "fresh" / "sweep.csv"));
+  EXPECT_NE(ReadWholeFile(dir_ / "s" / "shard-0-of-1.json").find("\"complete\": true"), std::string::npos);
 }
 
 TEST_F(SweepTest, MergeRefusesMixedSweepsAndReportsMissingRuns) {
@@ -184,7 +183,7 @@ TEST_F(SweepTest, MergeRefusesMixedSweepsAndReportsMissingRuns) {
                              "7, 8, 9, 10, 11"),
             std::string::npos)
       << missing.err;
-  const nlohmann::json j = nlohmann::json::parse(Read(dir_ / "a" / "sweep.json"));
+  const nlohmann::json j = nlohmann::json::parse(ReadWholeFile(dir_ / "a" / "sweep.json"));
   EXPECT_EQ(j["complete"], false);
   EXPECT_EQ(j["missing"].size(), 11u);
 
