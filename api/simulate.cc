@@ -9,6 +9,7 @@
 
 #include "dsl/cli/control_hook_factory.h"
 #include "dsl/expect/evaluate_expectations.h"
+#include "ukemi/data_dirs.h"
 #include "dsl/lang/parse.h"
 #include "dsl/lang/suggest.h"
 #include "engine/world/world.h"
@@ -52,9 +53,14 @@ void MakeInvalid(RunResult& result, const std::vector<Diagnostic>& more) {
 }
 
 /// The controller of `spec` for a run, or throws InputError at the scenario's controller.
-std::unique_ptr<ControlHook> MakeHook(const ControllerSpec& spec, const RobotModel& model,
+std::unique_ptr<ControlHook> MakeHook(const Scenario& scenario, const RobotModel& model,
                                       const RunOptions& options) {
-  if (spec.strategy != "external") return MakeControlHook(spec, model);
+  const ControllerSpec& spec = scenario.controller;
+  if (spec.strategy != "external") {
+    std::vector<std::string> robot_dirs;
+    for (const std::string& dir : DataDirs()) robot_dirs.push_back(dir + "/robots");
+    return MakeControlHook(scenario, model, robot_dirs);
+  }
   const ControllerRegistry* registry = options.controllers;
   const std::vector<std::string> names = registry ? registry->names() : std::vector<std::string>{};
   if (!registry || !registry->Contains(spec.external)) {
@@ -99,7 +105,7 @@ bool Prepare(const LoadedScene& scene, const RunOptions& options, Prepared& p, R
       if (options.hook) {
         p.hook = options.hook;
       } else {
-        p.owned_hook = MakeHook(p.scenario.controller, p.world->model(), options);
+        p.owned_hook = MakeHook(p.scenario, p.world->model(), options);
         p.hook = p.owned_hook.get();
       }
     }
@@ -188,6 +194,7 @@ RunResult Simulate(const LoadedScene& scene, const RunOptions& options) {
   report.expectations = EvaluateExpectations(p.scenario, rec, report.metrics, &*p.robot);
   for (const Diagnostic& d : p.robot->warnings) report.notes.push_back(d.message);
   report.notes.insert(report.notes.end(), rec.notes.begin(), rec.notes.end());
+  for (const ControllerLog::Event& e : rec.controller.events) report.controller_events.push_back({e.time_s, e.what});
 
   if (stopped && !rec.complete) {
     result.code = ExitCode::kInterrupted;

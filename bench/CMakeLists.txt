@@ -1,6 +1,7 @@
 find_package(benchmark CONFIG REQUIRED)
 add_subdirectory(engine)
 add_subdirectory(sweep)
+add_subdirectory(controller)
 if(TARGET ukemi_render)
   add_subdirectory(render)
 endif()

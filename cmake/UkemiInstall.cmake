@@ -14,7 +14,9 @@ set(UKEMI_INSTALL_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/ukemi)
 
 # The libraries behind ukemi::ukemi, exported as ukemi::<name without the ukemi_ prefix>.
 set(_ukemi_libs ukemi_builtin_controllers ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang
-    ukemi_controller ukemi_engine)
+    ukemi_controller ukemi_controller_fall ukemi_controller_wbc ukemi_controller_tasks
+    ukemi_controller_detection ukemi_controller_landing ukemi_controller_singularity
+    ukemi_controller_qp ukemi_engine)
 if(TARGET ukemi_render)
   list(APPEND _ukemi_libs ukemi_render)
 endif()
@@ -126,7 +128,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(_ukemi_dev_depends "libeigen3-dev, liburdfdom-dev, libassimp-dev, libtinyxml-dev, nlohmann-json3-dev, libfmt-dev, pkg-config")
+set(_ukemi_dev_depends "libeigen3-dev, liburdfdom-dev, libassimp-dev, libtinyxml-dev, nlohmann-json3-dev, libfmt-dev, pkg-config, libcgal-dev, libalglib-dev")
 if(TARGET ukemi_render)
   string(APPEND _ukemi_dev_depends ", libegl-dev, libgl-dev")
 endif()

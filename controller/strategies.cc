@@ -11,11 +11,13 @@ const std::vector<std::string>& KnownStrategies() {
   return kNames;
 }
 
-bool StrategyDetectsFalls(const std::string& /*strategy*/) { return false; }
+bool StrategyDetectsFalls(const std::string& strategy) { return strategy == "stiff"; }
 
 std::string DescribeStrategy(const std::string& strategy) {
   if (strategy == "none") return "none: no controller; servos hold the initial posture with the scenario's gains";
-  if (strategy == "stiff") return "stiff: servos hold the initial posture with the default stiff gains throughout (thesis §3.4 reference)";
+  if (strategy == "stiff")
+    return "stiff: the thesis's fall controller (detection, fall direction, landing search, posture reshaping "
+           "on a whole-body QP) with the default stiff gains kept through the impact (Fig. 3.14's reference)";
   return strategy + ": unknown";
 }
 

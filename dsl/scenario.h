@@ -18,8 +18,12 @@ namespace ukemi {
 struct ControllerSpec {
   std::string strategy = "none";  ///< One of KnownStrategies().
   double period_s = 0.005;
-  std::string detect_rule = "tilt";  ///< "tilt" | "com" (CoM projection leaves the support).
-  double detect_threshold = 0.2617993877991494;  ///< [rad] for tilt (15 deg), [m] for com.
+  /// "tilt" | "com" (CoM projection leaves the support) | "capture" (capture point leaves it) |
+  /// "freefall" (IMU specific force below the threshold).
+  std::string detect_rule = "tilt";
+  /// [rad] for tilt (15 deg), [m] for com and capture, [m/s²] for freefall.
+  double detect_threshold = 0.2617993877991494;
+  std::string qp_backend = "goldfarb_idnani";  ///< A name of qp::QpBackends().
   bool landing_search = true;
   std::map<std::string, double> task_weights;  ///< Task name → weight.
   int mpc_horizon = 15;
@@ -56,6 +60,9 @@ struct ExpectationSpec {
   double limit2 = 0;  ///< Second bound where there is one (kFirstImpactWithin upper bound).
   std::string unit;   ///< SI unit of `limit` for reports: "m/s^2", "s", "N", "m".
   std::vector<std::string> bodies;  ///< kFirstContactOn; kMaxContactForceBelow (one).
+  /// `expect ... for S1, S2`: the strategies it applies to (empty: all). Scenario::expectations
+  /// holds only those that apply to the scenario's strategy.
+  std::vector<std::string> strategies;
 };
 
 /// A name the scenario uses on its robot, and where it was written: ResolveScenario

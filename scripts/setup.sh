@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git dpkg-dev patch liblapack-dev libblas-dev
   clang libclang-rt-14-dev clang-format clang-tidy
-  libsimbody-dev liburdfdom-dev libassimp-dev libeigen3-dev coinor-libipopt-dev libcgal-dev
+  libsimbody-dev liburdfdom-dev libassimp-dev libeigen3-dev coinor-libipopt-dev libcgal-dev libalglib-dev
   libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri libglx-mesa0 mesa-utils
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev

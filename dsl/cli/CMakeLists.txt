@@ -3,7 +3,7 @@
 add_library(ukemi_builtin_controllers control_hook_factory.cc)
 target_include_directories(ukemi_builtin_controllers PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_builtin_controllers
-  PUBLIC ukemi_controller ukemi_engine PRIVATE ukemi_warnings)
+  PUBLIC ukemi_controller ukemi_engine PRIVATE ukemi_controller_fall ukemi_warnings)
 
 add_library(ukemi_dsl_cli
   exit_status.cc
@@ -19,6 +19,7 @@ add_library(ukemi_dsl_cli
   sweep_progress.cc
   sweep_command.cc
   merge_command.cc
+  gains1d_command.cc
 )
 target_include_directories(ukemi_dsl_cli PUBLIC ${UKEMI_SOURCE_DIR})
 target_compile_definitions(ukemi_dsl_cli PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
@@ -27,6 +28,7 @@ target_link_libraries(ukemi_dsl_cli
   PUBLIC ukemi_api ukemi_dsl_sweep ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller
     ukemi_engine
   PRIVATE ukemi_warnings fmt::fmt Threads::Threads)
+target_link_libraries(ukemi_dsl_cli PRIVATE ukemi_controller_gains ukemi_plot CLI11::CLI11)
 if(TARGET ukemi_render)
   target_link_libraries(ukemi_dsl_cli PRIVATE ukemi_render)
   target_compile_definitions(ukemi_dsl_cli PRIVATE UKEMI_HAVE_RENDER=1)

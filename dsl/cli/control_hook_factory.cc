@@ -1,14 +1,48 @@
 #include "dsl/cli/control_hook_factory.h"
 
+#include <cstdlib>
+
+#include "controller/fall/environment.h"
+#include "controller/fall/fall_controller.h"
+#include "controller/robot/fall_robot.h"
 #include "engine/common/error.h"
 
 namespace ukemi {
 
-std::unique_ptr<ControlHook> MakeControlHook(const ControllerSpec& spec,
-                                             const RobotModel& /*model*/) {
-  if (spec.strategy == "none" || spec.strategy == "stiff") return nullptr;
-  throw InputError(spec.where, "strategy '" + spec.strategy + "' cannot be run by this build",
-                   "use 'none' or 'stiff'");
+std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const RobotModel& model,
+                                             const std::vector<std::string>& robot_dirs) {
+  const ControllerSpec& spec = scenario.controller;
+  if (spec.strategy == "none") return nullptr;
+  if (spec.strategy != "stiff")
+    throw InputError(spec.where, "strategy '" + spec.strategy + "' cannot be run by this build",
+                     "use 'none' or 'stiff'");
+  const std::string file = fall::FindFallRobotFile(scenario.world.robot.urdf_path, robot_dirs);
+  if (file.empty())
+    throw InputError(
+        spec.where,
+        "strategy '" + spec.strategy +
+            "' needs the robot's fall-controller file, and there is no " + fall::kFallRobotFile +
+            " beside " + scenario.world.robot.urdf_path,
+        "docs/robots.md says what it holds; robots/hrp4like/fall_controller.txt is an example");
+  fall::FallControllerConfig config;
+  config.detector = spec.detect_rule;
+  config.detector_threshold = spec.detect_threshold;
+  if (spec.detect_rule == "freefall")  // The detector takes a fraction of g.
+    config.detector_threshold = spec.detect_threshold / scenario.world.sim.gravity;
+  config.qp_backend = spec.qp_backend;
+  config.period_s = spec.period_s;
+  config.landing_search = spec.landing_search;
+  for (const auto& [task, weight] : spec.task_weights) {
+    if (fall::SetFallWeight(config.weights, task, weight)) continue;
+    std::string names;
+    for (const auto& n : fall::FallTaskNames()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(spec.where, "no task named '" + task + "' in the fall controller",
+                     "tasks: " + names);
+  }
+  if (const char* dump = std::getenv("UKEMI_QP_DUMP_DIR")) config.qp_dump_dir = dump;
+  return std::make_unique<fall::FallController>(config, fall::ReadFallRobot(file, model),
+                                                fall::PlanarSurfaces(scenario.world.surfaces),
+                                                model);
 }
 
 }  // namespace ukemi

@@ -1,7 +1,9 @@
 #pragma once
-// Strategy name → the controller World::Run calls. The one place the tool maps strategies to
-// controllers; it moves to controller/ once the gain strategies exist there.
+// Strategy name → the controller World::Run calls: the one place the tool and the library map
+// built-in strategies to controllers (controller/strategies.h names them).
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "dsl/scenario.h"
 #include "engine/model/robot_model.h"
@@ -9,10 +11,13 @@
 
 namespace ukemi {
 
-/// The controller for `spec.strategy`, built for `model` (the robot at its initial state).
-/// nullptr for "none" and "stiff": World::Run(nullptr) holds the initial posture with the
-/// scenario's (default stiff) gains. Throws InputError at spec.where for a strategy this build
-/// knows by name but cannot run.
-std::unique_ptr<ControlHook> MakeControlHook(const ControllerSpec& spec, const RobotModel& model);
+/// The controller for `scenario.controller.strategy`, built for `model` (the robot at its
+/// initial state) in the scenario's world. nullptr for "none": World::Run(nullptr) holds the
+/// initial posture with the scenario's gains. `robot_dirs` are searched for the robot-side
+/// file (DIR/<urdf stem>/fall_controller.txt) when none lies beside the URDF. Throws
+/// InputError (at the controller statement, or in the robot file) for a controller that cannot
+/// be built.
+std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const RobotModel& model,
+                                             const std::vector<std::string>& robot_dirs);
 
 }  // namespace ukemi

@@ -7,6 +7,7 @@
 #include "dsl/cli/check_command.h"
 #include "dsl/cli/command_options.h"
 #include "dsl/cli/compare_command.h"
+#include "dsl/cli/gains1d_command.h"
 #include "dsl/cli/merge_command.h"
 #include "dsl/cli/run_command.h"
 #include "dsl/cli/sweep_command.h"
@@ -95,12 +96,15 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--metric", merge.metric, "Metric of the map (default imu_peak_mps2)");
   merge_cmd->add_flag("-q,--quiet", merge.quiet, "Do not list the files written");
 
+  ukemi::Gains1dOptions gains1d;
+  CLI::App* gains1d_cmd = ukemi::AddGains1dCommand(app, gains1d);
+
   const std::string command = argc > 1 ? argv[1] : "";
   if (argc > 1 && argv[1][0] != '-' && command != "run" && command != "check" &&
-      command != "compare" && command != "sweep" && command != "merge") {
+      command != "compare" && command != "sweep" && command != "merge" && command != "gains1d") {
     std::fprintf(stderr,
                  "ukemi: error: unknown command '%s' (commands: run, check, compare, sweep, "
-                 "merge)\n"
+                 "merge, gains1d)\n"
                  "Run with --help for more information.\n",
                  argv[1]);
     return static_cast<int>(ukemi::ExitCode::kInvalidInput);
@@ -117,6 +121,7 @@ int main(int argc, char** argv) {
   else if (*compare_cmd) code = ukemi::CompareCommand(compare);
   else if (*sweep_cmd) code = ukemi::SweepCommand(sweep);
   else if (*merge_cmd) code = ukemi::MergeCommand(merge);
+  else if (*gains1d_cmd) code = ukemi::Gains1dCommand(gains1d);
   std::fflush(stdout);
   return static_cast<int>(code);
 }

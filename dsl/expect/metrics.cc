@@ -87,6 +87,45 @@ void ComputeFallDetected(const Recording& rec, const MetricOptions& options, Met
   }
 }
 
+void ComputeController(const Recording& rec, Metrics& m) {
+  const ControllerLog& log = rec.controller;
+  m.min_singularity_angle_deg = log.min_singularity_angle_deg;
+  m.qp_solves = log.qp_solves;
+  m.qp_failures = log.qp_failures;
+  m.qp_backend = log.qp_backend;
+  m.fall_type = log.fall_type;
+  if (!log.qp_solve_ms.empty()) {
+    std::vector<double> t = log.qp_solve_ms;
+    std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
+    m.qp_solve_ms_median = t[t.size() / 2];
+    m.qp_solve_ms_max = *std::max_element(t.begin(), t.end());
+  }
+  const double after = m.fall_detected_s.value_or(0.0);
+  for (const ControllerLog::Landing& l : log.landings) {
+    Metrics::Landing out;
+    out.limb = l.limb;
+    out.body = l.body;
+    out.surface = l.surface;
+    out.bip = l.bip;
+    int body = -1;
+    for (size_t k = 0; k < rec.contact_bodies.size(); ++k)
+      if (rec.contact_bodies[k] == l.body) body = static_cast<int>(k);
+    for (size_t s = 0; body >= 0 && s + 1 < rec.contacts_begin.size() && !out.landed; ++s) {
+      if (rec.t[s] < after) continue;
+      for (size_t c = rec.contacts_begin[s]; c < rec.contacts_begin[s + 1]; ++c) {
+        if (rec.contacts[c].contact_body != body) continue;
+        out.landed = rec.contacts[c].point_W;
+        out.landed_s = rec.t[s];
+        out.distance_m = (*out.landed - l.bip).norm();
+        break;
+      }
+    }
+    for (const FirstContact& f : rec.first_contacts)
+      if (f.body == l.body && out.landed_s && f.time_s <= *out.landed_s + 1e-9) out.landed_surface = f.surface;
+    m.landings.push_back(out);
+  }
+}
+
 }  // namespace
 
 double SimulatedTime(const Recording& recording) {
@@ -102,6 +141,7 @@ Metrics ComputeMetrics(const Recording& recording, const MetricOptions& options)
   ComputeTorqueRatio(recording, m);
   ComputeRest(recording, options, m);
   m.control_ticks = recording.control_ticks;
+  ComputeController(recording, m);
   const double sim_time = SimulatedTime(recording);
   if (recording.wall_time_s > 0 && sim_time > 0)
     m.realtime_factor = sim_time / recording.wall_time_s;

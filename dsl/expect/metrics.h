@@ -1,6 +1,7 @@
 #pragma once
 // Scalar summaries of a recorded run (DESIGN.md §3 "metrics"), in SI units. A value that does not
 // apply to the run (no samples, no impact, not computed by this strategy) is nullopt → JSON null.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,10 +24,25 @@ struct Metrics {
   /// First time at or after the first impact (t = 0 without impact) from which ‖v_WCom‖ stays
   /// below MetricOptions::rest_speed_mps until the end [s].
   std::optional<double> rest_time_s;
-  std::optional<double> min_singularity_angle_deg;  ///< Def. 1 (not computed yet) [deg].
+  /// Smallest angle to a fall singularity at the impact (Def. 1, Eq. 2.1; fall controller) [deg].
+  std::optional<double> min_singularity_angle_deg;
   long long control_ticks = 0;
-  std::optional<double> qp_solve_ms_median;  ///< Not computed yet [ms].
-  std::optional<double> qp_solve_ms_max;     ///< Not computed yet [ms].
+  long long qp_solves = 0;
+  long long qp_failures = 0;                 ///< Solves that returned no optimum (command kept).
+  std::optional<double> qp_solve_ms_median;  ///< Over the run's QP solves [ms].
+  std::optional<double> qp_solve_ms_max;     ///< [ms]
+  std::string qp_backend;                    ///< Empty: no QP ran.
+  std::string fall_type;                     ///< "front", "back", ... (fall controller).
+  /// Where the landing search aimed each hand and where it landed (§3.2.1).
+  struct Landing {
+    std::string limb, body, surface;
+    Eigen::Vector3d bip = Eigen::Vector3d::Zero();
+    std::optional<Eigen::Vector3d> landed;  ///< First contact of `body` after the detection.
+    std::optional<double> landed_s;
+    std::string landed_surface;           ///< The surface that contact touched.
+    std::optional<double> distance_m;     ///< |landed − BIP| [m].
+  };
+  std::vector<Landing> landings;
   std::optional<double> realtime_factor;     ///< Simulated time / wall-clock time [-].
 };
 

@@ -72,6 +72,8 @@ struct ExpectNode {
   SourceLocation where;  ///< Of `text`.
   std::optional<Value> limit, limit2;
   std::vector<NameValue> bodies;
+  /// `... for S1, S2`: the strategies the expectation applies to (empty: every strategy).
+  std::vector<NameValue> strategies;
 };
 
 struct Statement {

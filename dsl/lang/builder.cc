@@ -121,6 +121,11 @@ Scenario ScenarioBuilder::Build(const std::string& file) {
     CheckFriction(scenario_.world.robot.material, last_robot_material->where);
   scenario_.world.name = scenario_.name;
   scenario_.world.sim.control_period_s = scenario_.controller.period_s;
+  // `expect ... for S`: keep only the expectations that apply to the strategy that runs.
+  std::erase_if(scenario_.expectations, [&](const ExpectationSpec& e) {
+    return !e.strategies.empty() &&
+           std::find(e.strategies.begin(), e.strategies.end(), scenario_.controller.strategy) == e.strategies.end();
+  });
   CheckOverlaps();
   return std::move(scenario_);
 }
@@ -382,6 +387,7 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
     c.detect_threshold = d->threshold.si;
   }
   if (const bool* on = s.Get<bool>("landing")) c.landing_search = *on;
+  if (const std::string* qp = s.Get<std::string>("qp")) c.qp_backend = *qp;
   if (const bool* on = s.Get<bool>("anticipation")) c.impact_anticipation = *on;
   for (const Property& p : s.props)
     if (const WeightValue* w = std::get_if<WeightValue>(&p.value.data))
@@ -449,6 +455,7 @@ void ScenarioBuilder::AddExpectation(const Statement& s) {
     out.bodies.push_back(b.name);
     scenario_.robot_names.push_back(Ref(RobotNameRef::Kind::kBody, b.name, b.where));
   }
+  for (const NameValue& n : e.strategies) out.strategies.push_back(n.name);
   scenario_.expectations.push_back(std::move(out));
 }
 

@@ -216,6 +216,13 @@ void Checker::CheckExpectations() {
     const ExpectationForm* form = nullptr;
     for (const ExpectationForm& f : ExpectationForms())
       if (f.kind == e.kind) form = &f;
+    bool applies = e.strategies.empty();
+    for (const NameValue& n : e.strategies) {
+      if (std::find(known.begin(), known.end(), n.name) == known.end())
+        reporter_.Error(n.where, "unknown strategy '" + n.name + "'", NameHint(n.name, known, "strategies"));
+      applies = applies || n.name == strategy;
+    }
+    if (!applies) continue;  // Checked against its own strategies' runs only.
     if (form && form->needs_fall_detection && strategy_known && !StrategyDetectsFalls(strategy)) {
       reporter_.Error(
           e.where,

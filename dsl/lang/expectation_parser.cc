@@ -73,6 +73,28 @@ std::optional<ExpectNode> ExpectationParser::Parse(const Token& keyword) {
     for (const ExpectationForm* f : candidates)
       if (f->pieces.size() > i && Matches(f->pieces[i], t)) next.push_back(f);
     if (next.empty()) {
+      if (complete != candidates.end() && t.IsWord("for")) {
+        // `for S1, S2`: the strategies this expectation applies to.
+        cursor_.Next();
+        for (;;) {
+          const Token& name = cursor_.Peek();
+          if (name.kind != TokenKind::kWord) {
+            reporter_.Error(name.where, "expected a strategy name after 'for', got " + Describe(name));
+            return std::nullopt;
+          }
+          node.strategies.push_back({name.text, name.where});
+          cursor_.Next();
+          if (!cursor_.Peek().IsPunct(',')) break;
+          cursor_.Next();
+        }
+        if (!cursor_.Peek().AtLineEnd()) {
+          reporter_.Error(cursor_.Peek().where,
+                          "unexpected " + Describe(cursor_.Peek()) + " after the expectation's strategies");
+          return std::nullopt;
+        }
+        node.kind = (*complete)->kind;
+        break;
+      }
       if (complete != candidates.end() && t.AtLineEnd()) {
         node.kind = (*complete)->kind;
         break;

@@ -312,7 +312,8 @@ std::vector<StatementSpec> MakeGrammar() {
   StatementSpec controller = Statement(
       StatementKind::kController, "controller", true,
       "controller STRATEGY|external NAME [period 5 ms] "
-      "[detect tilt > 15 deg | detect com > 0.05 m] [landing on|off] [weight TASK W] "
+      "[detect tilt > 15 deg | com > 0.05 m | capture > 0.02 m | freefall [< 0.3 g]] "
+      "[landing on|off] [weight TASK W] [qp goldfarb_idnani|alglib] "
       "[mpc horizon 15 step 15 ms] [anticipation on|off]");
   SetPositional(controller,
                 Positional("strategy", Of(ValueType::kName, "the strategy"), "STRATEGY"), false);
@@ -331,6 +332,9 @@ std::vector<StatementSpec> MakeGrammar() {
              "detect tilt > 15 deg"),
       Clause("landing", "landing", Of(ValueType::kSwitch, "landing"), "landing on|off"),
       weight,
+      // The backends of controller/qp (qp::QpBackends(); tests/controller/fall checks the lists
+      // agree).
+      Clause("qp", "qp", Choice({"goldfarb_idnani", "alglib"}, "QP backend"), "qp goldfarb_idnani"),
       Clause("mpc horizon", "mpc_horizon", horizon, "mpc horizon 15"),
       Clause("mpc step", "mpc_step", Quantity(kDuration, Range::kPositive, "the MPC step"),
              "mpc step 15 ms"),

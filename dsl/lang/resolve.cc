@@ -23,15 +23,17 @@ std::string FindPosture(const RobotNameRef& ref, const std::string& urdf, Diagno
   const std::vector<fs::path> dirs = {here, here.parent_path()};
   std::vector<std::string> found;
   for (const fs::path& dir : dirs) {
-    // The actuator file (rotor_inertia.txt) lives beside the postures but is not one.
+    // The actuator file (rotor_inertia.txt) and the fall controller's robot file
+    // (fall_controller.txt) live beside the postures but are not ones.
+    auto posture = [](const fs::path& p) {
+      return p.filename() != kRotorInertiaFile && p.filename() != "fall_controller.txt";
+    };
     const fs::path candidate = dir / (ref.name + ".txt");
     std::error_code ec;
-    if (candidate.filename() != kRotorInertiaFile && fs::is_regular_file(candidate, ec))
-      return candidate.string();
+    if (posture(candidate) && fs::is_regular_file(candidate, ec)) return candidate.string();
     fs::directory_iterator it(dir.empty() ? "." : dir, ec);
     for (; !ec && it != fs::directory_iterator(); it.increment(ec))
-      if (it->path().extension() == ".txt" && it->path().filename() != kRotorInertiaFile)
-        found.push_back(it->path().stem().string());
+      if (it->path().extension() == ".txt" && posture(it->path())) found.push_back(it->path().stem().string());
   }
   diags.Error(ref.where,
               "cannot find posture '" + ref.name + "': no " + ref.name +

@@ -296,23 +296,34 @@ std::optional<Value> ValueParser::ParseSwitch() {
 }
 
 std::optional<Value> ValueParser::ParseDetect() {
+  // tilt > ANGLE | com > LENGTH | capture > LENGTH | freefall [< ACCELERATION]
+  static const std::vector<std::string> kRules = {"tilt", "com", "capture", "freefall"};
   const Token& rule = cursor_.Peek();
   if (rule.kind != TokenKind::kWord) {
-    Expected(rule, "a detection rule (tilt, com)");
+    Expected(rule, "a detection rule (tilt, com, capture, freefall)");
     return std::nullopt;
   }
-  if (rule.text != "tilt" && rule.text != "com") {
+  if (std::find(kRules.begin(), kRules.end(), rule.text) == kRules.end()) {
     reporter_.Error(rule.where, "unknown detection rule '" + rule.text + "'",
-                    NameHint(rule.text, {"tilt", "com"}, "detection rules"));
+                    NameHint(rule.text, kRules, "detection rules"));
     return std::nullopt;
   }
   cursor_.Next();
-  if (!cursor_.Peek().IsPunct('>')) {
-    Expected(cursor_.Peek(), "'>' after '" + rule.text + "'");
+  const bool freefall = rule.text == "freefall";
+  const char op = freefall ? '<' : '>';
+  if (!cursor_.Peek().IsPunct(op)) {
+    if (freefall) {
+      // The default threshold: specific force below 0.3 g (docs/controller.md).
+      DetectValue d{rule.text, Quantity{0.3 * 9.81, Dimension::kAcceleration}};
+      return Value{d, SpanFrom(rule)};
+    }
+    Expected(cursor_.Peek(), std::string("'") + op + "' after '" + rule.text + "'");
     return std::nullopt;
   }
   cursor_.Next();
-  const Dimensions dims = rule.text == "tilt" ? Dim(Dimension::kAngle) : Dim(Dimension::kLength);
+  const Dimensions dims = rule.text == "tilt"     ? Dim(Dimension::kAngle)
+                          : freefall              ? Dim(Dimension::kAcceleration)
+                                                  : Dim(Dimension::kLength);
   std::optional<Value> threshold = ParseQuantity(dims);
   if (!threshold) return std::nullopt;
   DetectValue d{rule.text, std::get<Quantity>(threshold->data)};

@@ -39,6 +39,19 @@ std::string FormatConsoleSummary(const RunReport& r, bool unicode) {
                                    : std::string("-")});
   metrics.AddRow({"fall detected", Seconds(m.fall_detected_s)});
   metrics.AddRow({"at rest from", Seconds(m.rest_time_s)});
+  if (!m.fall_type.empty()) metrics.AddRow({"fall type", m.fall_type});
+  if (m.min_singularity_angle_deg)
+    metrics.AddRow({"singularity angle", fmt::format("{:.3g} deg at the impact", *m.min_singularity_angle_deg)});
+  for (const Metrics::Landing& l : m.landings)
+    metrics.AddRow({"landing " + l.limb,
+                    l.distance_m ? fmt::format("{} BIP ({:.2f}, {:.2f}, {:.2f}), landed {:.3f} m from it", l.surface,
+                                               l.bip.x(), l.bip.y(), l.bip.z(), *l.distance_m)
+                                 : fmt::format("{} BIP ({:.2f}, {:.2f}, {:.2f}), did not land", l.surface, l.bip.x(),
+                                               l.bip.y(), l.bip.z())});
+  if (!m.qp_backend.empty())
+    metrics.AddRow({"QP", fmt::format("{} solves ({}), {} failed, median {} ms, max {} ms", m.qp_solves,
+                                      m.qp_backend, m.qp_failures, FormatQuantity(m.qp_solve_ms_median, ""),
+                                      FormatQuantity(m.qp_solve_ms_max, ""))});
   metrics.AddRow({"simulated", fmt::format("{:.4g} s in {:.3g} s wall ({}x real time)", r.sim_time_s,
                                            r.wall_time_s, FormatQuantity(m.realtime_factor, ""))});
   out += metrics.Format("  ");

@@ -24,6 +24,12 @@ struct RunReport {
   /// One-line notes on how the run was modelled (a robot without rotor_inertia.txt, armature a
   /// system Simbody cannot model, ...): printed with the console summary.
   std::vector<std::string> notes;
+  /// What the controller logged (fall detected, impact, QP failures), in time order.
+  struct ControllerEvent {
+    double time_s = 0;
+    std::string what;
+  };
+  std::vector<ControllerEvent> controller_events;
 
   /// The run completed, its input was valid and every expectation held.
   bool passed() const;

@@ -45,6 +45,24 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
   j["qp_solve_ms_median"] = Optional(m.qp_solve_ms_median);
   j["qp_solve_ms_max"] = Optional(m.qp_solve_ms_max);
   j["realtime_factor"] = Optional(m.realtime_factor);
+  j["qp_solves"] = m.qp_solves;
+  j["qp_failures"] = m.qp_failures;
+  j["qp_backend"] = m.qp_backend.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.qp_backend);
+  j["fall_type"] = m.fall_type.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.fall_type);
+  auto vec = [](const Eigen::Vector3d& v) { return nlohmann::ordered_json::array({v.x(), v.y(), v.z()}); };
+  j["landings"] = nlohmann::ordered_json::array();
+  for (const Metrics::Landing& l : m.landings) {
+    nlohmann::ordered_json e;
+    e["limb"] = l.limb;
+    e["body"] = l.body;
+    e["surface"] = l.surface;
+    e["bip"] = vec(l.bip);
+    e["landed"] = l.landed ? vec(*l.landed) : nlohmann::ordered_json(nullptr);
+    e["landed_s"] = Optional(l.landed_s);
+    e["landed_surface"] = l.landed_surface.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(l.landed_surface);
+    e["distance_m"] = Optional(l.distance_m);
+    j["landings"].push_back(e);
+  }
   return j;
 }
 
@@ -60,6 +78,9 @@ nlohmann::ordered_json SummaryJson(const RunReport& report) {
   j["expectations"] = nlohmann::ordered_json::array();
   for (const ExpectationResult& r : report.expectations) j["expectations"].push_back(ExpectationJson(r));
   j["metrics"] = MetricsJson(report.metrics);
+  j["controller_events"] = nlohmann::ordered_json::array();
+  for (const RunReport::ControllerEvent& e : report.controller_events)
+    j["controller_events"].push_back({{"t", e.time_s}, {"what", e.what}});
   return j;
 }
 

@@ -50,6 +50,15 @@ class RobotModel {
   /// Center of mass and its translational Jacobian (3 × nv), world frame.
   virtual Eigen::Vector3d Com() const = 0;
   virtual Eigen::MatrixXd ComJacobian() const = 0;
+  /// J̇v of the center of mass (3), world frame.
+  virtual Eigen::Vector3d ComJdotV() const = 0;
+  /// Position of a point of `frame`, expressed in `reference`'s coordinates, with the joints at
+  /// `joint_q` (num_joints()); the base pose does not matter. For precomputations at other
+  /// configurations than the current one (arm workspaces); far slower than PointPosition.
+  virtual Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd& joint_q,
+                                                  const std::string& frame,
+                                                  const Eigen::Vector3d& p_F,
+                                                  const std::string& reference) const = 0;
 };
 
 }  // namespace ukemi

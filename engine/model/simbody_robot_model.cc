@@ -156,4 +156,34 @@ Eigen::MatrixXd SimbodyRobotModel::ComJacobian() const {
   return J / m;
 }
 
+Eigen::Vector3d SimbodyRobotModel::ComJdotV() const {
+  // J̇v_com = Σ m_b (J̇v)_b(com_b) / M.
+  Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+  double m = 0;
+  for (const auto& mbx : mobods_) {
+    const SimTK::MassProperties& mp = matter_.getMobilizedBody(mbx).getBodyMassProperties(*state_);
+    acc += mp.getMass() * ToEigen(matter_.calcBiasForStationJacobian(*state_, mbx, mp.getMassCenter()));
+    m += mp.getMass();
+  }
+  return acc / m;
+}
+
+Eigen::Vector3d SimbodyRobotModel::RelativePointPositionAt(const Eigen::VectorXd& joint_q,
+                                                           const std::string& frame,
+                                                           const Eigen::Vector3d& p_F,
+                                                           const std::string& reference) const {
+  if (joint_q.size() != num_joints())
+    throw std::invalid_argument("RobotModel: RelativePointPositionAt needs one q per joint");
+  const FrameRef& f = Frame(frame);
+  const FrameRef& r = Frame(reference);
+  if (scratch_.getNQ() != state_->getNQ()) scratch_ = *state_;
+  for (int j = 0; j < num_joints(); ++j)
+    matter_.getMobilizedBody(joint_mobods_[static_cast<size_t>(j)])
+        .setOneQ(scratch_, SimTK::MobilizerQIndex(0), joint_q(j));
+  matter_.getSystem().realize(scratch_, SimTK::Stage::Position);
+  const SimTK::Transform X_WF = matter_.getMobilizedBody(f.mobod).getBodyTransform(scratch_) * f.X_BF;
+  const SimTK::Transform X_WR = matter_.getMobilizedBody(r.mobod).getBodyTransform(scratch_) * r.X_BF;
+  return ToEigen(~X_WR * (X_WF * ToSimTK(p_F)));
+}
+
 }  // namespace ukemi

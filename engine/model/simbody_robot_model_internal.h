@@ -41,6 +41,10 @@ class SimbodyRobotModel final : public RobotModel {
   Eigen::Matrix3d FrameRotation(const std::string& frame) const override;
   Eigen::Vector3d Com() const override;
   Eigen::MatrixXd ComJacobian() const override;
+  Eigen::Vector3d ComJdotV() const override;
+  Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd& joint_q, const std::string& frame,
+                                          const Eigen::Vector3d& p_F,
+                                          const std::string& reference) const override;
 
  private:
   struct FrameRef {
@@ -51,6 +55,7 @@ class SimbodyRobotModel final : public RobotModel {
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const SimTK::State* state_ = nullptr;
+  mutable SimTK::State scratch_;  // RelativePointPositionAt's configuration.
   std::vector<SimTK::MobilizedBodyIndex> mobods_;        // Per robot body.
   std::vector<SimTK::MobilizedBodyIndex> joint_mobods_;  // Per joint.
   std::vector<std::string> joint_names_;

@@ -23,6 +23,8 @@ struct SensorReadings {
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
   Eigen::VectorXd contact_normal_force;  ///< Per Recording::contact_bodies entry [N].
   std::vector<ContactSample> contacts;   ///< Every active contact: point, normal, force.
+  /// Names of the bodies ContactSample::contact_body indexes (Recording::contact_bodies).
+  const std::vector<std::string>* contact_bodies = nullptr;
 };
 
 /// Servo commands for the next control period (one entry per joint).
@@ -39,6 +41,8 @@ class ControlHook {
   virtual void Tick(const SensorReadings& sensors, const RobotModel& model, ServoCommand& cmd) = 0;
   /// A short phase name for the recorder ("standing", "falling", "impact", "rest", ...).
   virtual std::string phase() const { return "standing"; }
+  /// Called once at the end of the run (complete or not): the controller's own report.
+  virtual void Finish(ControllerLog& /*log*/) {}
 };
 
 }  // namespace ukemi

@@ -2,6 +2,7 @@
 // What a run recorded, sampled every SimulationSettings::record_period_s (and at the end):
 // the time series behind timeseries.csv, the expectations and the metrics. Plain data.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,39 @@ struct FirstContact {
   bool at_start = false;  ///< Already touching at t = 0 (e.g. the soles of a standing robot).
 };
 
+/// What the controller reports about its run (ControlHook::Finish): per-tick series, QP
+/// statistics, events, and the landing choices and singularity angles of the fall controller.
+struct ControllerLog {
+  std::vector<std::string> series_names;  ///< Columns of `values`.
+  std::vector<double> tick_t;             ///< Control tick times [s].
+  std::vector<double> values;             ///< [tick * series_names.size() + k].
+  struct Event {
+    double time_s = 0;
+    std::string what;
+  };
+  std::vector<Event> events;  ///< E.g. "qp infeasible (goldfarb_idnani): command kept".
+  long long qp_solves = 0;
+  long long qp_failures = 0;  ///< Solves that did not return an optimum (command kept).
+  std::vector<double> qp_solve_ms;  ///< Every solve's time.
+  std::string qp_backend;
+  /// Def. 1 / Eq. 2.1 at the impact: the smallest angle to a fall singularity [deg].
+  std::optional<double> min_singularity_angle_deg;
+  struct Landing {
+    std::string limb, body, surface;  ///< E.g. "right_hand", "R_wrist", "table/top".
+    Eigen::Vector3d mpip = Eigen::Vector3d::Zero(), bip = Eigen::Vector3d::Zero();
+    double chosen_at_s = 0;  ///< Last time the choice was updated (before the impact).
+  };
+  std::vector<Landing> landings;
+  std::string fall_type;  ///< "front", "back", "side" at detection (empty: none detected).
+
+  /// The column of a series, or -1.
+  int Series(const std::string& name) const {
+    for (size_t k = 0; k < series_names.size(); ++k)
+      if (series_names[k] == name) return static_cast<int>(k);
+    return -1;
+  }
+};
+
 struct Recording {
   // Layout, fixed at the start of the run.
   std::vector<std::string> joint_names;    ///< Movable joints, generalized-coordinate order.
@@ -61,6 +95,8 @@ struct Recording {
   // Events.
   std::vector<StopHit> stop_hits;
   std::vector<FirstContact> first_contacts;  ///< Ordered by time.
+
+  ControllerLog controller;  ///< Empty when no controller ran.
 
   /// One-line notes for the report about how the world was modelled (e.g. armature ignored).
   std::vector<std::string> notes;

@@ -258,6 +258,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
     in.com_velocity = FromVec3(matter.calcSystemMassCenterVelocityInGround(s));
     std::vector<double> fn;
     contact_forces(s, fn, &in.contacts);
+    in.contact_bodies = &contact_bodies;
     in.contact_normal_force = Eigen::Map<Eigen::VectorXd>(fn.data(), static_cast<Eigen::Index>(fn.size()));
     ServoCommand cmd;
     auto vec = [](const std::vector<double>& v) {
@@ -441,6 +442,7 @@ Recording World::Impl::Run(ControlHook* hook, const std::function<bool(double)>&
                   OneLine(e.what()) + "); " + diverged_hint(integ->getState());
   }
   rec.contacts_begin.push_back(rec.contacts.size());
+  if (hook) hook->Finish(rec.controller);
   rec.integrator_steps = integ->getNumStepsTaken();
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   model->set_state(&initial_state);

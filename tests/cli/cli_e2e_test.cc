@@ -79,7 +79,7 @@ TEST_F(CliTest, RunDropWritesTheThreeFilesAndExitsZero) {
   for (auto it = summary.begin(); it != summary.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "file", "strategy", "passed", "complete",
                                             "sim_time_s", "wall_time_s", "expectations",
-                                            "metrics"}));
+                                            "metrics", "controller_events"}));
   EXPECT_EQ(summary["passed"], true);
   EXPECT_EQ(summary["complete"], true);
   EXPECT_GT(summary["sim_time_s"].get<double>(), 0.5);

@@ -25,14 +25,16 @@ std::vector<std::string> OrderedKeys(const nlohmann::ordered_json& object) {
 }
 
 const std::vector<std::string> kTopKeys = {"scenario", "file", "strategy", "passed", "complete",
-                                           "sim_time_s", "wall_time_s", "expectations", "metrics"};
+                                           "sim_time_s", "wall_time_s", "expectations", "metrics",
+                                           "controller_events"};
 const std::vector<std::string> kExpectationKeys = {"text", "line", "passed",
                                                    "measured", "limit", "unit"};
 const std::vector<std::string> kMetricKeys = {
     "imu_peak_mps2",     "imu_peak_z_mps2",     "joint_limit_hits", "joints_at_limit",
     "fall_detected_s",   "first_impact_s",      "first_impact_bodies", "max_torque_ratio",
     "final_com_speed_mps", "rest_time_s",       "min_singularity_angle_deg", "control_ticks",
-    "qp_solve_ms_median", "qp_solve_ms_max",    "realtime_factor"};
+    "qp_solve_ms_median", "qp_solve_ms_max",    "realtime_factor", "qp_solves", "qp_failures",
+    "qp_backend",         "fall_type",          "landings"};
 
 TEST(SummaryJsonTest, KeysExactlyAsDesignedAndInOrder) {
   const nlohmann::ordered_json j = SummaryJson(testing::MakeReport());

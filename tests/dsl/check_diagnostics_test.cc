@@ -200,11 +200,11 @@ TEST(CheckDiagnostic, UnknownStrategyListsKnownOnes) {
 
 TEST(CheckDiagnostic, ExpectationNeedsFallDetection) {
   const dsl_test::Parsed p =
-      dsl_test::Parse(kRobotLine + "controller stiff\nexpect no fall detected\n");
+      dsl_test::Parse(kRobotLine + "controller none\nexpect no fall detected\n");
   EXPECT_FALSE(p.scenario.has_value());
   EXPECT_EQ(
       p.text(),
-      R"(t.fall:3:8: error: expectation needs fall detection, which strategy 'stiff' does not provide
+      R"(t.fall:3:8: error: expectation needs fall detection, which strategy 'none' does not provide
   expect no fall detected
          ^~~~~~~~~~~~~~~~
   hint: )" +

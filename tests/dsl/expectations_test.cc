@@ -16,6 +16,36 @@ ExpectationSpec One(const std::string& line) {
   return s.expectations.empty() ? ExpectationSpec{} : s.expectations[0];
 }
 
+TEST(Expect, ForStrategiesKeepsOnlyThoseThatApply) {
+  const std::string text = "controller stiff\nexpect no joint limit hit for none, stiff\n"
+                           "expect fall detected within 1 s for stiff\nexpect at rest by 2 s\n";
+  const Scenario s = MustParse(text);
+  ASSERT_EQ(s.expectations.size(), 3u);
+  EXPECT_EQ(s.expectations[0].strategies, (std::vector<std::string>{"none", "stiff"}));
+  EXPECT_EQ(s.expectations[1].kind, ExpectationKind::kFallDetectedWithin);
+  EXPECT_EQ(s.expectations[1].text, "fall detected within 1 s for stiff");
+  EXPECT_TRUE(s.expectations[2].strategies.empty());
+  // Under none, the fall-detection expectation is left out instead of refused.
+  ParseOptions o = dsl_test::Options();
+  o.strategy = "none";
+  const dsl_test::Parsed p = dsl_test::Parse(dsl_test::kRobotLine + text, o);
+  ASSERT_TRUE(p.scenario.has_value()) << p.text();
+  ASSERT_EQ(p.scenario->expectations.size(), 2u);
+  EXPECT_EQ(p.scenario->expectations[0].kind, ExpectationKind::kNoJointLimitHit);
+  EXPECT_EQ(p.scenario->expectations[1].kind, ExpectationKind::kAtRestBy);
+}
+
+TEST(Expect, ForUnknownStrategyIsAnError) {
+  EXPECT_EQ(dsl_test::Errors(dsl_test::kRobotLine + "expect at rest by 1 s for stif\n"),
+            R"(t.fall:2:27: error: unknown strategy 'stif'
+  expect at rest by 1 s for stif
+                            ^~~~
+  hint: did you mean 'stiff'? strategies: none, stiff
+)");
+  EXPECT_NE(dsl_test::Errors(dsl_test::kRobotLine + "expect at rest by 1 s for\n").find("expected a strategy name after 'for'"),
+            std::string::npos);
+}
+
 TEST(Expect, NoJointLimitHit) {
   const ExpectationSpec e = One("no joint limit hit");
   EXPECT_EQ(e.kind, ExpectationKind::kNoJointLimitHit);

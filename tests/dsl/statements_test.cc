@@ -329,6 +329,24 @@ TEST(Controller, DetectTiltOrCom) {
   EXPECT_DOUBLE_EQ(c.detect_threshold, 0.03);
 }
 
+TEST(Controller, DetectCaptureAndFreefall) {
+  const ControllerSpec c = MustParse("controller detect capture > 2 cm\n").controller;
+  EXPECT_EQ(c.detect_rule, "capture");
+  EXPECT_DOUBLE_EQ(c.detect_threshold, 0.02);
+  const ControllerSpec f = MustParse("controller detect freefall < 0.5 g\n").controller;
+  EXPECT_EQ(f.detect_rule, "freefall");
+  EXPECT_NEAR(f.detect_threshold, 0.5 * 9.80665, 1e-9);
+  // Without a threshold: 0.3 g of the default gravity.
+  const ControllerSpec d = MustParse("controller detect freefall\n").controller;
+  EXPECT_EQ(d.detect_rule, "freefall");
+  EXPECT_NEAR(d.detect_threshold, 0.3 * 9.81, 1e-12);
+}
+
+TEST(Controller, QpBackend) {
+  EXPECT_EQ(MustParse("controller stiff\n").controller.qp_backend, "goldfarb_idnani");
+  EXPECT_EQ(MustParse("controller stiff qp alglib\n").controller.qp_backend, "alglib");
+}
+
 TEST(Controller, LandingWeightsMpcAnticipation) {
   const ControllerSpec c =
       MustParse(

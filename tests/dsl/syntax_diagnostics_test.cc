@@ -226,7 +226,7 @@ TEST(SyntaxDiagnostic, UnknownDetectionRule) {
   EXPECT_EQ(p.text(), R"(t.fall:2:19: error: unknown detection rule 'tlt'
   controller detect tlt > 15 deg
                     ^~~
-  hint: did you mean 'tilt'? detection rules: tilt, com
+  hint: did you mean 'tilt'? detection rules: tilt, com, capture, freefall
 )");
 }
 

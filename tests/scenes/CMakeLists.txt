@@ -13,4 +13,14 @@ foreach(_scene ${_ukemi_scenes})
             --out ${CMAKE_BINARY_DIR}/scene-results/${_name}
     WORKING_DIRECTORY ${UKEMI_SOURCE_DIR})
   set_tests_properties(scene.${_name} PROPERTIES TIMEOUT 300 LABELS scene)
+  # Its twin without a controller (`--strategy none`, servos holding the posture): the baseline
+  # the controller's figures are compared with; expectations written `for stiff` do not apply.
+  file(READ ${_scene} _text)
+  if(NOT _text MATCHES "\ncontroller none")
+    add_test(NAME scene.${_name}.none
+      COMMAND $<TARGET_FILE:ukemi> run ${_scene} --quiet --strategy none
+              --out ${CMAKE_BINARY_DIR}/scene-results/${_name}.none
+      WORKING_DIRECTORY ${UKEMI_SOURCE_DIR})
+    set_tests_properties(scene.${_name}.none PROPERTIES TIMEOUT 300 LABELS scene)
+  endif()
 endforeach()

@@ -1,0 +1,89 @@
+#include "controller/detection/support_polygon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ukemi::detection {
+
+namespace {
+
+// z of (a − o) × (b − o): > 0 when o → a → b turns counter-clockwise.
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points, double tol) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  // Merge coincident points (within tol).
+  std::vector<Eigen::Vector2d> p;
+  for (const auto& q : points) {
+    if (!q.allFinite()) continue;
+    if (std::none_of(p.begin(), p.end(),
+                     [&](const Eigen::Vector2d& r) { return (r - q).norm() <= tol; })) {
+      p.push_back(q);
+    }
+  }
+  const std::size_t n = p.size();
+  if (n <= 1) return p;
+  // Andrew's monotone chain: lower then upper hull, popping non-left turns (collinear too).
+  // The turn test is scaled by the edge length so that `tol` is a distance.
+  auto right_or_straight = [&](const Eigen::Vector2d& o, const Eigen::Vector2d& a,
+                               const Eigen::Vector2d& b) {
+    return Cross(o, a, b) <= tol * (b - o).norm();
+  };
+  std::vector<Eigen::Vector2d> h(2 * n);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (k >= 2 && right_or_straight(h[k - 2], h[k - 1], p[i])) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = n - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && right_or_straight(h[k - 2], h[k - 1], p[i])) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);  // the last point is the first
+  return h;
+}
+
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (len2 <= 0.0) return (p - a).norm();
+  const double s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+  return (p - (a + s * ab)).norm();
+}
+
+SupportPolygon::SupportPolygon(const std::vector<Eigen::Vector2d>& points)
+    : vertices_(ConvexHull(points)) {}
+
+SupportPolygon::SupportPolygon(const std::vector<Eigen::Vector3d>& points_W,
+                               const HorizontalFrame& frame) {
+  std::vector<Eigen::Vector2d> p;
+  p.reserve(points_W.size());
+  for (const auto& q : points_W) p.push_back(frame.Project(q));
+  vertices_ = ConvexHull(std::move(p));
+}
+
+double SupportPolygon::SignedDistance(const Eigen::Vector2d& p) const {
+  const std::size_t n = vertices_.size();
+  if (n == 0) return std::numeric_limits<double>::infinity();
+  if (n == 1) return (p - vertices_[0]).norm();
+  if (n == 2) return DistanceToSegment(p, vertices_[0], vertices_[1]);
+  double d = std::numeric_limits<double>::infinity();
+  bool inside = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = vertices_[i];
+    const Eigen::Vector2d& b = vertices_[(i + 1) % n];
+    d = std::min(d, DistanceToSegment(p, a, b));
+    if (Cross(a, b, p) < 0.0) inside = false;  // right of a CCW edge
+  }
+  return inside ? -d : d;
+}
+
+}  // namespace ukemi::detection

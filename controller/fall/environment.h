@@ -1,0 +1,19 @@
+#pragma once
+// The scenario's surfaces as the planar surfaces the landing search and the impact predictor
+// use (thesis §3.2.1 step 2, "the available planar surfaces", here known from the scenario):
+// the ground (unbounded), a plane (unbounded), each face of a box, table or mattress except the
+// bottom (top and four sides, each a rectangle).
+#include <vector>
+
+#include "controller/landing/surface.h"
+#include "engine/world/world_spec.h"
+
+namespace ukemi::fall {
+
+std::vector<PlanarSurface> PlanarSurfaces(const std::vector<SurfaceSpec>& surfaces);
+
+/// The supporting ground under a point: the highest surface below it whose normal is within
+/// 30° of up (the ground when nothing else). Index into `surfaces`, −1 if none.
+int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vector3d& p_W);
+
+}  // namespace ukemi::fall

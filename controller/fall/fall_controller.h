@@ -1,0 +1,127 @@
+#pragma once
+// The thesis's fall controller as a ControlHook (chapter 2 and §3.1–3.2): every control tick,
+//
+//   standing ──detect──▶ falling ──first new contact──▶ impact ──CoM speed < 1 cm/s──▶ rest
+//
+// - standing: the servos hold the initial posture (the robot's own controller would run here);
+//   the chosen detector (controller/detection) watches the fall signals;
+// - falling: fall direction d^f (Eq. 2.2), landing search (§3.2.1, controller/landing),
+//   reshaping targets (§2.3, §3.2.2), impact prediction (§3.5.1), and the whole-body QP
+//   (controller/wbc) whose accelerations are integrated into the servos' references;
+// - impact: the references freeze where they are and the gains stay the default stiff ones
+//   (the "Stiff" reference of Fig. 3.14; the gain strategies of §3.3 replace this phase);
+//   the fall-singularity angles at the impact (Def. 1, Eq. 2.1) are measured;
+// - rest: the CoM has stayed slower than 1 cm/s for 0.1 s (§3.5.2).
+#include <array>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "controller/detection/detector.h"
+#include "controller/detection/fall_direction.h"
+#include "controller/detection/impact_prediction.h"
+#include "controller/landing/search.h"
+#include "controller/landing/workspace.h"
+#include "controller/qp/qp.h"
+#include "controller/robot/fall_robot.h"
+#include "controller/tasks/tasks.h"
+#include "controller/wbc/whole_body_qp.h"
+#include "engine/world/control_hook.h"
+
+namespace ukemi::fall {
+
+/// Task weights and gains (docs/controller.md lists the defaults and why).
+struct FallWeights {
+  double posture = 5, torso_orientation = 100, hand_position = 30, hands_distance = 50,
+         knees_distance = 20, com = 10, lambda = 1e-3;
+  double posture_stiffness = 40, torso_stiffness = 60, hand_stiffness = 80, distance_stiffness = 40,
+         com_stiffness = 20;
+};
+
+struct FallControllerConfig {
+  std::string detector = "tilt";
+  std::optional<double> detector_threshold;  ///< In the detector's unit (MakeDetector).
+  std::string qp_backend = "goldfarb_idnani";
+  double period_s = 0.005;
+  bool landing_search = true;
+  FallWeights weights;
+  double friction = 0.6;       ///< μ of the contact model in the QP (conservative).
+  double com_lowering = 0.15;  ///< CoM height target below its height at detection [m].
+  double rest_speed = 0.01;    ///< [m/s] (§3.5.2).
+  double rest_hold_s = 0.1;
+  std::string qp_dump_dir;  ///< Dump every 10th QP here (fixtures); empty: none.
+  int workspace_samples = 3000;
+};
+
+/// Names accepted by `controller weight TASK W`.
+const std::vector<std::string>& FallTaskNames();
+/// Sets the weight of a named task; false for an unknown name.
+bool SetFallWeight(FallWeights& w, const std::string& task, double value);
+
+class FallController final : public ControlHook {
+ public:
+  /// `model` at the initial state (workspaces are sampled from it); `surfaces` the scenario's.
+  FallController(FallControllerConfig config, FallRobot robot, std::vector<PlanarSurface> surfaces,
+                 const RobotModel& model);
+  ~FallController() override;
+
+  void Tick(const SensorReadings& sensors, const RobotModel& model, ServoCommand& cmd) override;
+  std::string phase() const override { return phase_; }
+  void Finish(ControllerLog& log) override;
+
+  const landing::ArmWorkspace& workspace(int side) const { return workspace_[side]; }
+
+ private:
+  enum class Phase { kStanding, kFalling, kImpact, kRest };
+  void SetPhase(Phase p);
+  void StartFall(const SensorReadings& s, const RobotModel& model, const ServoCommand& cmd);
+  void Reshape(const SensorReadings& s, const RobotModel& model,
+               const detection::FallDirection& dir);
+  void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
+  bool ImpactDetected(const SensorReadings& s) const;
+  void MeasureSingularity(const SensorReadings& s, const RobotModel& model);
+  std::vector<wbc::SupportContact> SupportContacts(const SensorReadings& s,
+                                                   const RobotModel& model) const;
+  detection::FallSignals Signals(const SensorReadings& s) const;
+  void Log(const SensorReadings& s);
+  double PredictImpact(const SensorReadings& s, const RobotModel& model);
+
+  FallControllerConfig config_;
+  FallRobot robot_;
+  std::vector<PlanarSurface> surfaces_;
+  landing::ArmWorkspace workspace_[2];
+  std::unique_ptr<detection::FallDetector> detector_;
+  detection::FallDirectionEstimator direction_;
+  detection::ImpactPredictor predictor_;
+  std::unique_ptr<qp::QpSolver> solver_;
+  wbc::WholeBodyQp wbc_;
+  std::vector<wbc::CollisionPair> collisions_;
+
+  // Tasks (built at detection).
+  std::unique_ptr<tasks::PostureTask> posture_;
+  std::unique_ptr<tasks::ComTask> com_;
+  std::unique_ptr<tasks::VectorOrientationTask> torso_;
+  std::unique_ptr<tasks::PositionTask> hand_[2];
+  std::unique_ptr<tasks::RelativeDistanceTask> hands_distance_, knees_distance_;
+
+  Phase phase_enum_ = Phase::kStanding;
+  std::string phase_ = "standing";
+  double detection_time_ = 0, impact_time_ = 0, slow_since_ = -1;
+  bool front_ = true;
+  std::vector<bool> support_at_detection_;  ///< Per contact body.
+  Eigen::VectorXd q_ref_, qd_ref_;          ///< The integrated references.
+  landing::LandingResult landing_;
+  bool landing_valid_ = false;
+  double landing_time_ = 0;
+  int tick_ = 0;
+  std::set<std::string> measured_;  ///< Limbs whose impact singularity angle is measured.
+
+  // Log.
+  ControllerLog log_;
+  double last_time_to_impact_ = INFINITY, last_solve_ms_ = 0, last_status_ = 0;
+  Eigen::Vector3d last_df_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace ukemi::fall

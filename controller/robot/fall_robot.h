@@ -1,0 +1,62 @@
+#pragma once
+// Everything robot-specific the fall controller needs, read from the robot-side file
+// `fall_controller.txt` (docs/robots.md): the torso frame and axes, the shoulders, the landing
+// limbs (hands, knees, feet) with their impact points and kinematic chains (for Def. 1), the
+// arm joints (for the workspace polyhedra), the pre-impact posture offsets and the capsules for
+// self-collision avoidance. No value in controller/ names a link of a particular robot.
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "controller/wbc/whole_body_qp.h"
+#include "engine/common/diagnostic.h"
+
+namespace ukemi {
+class RobotModel;
+}
+
+namespace ukemi::fall {
+
+/// A landing limb: a point of a frame that should take the impact.
+struct Limb {
+  std::string name;   ///< left_hand, right_hand, left_knee, right_knee, left_foot, right_foot.
+  std::string frame;  ///< The impacting body's frame.
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< Impact point in that frame.
+  /// Frames whose origins are the joints from the impacting body toward the root (Def. 1).
+  std::vector<std::string> chain;
+  /// The motors that comply when this limb lands (Eq. 2.1's S_M): for a hand the elbow and
+  /// shoulder, for a knee the hip, for a foot the knee and hip.
+  std::vector<std::string> comply;
+};
+
+struct FallRobot {
+  std::string file;  ///< Where it was read from.
+  std::string torso;
+  Eigen::Vector3d torso_forward = Eigen::Vector3d::UnitX();  ///< In the torso frame.
+  Eigen::Vector3d torso_up = Eigen::Vector3d::UnitZ();
+  std::string shoulder[2];  ///< Frames of the left [0] and right [1] shoulders.
+  std::map<std::string, Limb> limbs;
+  std::vector<std::string> arm_joints[2];  ///< Left, right: shoulder to wrist.
+  /// Pre-impact posture: joint → angle added to the posture at detection (knees bent, elbows
+  /// away from their singularity, wrists pulled up) [rad].
+  std::map<std::string, double> fall_posture;
+  std::map<std::string, wbc::Capsule> capsules;
+  std::vector<std::pair<std::string, std::string>> avoid;  ///< Capsule pairs.
+
+  const Limb& limb(const std::string& name) const { return limbs.at(name); }
+  std::vector<wbc::CollisionPair> CollisionPairs() const;
+};
+
+inline constexpr const char* kFallRobotFile = "fall_controller.txt";
+
+/// Reads and checks `path` against the model (frames and joints exist). Throws InputError
+/// (file:line:col, the line, a caret) for a bad file.
+FallRobot ReadFallRobot(const std::string& path, const RobotModel& model);
+
+/// The robot-side file for a URDF: beside it, one folder up, then
+/// <dir>/<urdf stem>/fall_controller.txt for each of `robot_dirs`; "" if none.
+std::string FindFallRobotFile(const std::string& urdf_path,
+                              const std::vector<std::string>& robot_dirs);
+
+}  // namespace ukemi::fall

@@ -1,0 +1,134 @@
+#pragma once
+// Set-point tasks of the whole-body QP (thesis §3.2, Eq. 3.1):
+//
+//   E = ½ ‖ S (J q̈ + J̇q̇ − (k_p ϑ − k_v J q̇)) ‖²
+//
+// with ϑ = target − current the task error (the thesis's sign, Eq. 3.2), so that ϑ̇ = −J q̇ and
+// the task asks for ϑ̈ + k_v ϑ̇ + k_p ϑ = 0 — Eq. 3.1 written with ϑ̇ and ϑ̈ replaced by their
+// expressions in q̇, q̈. Each task computes, at the model's current state, its error ϑ, its
+// Jacobian J (m × nv) and J̇q̇ (m); the QP builder (controller/wbc) turns them into a cost.
+// Velocities follow RobotModel's layout (base angular, base linear, joints).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace ukemi {
+class RobotModel;
+}
+
+namespace ukemi::tasks {
+
+/// What a task contributes at one state.
+struct TaskTerms {
+  Eigen::VectorXd error;  ///< ϑ = target − current (m).
+  Eigen::MatrixXd J;      ///< m × nv.
+  Eigen::VectorXd JdotV;  ///< J̇ q̇ (m).
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+  virtual std::string name() const = 0;
+  virtual int dim() const = 0;
+  /// Error, Jacobian and J̇q̇ at the model's current state.
+  virtual TaskTerms Evaluate(const RobotModel& model) const = 0;
+
+  double weight = 1;      ///< w_k in Σ w_k E_k.
+  double stiffness = 10;  ///< k_p [1/s²].
+  double damping = -1;    ///< k_v [1/s]; < 0: critical, 2√k_p.
+  /// Per-row weights (the selection matrix S of Eq. 3.1 when 0/1); empty: all 1.
+  Eigen::VectorXd dim_weight;
+  double kv() const;
+};
+
+/// Joint posture: ϑ = q* − q over the joints (J selects the joint columns; J̇q̇ = 0).
+class PostureTask final : public Task {
+ public:
+  PostureTask(const RobotModel& model, Eigen::VectorXd target);
+  std::string name() const override { return "posture"; }
+  int dim() const override { return static_cast<int>(target_.size()); }
+  TaskTerms Evaluate(const RobotModel& model) const override;
+  const Eigen::VectorXd& target() const { return target_; }
+  void set_target(Eigen::VectorXd q) { target_ = std::move(q); }
+  void set_target(int joint, double q) { target_(joint) = q; }
+
+ private:
+  Eigen::VectorXd target_;
+};
+
+/// Center of mass: ϑ = c* − c (world).
+class ComTask final : public Task {
+ public:
+  explicit ComTask(Eigen::Vector3d target) : target_(target) {}
+  std::string name() const override { return "com"; }
+  int dim() const override { return 3; }
+  TaskTerms Evaluate(const RobotModel& model) const override;
+  void set_target(const Eigen::Vector3d& c) { target_ = c; }
+  const Eigen::Vector3d& target() const { return target_; }
+
+ private:
+  Eigen::Vector3d target_;
+};
+
+/// End-effector position of a point of a frame along chosen world axes (the rows of `axes`, e.g.
+/// the in-plane axes u, v of a surface so that only x/y in the surface frame are controlled,
+/// §3.2.2): ϑ = axes (p* − p).
+class PositionTask final : public Task {
+ public:
+  PositionTask(std::string frame, Eigen::Vector3d point, Eigen::MatrixXd axes,
+               Eigen::Vector3d target);
+  std::string name() const override { return "position:" + frame_; }
+  int dim() const override { return static_cast<int>(axes_.rows()); }
+  TaskTerms Evaluate(const RobotModel& model) const override;
+  void set_target(const Eigen::Vector3d& p) { target_ = p; }
+  void set_axes(Eigen::MatrixXd axes) { axes_ = std::move(axes); }
+  const std::string& frame() const { return frame_; }
+  const Eigen::Vector3d& point() const { return point_; }
+
+ private:
+  std::string frame_;
+  Eigen::Vector3d point_;
+  Eigen::MatrixXd axes_;  ///< k × 3, orthonormal rows.
+  Eigen::Vector3d target_;
+};
+
+/// Vector orientation (Eq. 3.2–3.4): a unit vector u_b fixed in a body frame aligned with a
+/// world target: ϑ = u* − R_WB u_b.
+class VectorOrientationTask final : public Task {
+ public:
+  VectorOrientationTask(std::string frame, Eigen::Vector3d body_vector, Eigen::Vector3d target);
+  std::string name() const override { return "vector_orientation:" + frame_; }
+  int dim() const override { return 3; }
+  TaskTerms Evaluate(const RobotModel& model) const override;
+  void set_target(const Eigen::Vector3d& u) { target_ = u.normalized(); }
+  void set_body_vector(const Eigen::Vector3d& u) { body_vector_ = u.normalized(); }
+  const Eigen::Vector3d& target() const { return target_; }
+
+ private:
+  std::string frame_;
+  Eigen::Vector3d body_vector_, target_;
+};
+
+/// Relative distance (Eq. 3.5–3.8): two robot points p_1, p_2 and two fixed surfaces (a point
+/// s_i and a unit normal u_i each); ϑ = 0 − (d_1·u_1 − d_2·u_2), d_i = p_i − s_i, so that the two
+/// bodies come to their surfaces together.
+class RelativeDistanceTask final : public Task {
+ public:
+  struct Side {
+    std::string frame;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< In the frame.
+    Eigen::Vector3d surface_point = Eigen::Vector3d::Zero();
+    Eigen::Vector3d surface_normal = Eigen::Vector3d::UnitZ();
+  };
+  RelativeDistanceTask(Side first, Side second) : a_(std::move(first)), b_(std::move(second)) {}
+  std::string name() const override { return "relative_distance:" + a_.frame + "/" + b_.frame; }
+  int dim() const override { return 1; }
+  TaskTerms Evaluate(const RobotModel& model) const override;
+  Side& first() { return a_; }
+  Side& second() { return b_; }
+
+ private:
+  Side a_, b_;
+};
+
+}  // namespace ukemi::tasks

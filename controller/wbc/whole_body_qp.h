@@ -1,0 +1,89 @@
+#pragma once
+// The weighted whole-body QP of the pre-impact phase (thesis §3.2): decision vector
+// x = (q̈, λ), λ ≥ 0 the weights of the linearized friction-cone generators of the supporting
+// contacts; objective Σ_k w_k E_k (set-point tasks, Eq. 3.1) + w_λ‖λ‖²; constraints:
+//   - equation of motion (Eq. 1.1 / 3.9): unactuated rows as equalities, joint rows as torque
+//     limits  −τ̄ ≤ H_j q̈ + c_j − (JᵀGλ)_j ≤ τ̄;
+//   - supporting contacts do not slide nor sink (Eq. 3.22 with v̲ = v̄ = 0 tangentially, v̲ = 0
+//     along the normal: they may lift off);
+//   - joint position limits as damped velocity constraints, joint velocity limits (bounds on q̈
+//     that stay feasible whatever the current state);
+//   - self-collision avoidance between capsules (damped distance constraint).
+// Builds a qp::QpProblem; solving is the caller's (any backend of controller/qp).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "controller/qp/qp.h"
+#include "controller/tasks/tasks.h"
+
+namespace ukemi {
+class RobotModel;
+}
+
+namespace ukemi::wbc {
+
+/// One supporting contact body and its contact points (world), all on one surface normal.
+struct SupportContact {
+  std::string frame;                      ///< The body (a RobotModel frame).
+  std::vector<Eigen::Vector3d> points_W;  ///< Up to 3 representative points, world.
+  Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();
+  double friction = 0.6;
+};
+
+/// A capsule fixed on a body: the segment a–b (frame coordinates) swept by a sphere of radius r.
+struct Capsule {
+  std::string frame;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  double radius = 0.05;
+};
+
+struct CollisionPair {
+  Capsule first, second;
+};
+
+struct WbcSettings {
+  double dt = 0.005;             ///< Control period ΔT of Eq. 3.22 [s].
+  double lambda_weight = 1e-3;   ///< w_λ.
+  double regularization = 1e-6;  ///< On q̈ (keeps H positive definite).
+  int generators = 4;            ///< Friction-cone generators per contact point.
+  // Damped joint limits: inside `interaction` of a limit the speed toward it is bounded by
+  // ξ (d − d_s)/(d_i − d_s), reaching 0 at `safety`.
+  double limit_interaction = 0.1, limit_safety = 0.02, limit_damping = 0.5;  // [rad], [rad], ξ
+  // Damped self-collision: same law on capsule distances [m].
+  double collision_interaction = 0.08, collision_safety = 0.02, collision_damping = 0.5;
+  bool torque_limits = true;
+};
+
+/// The QP's layout and what decoding a solution needs.
+struct WbcProblem {
+  qp::QpProblem qp;
+  int nv = 0, num_lambda = 0;
+  int num_equalities = 0, num_inequalities = 0;
+  std::vector<Eigen::Vector3d> generator_points;  ///< World point of each λ.
+  std::vector<Eigen::Vector3d> generator_dirs;    ///< Unit force direction of each λ.
+};
+
+class WholeBodyQp {
+ public:
+  explicit WholeBodyQp(WbcSettings settings) : settings_(settings) {}
+  const WbcSettings& settings() const { return settings_; }
+
+  /// The QP at the model's current state.
+  WbcProblem Build(const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
+                   const std::vector<SupportContact>& contacts,
+                   const std::vector<CollisionPair>& collisions) const;
+
+  /// Joint accelerations q̈ (num_joints) of a solution x.
+  static Eigen::VectorXd JointAccelerations(const RobotModel& model, const WbcProblem& p,
+                                            const Eigen::VectorXd& x);
+
+ private:
+  WbcSettings settings_;
+};
+
+/// Distance between two capsules at the model's state, and the closest points (world).
+double CapsuleDistance(const RobotModel& model, const Capsule& a, const Capsule& b,
+                       Eigen::Vector3d* p_a = nullptr, Eigen::Vector3d* p_b = nullptr);
+
+}  // namespace ukemi::wbc

@@ -1,0 +1,8 @@
+# The fall controller on hrp4like: robot file, environment, whole-body QP, phases.
+add_executable(fall_tests fall_test.cc)
+target_link_libraries(fall_tests PRIVATE ukemi_controller_fall ukemi_dsl_lang ukemi_engine ukemi_warnings
+                      GTest::gtest_main)
+target_include_directories(fall_tests PRIVATE ${UKEMI_SOURCE_DIR})
+target_compile_definitions(fall_tests PRIVATE
+  UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}" UKEMI_TEST_SHARED_DIR="${UKEMI_SHARED_DIR}")
+gtest_discover_tests(fall_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;controller")

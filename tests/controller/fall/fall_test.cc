@@ -1,0 +1,209 @@
+// The fall controller's parts that need a robot: the robot-side file, the environment's planar
+// surfaces, the whole-body QP at a real state, and the hook's phase logic on hand-built sensors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <fstream>
+
+#include "controller/fall/environment.h"
+#include "controller/fall/fall_controller.h"
+#include "controller/qp/qp.h"
+#include "controller/robot/fall_robot.h"
+#include "controller/tasks/tasks.h"
+#include "controller/wbc/whole_body_qp.h"
+#include "dsl/lang/grammar.h"
+#include "engine/common/error.h"
+#include "engine/model/robot_model.h"
+#include "engine/robot/urdf_loader.h"
+#include "engine/world/world.h"
+#include "tests/common/test_paths.h"
+
+namespace ukemi {
+namespace {
+
+std::string Hrp4likeFile() { return test::SourceDir() + "/robots/hrp4like/fall_controller.txt"; }
+
+class Hrp4likeWorld : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    robot_ = new RobotDescription(LoadUrdf(test::Hrp4likeUrdf()));
+    WorldSpec spec;
+    SurfaceSpec ground;
+    ground.name = "ground";
+    spec.surfaces.push_back(ground);
+    // Half-sitting, standing on the ground.
+    std::ifstream in(test::SourceDir() + "/robots/hrp4like/half_sitting.txt");
+    std::string name;
+    double q = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream ss(line);
+      if (ss >> name >> q) spec.robot.posture[name] = q;
+    }
+    world_ = new World(*robot_, spec);
+  }
+  static void TearDownTestSuite() {
+    delete world_;
+    delete robot_;
+  }
+  const RobotModel& model() const { return world_->model(); }
+
+  static RobotDescription* robot_;
+  static World* world_;
+};
+RobotDescription* Hrp4likeWorld::robot_ = nullptr;
+World* Hrp4likeWorld::world_ = nullptr;
+
+TEST_F(Hrp4likeWorld, ReadsTheRobotFile) {
+  const fall::FallRobot r = fall::ReadFallRobot(Hrp4likeFile(), model());
+  EXPECT_EQ(r.torso, "torso");
+  EXPECT_EQ(r.shoulder[0], "L_shoulder");
+  EXPECT_EQ(r.limbs.size(), 6u);
+  EXPECT_EQ(r.limb("right_hand").frame, "R_hand");
+  EXPECT_EQ(r.limb("left_knee").comply, (std::vector<std::string>{"L_HIP_P"}));
+  EXPECT_EQ(r.arm_joints[1].size(), 4u);
+  EXPECT_DOUBLE_EQ(r.fall_posture.at("L_KNEE_P"), 0.5);
+  EXPECT_EQ(r.CollisionPairs().size(), r.avoid.size());
+}
+
+TEST_F(Hrp4likeWorld, RobotFileErrorsPointAtTheText) {
+  const std::string path =
+      test::WriteTempFile("bad_fall_controller.txt", "torso torso\nshoulder left L_shoulderr\n");
+  try {
+    fall::ReadFallRobot(path, model());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.Format(), path +
+                              ":2:15: error: the robot has no frame 'L_shoulderr'\n"
+                              "  shoulder left L_shoulderr\n"
+                              "                ^~~~~~~~~~~\n"
+                              "  hint: a body, merged link or named frame of the URDF\n");
+  }
+  const std::string bad_number = test::WriteTempFile("bad_number.txt", "torso_up 0 0 up\n");
+  EXPECT_THROW(fall::ReadFallRobot(bad_number, model()), InputError);
+  const std::string missing = test::WriteTempFile("missing.txt", "torso torso\n");
+  try {
+    fall::ReadFallRobot(missing, model());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.Format().find("does not give the left shoulder"), std::string::npos) << e.Format();
+  }
+}
+
+TEST(FallRobotFile, FoundBesideTheUrdfThenInTheRobotDirs) {
+  EXPECT_EQ(fall::FindFallRobotFile(test::Hrp4likeUrdf(), {}), Hrp4likeFile());
+  // JVRC-1 is used as distributed: its file lives in this repo's robots/<urdf stem>/.
+  EXPECT_EQ(fall::FindFallRobotFile(test::Jvrc1Urdf(), {}), "");
+  EXPECT_EQ(fall::FindFallRobotFile(test::Jvrc1Urdf(), {test::SourceDir() + "/robots"}),
+            test::SourceDir() + "/robots/jvrc1/fall_controller.txt");
+}
+
+TEST(Environment, BoxFacesPointOutwardWithTheirRectangles) {
+  SurfaceSpec box;
+  box.name = "crate";
+  box.kind = SurfaceKind::kBox;
+  box.position = Eigen::Vector3d(1, 0, 0.2);
+  box.size = Eigen::Vector3d(0.4, 0.6, 0.4);
+  box.R_WS = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  SurfaceSpec ground;
+  ground.name = "ground";
+  const std::vector<PlanarSurface> s = fall::PlanarSurfaces({ground, box});
+  ASSERT_EQ(s.size(), 6u);  // The ground and five faces (no bottom).
+  EXPECT_TRUE(s[0].polygon.empty());
+  EXPECT_EQ(s[1].name, "crate/top");
+  EXPECT_NEAR(s[1].origin.z(), 0.4, 1e-12);
+  for (size_t i = 1; i < s.size(); ++i) {
+    EXPECT_NEAR((s[i].u.cross(s[i].v) - s[i].normal).norm(), 0, 1e-12) << s[i].name;
+    // Outward: the box center is behind every face.
+    EXPECT_LT(s[i].SignedDistance(box.position), 0) << s[i].name;
+    // The face's corners are the box's: every corner within the box's half-extents.
+    for (const Eigen::Vector2d& c : s[i].polygon) {
+      const Eigen::Vector3d local = box.R_WS.transpose() * (s[i].ToWorld(c) - box.position);
+      EXPECT_LE((local.cwiseAbs() - 0.5 * box.size).maxCoeff(), 1e-12) << s[i].name;
+    }
+  }
+  EXPECT_EQ(fall::SupportSurface(s, Eigen::Vector3d(1, 0, 0.9)), 1);  // Above the box: its top.
+  EXPECT_EQ(fall::SupportSurface(s, Eigen::Vector3d(3, 0, 0.9)), 0);  // Elsewhere: the ground.
+}
+
+TEST(QpBackends, TheGrammarOffersExactlyTheBuiltBackends) {
+  std::vector<std::string> grammar;
+  for (const StatementSpec& st : Grammar())
+    for (const ClauseSpec& c : st.clauses)
+      if (c.key == "qp")
+        for (auto name : c.value.choices) grammar.emplace_back(name);
+  EXPECT_EQ(grammar, qp::QpBackends());
+}
+
+TEST_F(Hrp4likeWorld, WholeBodyQpAtTheStandingStateIsFeasibleAndConsistent) {
+  const RobotModel& m = model();
+  // Supporting contacts at the sole corners.
+  std::vector<wbc::SupportContact> contacts;
+  for (const char* foot : {"L_foot", "R_foot"}) {
+    wbc::SupportContact c;
+    c.frame = foot;
+    for (const Eigen::Vector3d& p :
+         {Eigen::Vector3d(0.13, 0.06, -0.093), Eigen::Vector3d(-0.09, 0.06, -0.093),
+          Eigen::Vector3d(-0.09, -0.06, -0.093)})
+      c.points_W.push_back(m.PointPosition(foot, p));
+    contacts.push_back(c);
+  }
+  tasks::PostureTask posture(m, m.joint_q());
+  tasks::ComTask com(m.Com() + Eigen::Vector3d(0, 0, -0.05));
+  com.weight = 10;
+  wbc::WholeBodyQp builder(wbc::WbcSettings{});
+  const wbc::WbcProblem p = builder.Build(m, {&posture, &com}, contacts, {});
+  EXPECT_EQ(p.num_lambda, 2 * 3 * 4);
+  EXPECT_EQ(p.num_equalities, 6 + 2 * 2);
+  auto solver = qp::MakeQpSolver("goldfarb_idnani");
+  const qp::QpResult r = solver->Solve(p.qp);
+  ASSERT_TRUE(r.ok()) << qp::ToString(r.status);
+  EXPECT_LT(qp::ConstraintViolation(p.qp, r.x), 1e-8);
+  // Eq. 1.1 on the floating base: H_b q̈ + c_b = (JᵀGλ)_b; the contact forces hold the weight.
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (int k = 0; k < p.num_lambda; ++k)
+    f += r.x(p.nv + k) * p.generator_dirs[static_cast<size_t>(k)];
+  EXPECT_NEAR(f.z(), m.total_mass() * 9.81, 0.05 * m.total_mass() * 9.81);
+  // The CoM task asks for a downward CoM acceleration: the QP's accelerations give one.
+  const Eigen::VectorXd qdd = r.x.head(p.nv);
+  EXPECT_LT((m.ComJacobian() * qdd).z() + m.ComJdotV().z(), 0);
+}
+
+TEST_F(Hrp4likeWorld, ControllerDetectsATiltAndCommandsFiniteReferences) {
+  fall::FallControllerConfig config;
+  fall::FallController c(config, fall::ReadFallRobot(Hrp4likeFile(), model()),
+                         fall::PlanarSurfaces({SurfaceSpec{}}), model());
+  // Workspaces were built from the sampled arm configurations.
+  EXPECT_FALSE(c.workspace(0).front.empty());
+  EXPECT_FALSE(c.workspace(1).hull.empty());
+  SensorReadings s;
+  s.q = model().joint_q();
+  s.qd = model().joint_qd();
+  s.com = model().Com();
+  ServoCommand cmd;
+  cmd.q_ref = s.q;
+  cmd.qd_ref = Eigen::VectorXd::Zero(s.q.size());
+  cmd.K = Eigen::VectorXd::Constant(s.q.size(), 100);
+  cmd.B = Eigen::VectorXd::Constant(s.q.size(), 10);
+  c.Tick(s, model(), cmd);
+  EXPECT_EQ(c.phase(), "standing");
+  EXPECT_EQ(cmd.q_ref, s.q);  // Standing: the posture is held.
+  // The IMU tilted 20° forward: a fall (tilt > 15°, §2.5).
+  s.t = 0.005;
+  s.imu_pose.R = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  s.com_velocity = Eigen::Vector3d(0.5, 0, 0);
+  c.Tick(s, model(), cmd);
+  EXPECT_EQ(c.phase(), "falling");
+  EXPECT_TRUE(cmd.q_ref.allFinite());
+  EXPECT_TRUE(cmd.qd_ref.allFinite());
+  ControllerLog log;
+  c.Finish(log);
+  EXPECT_EQ(log.qp_solves, 1);
+  EXPECT_EQ(log.qp_failures, 0);
+  ASSERT_FALSE(log.events.empty());
+  EXPECT_NE(log.events.front().what.find("fall detected"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ukemi

@@ -1,0 +1,15 @@
+# Tests of controller/gains: the closed forms of the 1-dof analysis against a numerical
+# integration, the NLP of Eq. 3.20 against a dense grid, and `ukemi gains1d` end to end.
+add_executable(gains_tests one_dof_test.cc one_dof_nlp_test.cc)
+target_link_libraries(gains_tests PRIVATE ukemi_controller_gains GTest::gtest_main ukemi_warnings)
+gtest_discover_tests(gains_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;controller")
+
+if(TARGET ukemi)
+  add_executable(gains1d_e2e_tests gains1d_e2e_test.cc)
+  target_include_directories(gains1d_e2e_tests PRIVATE ${UKEMI_SOURCE_DIR})
+  target_compile_definitions(gains1d_e2e_tests PRIVATE UKEMI_EXE="$<TARGET_FILE:ukemi>")
+  target_link_libraries(gains1d_e2e_tests PRIVATE GTest::gtest_main ukemi_warnings)
+  add_dependencies(gains1d_e2e_tests ukemi)
+  gtest_discover_tests(gains1d_e2e_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 120 LABELS "e2e;controller")
+endif()

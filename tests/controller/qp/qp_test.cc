@@ -1,0 +1,457 @@
+// Every backend on the same fixtures, checked against Ipopt; the active-set backend's warm start;
+// the dump format.
+#include "controller/qp/qp.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+
+#include "controller/qp/goldfarb_idnani.h"
+#include "controller/qp/qp_io.h"
+#include "tests/controller/qp/ipopt_reference.h"
+#include "tests/controller/qp/qp_fixtures.h"
+
+namespace ukemi::qp {
+namespace {
+
+using testing::Fixture;
+
+struct Case {
+  std::string name;
+  std::string path;  // A dumped problem in tests/controller/qp/data, else empty.
+};
+
+std::vector<Case> AllCases() {
+  std::vector<Case> cases;
+  for (const Fixture& f : testing::BuiltinFixtures()) cases.push_back({f.name, ""});
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(UKEMI_QP_TEST_DATA_DIR, ec)) {
+    if (entry.path().extension() == ".qp") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    std::string name = "file_" + file.stem().string();
+    for (char& c : name) {
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    }
+    cases.push_back({name, file.string()});
+  }
+  return cases;
+}
+
+// The fixture (built-in or read from its file), with its expected status; for a file the
+// expectation is Ipopt's verdict.
+struct Loaded {
+  QpProblem problem;
+  std::optional<QpStatus> expected;  // nullopt: from Ipopt.
+  std::string error;
+};
+
+Loaded Load(const Case& c) {
+  Loaded out;
+  if (c.path.empty()) {
+    for (Fixture& f : testing::BuiltinFixtures()) {
+      if (f.name == c.name) {
+        out.problem = std::move(f.problem);
+        out.expected = f.expected;
+      }
+    }
+    return out;
+  }
+  std::string error;
+  auto p = ReadQpProblem(c.path, &error);
+  if (!p) {
+    out.error = error;
+    return out;
+  }
+  out.problem = std::move(*p);
+  return out;
+}
+
+// Ipopt once per fixture.
+const testing::IpoptReference& Reference(const std::string& name, const QpProblem& p) {
+  static std::mutex mutex;
+  static std::map<std::string, testing::IpoptReference> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, testing::SolveWithIpopt(p)).first;
+  return it->second;
+}
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class BackendFixtureTest : public ::testing::TestWithParam<std::tuple<std::string, Case>> {};
+
+TEST_P(BackendFixtureTest, AgreesWithIpopt) {
+  const auto& [backend, c] = GetParam();
+  const Loaded loaded = Load(c);
+  ASSERT_TRUE(loaded.error.empty()) << loaded.error;
+  const QpProblem& p = loaded.problem;
+  auto solver = MakeQpSolver(backend);
+  ASSERT_NE(solver, nullptr);
+  const QpResult result = solver->Solve(p);
+  if (result.ok()) {
+    ASSERT_EQ(result.x.size(), p.num_variables());
+    EXPECT_TRUE(result.x.allFinite());
+  }
+  const bool well_posed = loaded.expected ? *loaded.expected == QpStatus::kOptimal ||
+                                                *loaded.expected == QpStatus::kInfeasible
+                                          : true;
+  if (!well_posed) {
+    EXPECT_EQ(result.status, *loaded.expected) << ToString(result.status);
+    return;
+  }
+  const testing::IpoptReference& ref = Reference(c.name, p);
+  const QpStatus expected = loaded.expected
+                                ? *loaded.expected
+                                : (ref.solved ? QpStatus::kOptimal : QpStatus::kInfeasible);
+  ASSERT_EQ(result.status, expected)
+      << "got " << ToString(result.status) << ", Ipopt status " << ref.status;
+  if (expected == QpStatus::kInfeasible) {
+    EXPECT_FALSE(ref.solved) << "Ipopt solved a problem expected infeasible";
+    return;
+  }
+  ASSERT_TRUE(ref.solved) << "Ipopt status " << ref.status;
+  EXPECT_LE(ConstraintViolation(p, ref.x), 1e-6);
+  const double violation = ConstraintViolation(p, result.x);
+  EXPECT_LE(violation, 1e-6);
+  if (backend == "goldfarb_idnani") {
+    EXPECT_LE(violation, 1e-8);
+  }
+  const double objective = 0.5 * result.x.dot(p.H * result.x) + p.g.dot(result.x);
+  EXPECT_NEAR(result.objective, objective, 1e-9 * std::max(1.0, std::abs(objective)));
+  EXPECT_NEAR(result.objective, ref.objective, 1e-6 * std::max(1.0, std::abs(ref.objective)))
+      << "Ipopt " << ref.objective << " (status " << ref.status << ")";
+  EXPECT_GE(result.solve_time_ms, 0);
+}
+
+std::string CaseName(const ::testing::TestParamInfo<BackendFixtureTest::ParamType>& info) {
+  return std::get<0>(info.param) + "_" + std::get<1>(info.param).name;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BackendFixtureTest,
+                         ::testing::Combine(::testing::ValuesIn(QpBackends()),
+                                            ::testing::ValuesIn(AllCases())),
+                         CaseName);
+
+TEST(QpInterfaceTest, NamesAndFactory) {
+  ASSERT_FALSE(QpBackends().empty());
+  EXPECT_EQ(QpBackends().front(), "goldfarb_idnani");
+  for (const std::string& name : QpBackends()) {
+    auto solver = MakeQpSolver(name);
+    ASSERT_NE(solver, nullptr) << name;
+    EXPECT_EQ(solver->name(), name);
+  }
+  EXPECT_EQ(MakeQpSolver("no_such_backend"), nullptr);
+  EXPECT_STREQ(ToString(QpStatus::kOptimal), "optimal");
+  EXPECT_STREQ(ToString(QpStatus::kInfeasible), "infeasible");
+  EXPECT_STREQ(ToString(QpStatus::kMaxIterations), "max_iterations");
+  EXPECT_STREQ(ToString(QpStatus::kNumericalError), "numerical_error");
+  EXPECT_STREQ(ToString(QpStatus::kInvalidProblem), "invalid_problem");
+}
+
+TEST(QpInterfaceTest, ConstraintViolation) {
+  QpProblem p;
+  p.H = Eigen::MatrixXd::Identity(2, 2);
+  p.g = Eigen::VectorXd::Zero(2);
+  p.A_eq = Eigen::RowVector2d(1, 1);
+  p.b_eq = Eigen::VectorXd::Constant(1, 1);
+  p.C = Eigen::RowVector2d(1, -1);
+  p.c_lower = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());
+  p.c_upper = Eigen::VectorXd::Constant(1, 0);
+  p.x_lower = Eigen::Vector2d(0, 0);
+  EXPECT_DOUBLE_EQ(ConstraintViolation(p, Eigen::Vector2d(0.5, 0.5)), 0);
+  EXPECT_DOUBLE_EQ(ConstraintViolation(p, Eigen::Vector2d(1, 0.5)), 0.5);        // Equality, row.
+  EXPECT_DOUBLE_EQ(ConstraintViolation(p, Eigen::Vector2d(-0.25, 1.25)), 0.25);  // Bound.
+  EXPECT_TRUE(std::isinf(ConstraintViolation(p, Eigen::Vector3d(0, 0, 0))));
+}
+
+TEST(GoldfarbIdnaniTest, SmallKnownSolution) {
+  // min ½|x|² s.t. x0 + x1 ≥ 1, x1 ≤ 0.25: x = (0.75, 0.25).
+  QpProblem p;
+  p.H = Eigen::MatrixXd::Identity(2, 2);
+  p.g = Eigen::VectorXd::Zero(2);
+  p.A_eq.resize(0, 2);
+  p.C = Eigen::RowVector2d(1, 1);
+  p.c_lower = Eigen::VectorXd::Constant(1, 1);
+  p.c_upper = Eigen::VectorXd::Constant(1, std::numeric_limits<double>::infinity());
+  p.x_upper = Eigen::Vector2d(std::numeric_limits<double>::infinity(), 0.25);
+  for (const std::string& name : QpBackends()) {
+    const QpResult r = MakeQpSolver(name)->Solve(p);
+    ASSERT_TRUE(r.ok()) << name << " " << ToString(r.status);
+    EXPECT_NEAR(r.x[0], 0.75, 1e-7) << name;
+    EXPECT_NEAR(r.x[1], 0.25, 1e-7) << name;
+  }
+}
+
+// Many small random problems of varied shapes, some rows duplicated, against Ipopt.
+TEST(QpSweepTest, RandomShapesAgreeWithIpopt) {
+  for (uint64_t seed = 100; seed < 140; ++seed) {
+    const int n = 4 + static_cast<int>(seed * 7 % 37);
+    testing::RandomShape shape{n, static_cast<int>(seed % 5) % std::max(1, n / 3),
+                               static_cast<int>(seed * 3 % 50), seed % 3 != 0, seed % 2 == 0};
+    if (seed % 4 == 1) shape = {n, shape.m_eq, shape.m_in, shape.bounds, true, 0, 0.3, 3.0, 0.3};
+    QpProblem p = testing::RandomProblem(shape, seed);
+    if (seed % 5 == 0 && p.C.rows() > 2) {  // A duplicated row.
+      p.C.conservativeResize(p.C.rows() + 1, n);
+      p.C.row(p.C.rows() - 1) = p.C.row(0);
+      p.c_lower.conservativeResize(p.C.rows());
+      p.c_upper.conservativeResize(p.C.rows());
+      p.c_lower[p.C.rows() - 1] = p.c_lower[0];
+      p.c_upper[p.C.rows() - 1] = p.c_upper[0];
+    }
+    const testing::IpoptReference ref = testing::SolveWithIpopt(p);
+    ASSERT_TRUE(ref.solved) << "seed " << seed;
+    for (const std::string& backend : QpBackends()) {
+      const QpResult r = MakeQpSolver(backend)->Solve(p);
+      ASSERT_TRUE(r.ok()) << backend << " seed " << seed << " " << ToString(r.status);
+      EXPECT_LE(ConstraintViolation(p, r.x), backend == "goldfarb_idnani" ? 1e-8 : 1e-6)
+          << backend << " seed " << seed;
+      EXPECT_NEAR(r.objective, ref.objective, 1e-6 * std::max(1.0, std::abs(ref.objective)))
+          << backend << " seed " << seed << " n " << n;
+    }
+  }
+}
+
+TEST(GoldfarbIdnaniTest, GivensAndHouseholderAdditionsAgree) {
+  GoldfarbIdnaniSolver::Options givens_options;
+  givens_options.householder_add = false;
+  for (const Fixture& f : testing::BuiltinFixtures()) {
+    GoldfarbIdnaniSolver householder, givens(givens_options);
+    const QpResult a = householder.Solve(f.problem);
+    const QpResult b = givens.Solve(f.problem);
+    EXPECT_EQ(a.status, b.status) << f.name;
+    if (a.ok() && b.ok()) {
+      EXPECT_LE((a.x - b.x).cwiseAbs().maxCoeff(), 1e-8) << f.name;
+      EXPECT_LE(ConstraintViolation(f.problem, b.x), 1e-8) << f.name;
+    }
+  }
+}
+
+TEST(GoldfarbIdnaniTest, MaxIterations) {
+  GoldfarbIdnaniSolver::Options options;
+  options.max_iterations = 30;  // The 20 equalities are always added; then the cap applies.
+  GoldfarbIdnaniSolver solver(options);
+  const QpResult r = solver.Solve(testing::RandomProblem({90, 20, 62, true, true}, 1));
+  EXPECT_EQ(r.status, QpStatus::kMaxIterations);
+  EXPECT_LE(r.iterations, 30);
+}
+
+TEST(GoldfarbIdnaniTest, WarmStartMatchesColdWithFewerIterations) {
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    // Seeds 1–3: the tight stress shape; 4: the typical one (few active rows).
+    const QpProblem base = testing::RandomProblem(
+        seed == 4 ? testing::RandomShape::Typical() : testing::RandomShape{}, seed);
+    GoldfarbIdnaniSolver warm;
+    GoldfarbIdnaniSolver::Options cold_options;
+    cold_options.warm_start = false;
+    cold_options.reuse_factorization = false;
+    GoldfarbIdnaniSolver cold(cold_options);
+    long warm_iterations = 0, cold_iterations = 0;
+    int warm_started = 0;
+    const int steps = 40;
+    for (int k = 0; k < steps; ++k) {
+      const QpProblem p = testing::Perturbed(base, 1e-3 * k, 100 + seed);
+      const QpResult w = warm.Solve(p);
+      const QpResult c = cold.Solve(p);
+      ASSERT_TRUE(w.ok()) << k << " " << ToString(w.status);
+      ASSERT_TRUE(c.ok()) << k << " " << ToString(c.status);
+      EXPECT_LE((w.x - c.x).cwiseAbs().maxCoeff(), 1e-9) << "seed " << seed << " step " << k;
+      warm_iterations += w.iterations;
+      cold_iterations += c.iterations;
+      warm_started += warm.last_solve_warm_started();
+      if (warm.last_solve_warm_started()) {
+        // A released constraint costs a drop and, if it is needed after all, an addition.
+        EXPECT_LE(w.iterations, c.iterations + 2) << "seed " << seed << " step " << k;
+      }
+    }
+    EXPECT_GE(warm_started, steps - 5) << "seed " << seed;
+    // Where cold solves never drop a constraint (the typical shape), both add the same set.
+    if (seed == 4) {
+      EXPECT_LE(warm_iterations, cold_iterations + cold_iterations / 50) << "seed " << seed;
+    } else {
+      EXPECT_LT(warm_iterations, cold_iterations) << "seed " << seed;
+    }
+    std::printf("seed %llu: iterations warm %ld, cold %ld (%d of %d warm started)\n",
+                static_cast<unsigned long long>(seed), warm_iterations, cold_iterations,
+                warm_started, steps);
+  }
+}
+
+// The warm start when H changes too (no reuse of the factorization), and the reuse alone.
+TEST(GoldfarbIdnaniTest, WarmStartWithChangingHAndReuseAlone) {
+  const QpProblem base = testing::RandomProblem({90, 20, 62, true, true}, 5);
+  GoldfarbIdnaniSolver warm;
+  GoldfarbIdnaniSolver::Options reuse_options;
+  reuse_options.warm_start = false;
+  GoldfarbIdnaniSolver reuse_only(reuse_options);
+  GoldfarbIdnaniSolver::Options cold_options = reuse_options;
+  cold_options.reuse_factorization = false;
+  GoldfarbIdnaniSolver cold(cold_options);
+  for (int k = 0; k < 20; ++k) {
+    const bool change_h = k % 2 == 0;
+    const QpProblem p = testing::Perturbed(base, 1e-3 * k, 200, change_h);
+    const QpResult w = warm.Solve(p), r = reuse_only.Solve(p), c = cold.Solve(p);
+    ASSERT_TRUE(w.ok() && r.ok() && c.ok()) << k;
+    EXPECT_LE((w.x - c.x).cwiseAbs().maxCoeff(), 1e-9) << k;
+    EXPECT_LE((r.x - c.x).cwiseAbs().maxCoeff(), 1e-9) << k;
+    EXPECT_LE(ConstraintViolation(p, w.x), 1e-8) << k;
+  }
+}
+
+TEST(GoldfarbIdnaniTest, WarmStartFallsBackAfterLargeChange) {
+  GoldfarbIdnaniSolver solver;
+  const QpProblem a = testing::RandomProblem({90, 20, 62, true, true}, 1);
+  QpProblem b = testing::RandomProblem({90, 20, 62, true, true}, 1);
+  b.g = -b.g;  // The active set changes a lot.
+  ASSERT_TRUE(solver.Solve(a).ok());
+  const QpResult r = solver.Solve(b);
+  ASSERT_TRUE(r.ok());
+  GoldfarbIdnaniSolver fresh;
+  const QpResult reference = fresh.Solve(b);
+  EXPECT_LE((r.x - reference.x).cwiseAbs().maxCoeff(), 1e-9);
+  // A different shape: no warm start.
+  ASSERT_TRUE(solver.Solve(testing::RandomProblem({30, 5, 30, true, true}, 2)).ok());
+  EXPECT_FALSE(solver.last_solve_warm_started());
+}
+
+// --- qp_io ---
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("ukemi_qp_test_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+bool BitwiseEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    const double x = a.data()[i], y = b.data()[i];
+    if (!(x == y || (std::isnan(x) && std::isnan(y)))) return false;
+    if (x == 0 && std::signbit(x) != std::signbit(y)) return false;
+  }
+  return true;
+}
+
+void ExpectSameProblem(const QpProblem& a, const QpProblem& b) {
+  EXPECT_TRUE(BitwiseEqual(a.H, b.H));
+  EXPECT_TRUE(BitwiseEqual(a.g, b.g));
+  EXPECT_TRUE(BitwiseEqual(a.A_eq, b.A_eq));
+  EXPECT_TRUE(BitwiseEqual(a.b_eq, b.b_eq));
+  EXPECT_TRUE(BitwiseEqual(a.C, b.C));
+  EXPECT_TRUE(BitwiseEqual(a.c_lower, b.c_lower));
+  EXPECT_TRUE(BitwiseEqual(a.c_upper, b.c_upper));
+  EXPECT_TRUE(BitwiseEqual(a.x_lower, b.x_lower));
+  EXPECT_TRUE(BitwiseEqual(a.x_upper, b.x_upper));
+}
+
+TEST(QpIoTest, RoundTripIsExact) {
+  for (const Fixture& f : testing::BuiltinFixtures()) {
+    if (f.expected == QpStatus::kInvalidProblem) continue;  // Sizes may not match n.
+    const std::string path = TempPath(f.name + ".qp");
+    std::string error;
+    ASSERT_TRUE(WriteQpProblem(f.problem, path, &error)) << error;
+    const auto read = ReadQpProblem(path, &error);
+    ASSERT_TRUE(read.has_value()) << f.name << ": " << error;
+    ExpectSameProblem(f.problem, *read);
+    EXPECT_EQ(FormatQpProblem(*read), FormatQpProblem(f.problem));  // Deterministic.
+    std::filesystem::remove(path);
+  }
+  // Awkward values.
+  QpProblem p;
+  p.H = Eigen::MatrixXd::Identity(2, 2) * (1.0 / 3);
+  p.g = Eigen::Vector2d(-0.0, 1e-310);
+  p.A_eq.resize(0, 2);
+  p.C = Eigen::RowVector2d(5e300, -1.0 / 7);
+  p.c_lower = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());
+  p.c_upper = Eigen::VectorXd::Constant(1, 0.1);
+  p.x_upper = Eigen::Vector2d(std::numeric_limits<double>::infinity(), 2);
+  std::string error;
+  const auto read = ParseQpProblem(FormatQpProblem(p), &error);
+  ASSERT_TRUE(read.has_value()) << error;
+  ExpectSameProblem(p, *read);
+}
+
+TEST(QpIoTest, RejectsBadFilesWithLineNumber) {
+  QpProblem p = testing::RandomProblem({3, 1, 2, true, true}, 5);
+  const std::string good = FormatQpProblem(p);
+  std::vector<std::string> lines;
+  for (size_t start = 0; start < good.size();) {
+    const size_t end = good.find('\n', start);
+    lines.push_back(good.substr(start, end - start));
+    start = end + 1;
+  }
+  const auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& l : v) s += l + '\n';
+    return s;
+  };
+  struct Bad {
+    std::string text;
+    int line;
+  };
+  std::vector<Bad> bad;
+  {
+    auto v = lines;
+    v[0] = "ukemi-qp 2";
+    bad.push_back({join(v), 1});
+  }
+  {
+    auto v = lines;
+    v[3] = "1 2 x";  // Second row of H.
+    bad.push_back({join(v), 4});
+  }
+  {
+    auto v = lines;
+    v[4] = "1 2";  // Third row of H: too few numbers.
+    bad.push_back({join(v), 5});
+  }
+  {
+    auto v = lines;
+    v[1] = "n -3";
+    bad.push_back({join(v), 2});
+  }
+  {
+    auto v = lines;
+    v.resize(8);  // Truncated.
+    bad.push_back({join(v), 9});
+  }
+  {
+    auto v = lines;
+    v.back() = "the end";
+    bad.push_back({join(v), static_cast<int>(v.size())});
+  }
+  {
+    auto v = lines;
+    v[2] = "H 100000 100000";  // Absurd size: rejected before any allocation.
+    bad.push_back({join(v), 3});
+  }
+  bad.push_back({"", 1});
+  bad.push_back({std::string("\0\1\2garbage", 10), 1});
+  for (const Bad& b : bad) {
+    const std::string path = TempPath("bad.qp");
+    {
+      std::ofstream out(path, std::ios::binary);
+      out << b.text;
+    }
+    std::string error;
+    EXPECT_FALSE(ReadQpProblem(path, &error).has_value()) << b.text;
+    EXPECT_NE(error.find(path + ":" + std::to_string(b.line) + ":"), std::string::npos)
+        << "expected line " << b.line << ", got: " << error;
+    std::filesystem::remove(path);
+  }
+  std::string error;
+  EXPECT_FALSE(ReadQpProblem("/nonexistent/dir/x.qp", &error).has_value());
+  EXPECT_FALSE(error.empty());
+}
+
+}  // namespace
+}  // namespace ukemi::qp
