@@ -57,9 +57,7 @@ std::unique_ptr<ControlHook> MakeHook(const Scenario& scenario, const RobotModel
                                       const RunOptions& options) {
   const ControllerSpec& spec = scenario.controller;
   if (spec.strategy != "external") {
-    std::vector<std::string> robot_dirs;
-    for (const std::string& dir : DataDirs()) robot_dirs.push_back(dir + "/robots");
-    return MakeControlHook(scenario, model, robot_dirs);
+    return MakeControlHook(scenario, model, StandardRobotDirs());
   }
   const ControllerRegistry* registry = options.controllers;
   const std::vector<std::string> names = registry ? registry->names() : std::vector<std::string>{};

@@ -9,7 +9,7 @@
 //   freefall  ‖IMU specific force‖ < threshold·g for N consecutive ticks   (0.3 g, 3 ticks)
 //
 // `com` and `capture` never fire with no support points (no polygon to leave): in the air,
-// `tilt` or `freefall` detect. See docs/controller-detection.md.
+// `tilt` or `freefall` detect. See docs/controller.md, "Fall detection".
 #include <limits>
 #include <memory>
 #include <optional>

@@ -99,6 +99,7 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
   if (!solver_)
     throw std::invalid_argument("FallController: unknown QP backend '" + config_.qp_backend + "'");
   collisions_ = robot_.CollisionPairs();
+  safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
   log_.qp_backend = solver_->name();
   log_.series_names = {"time_to_impact_s", "fall_direction_x", "fall_direction_y", "qp_solve_ms",
                        "qp_ok"};
@@ -153,6 +154,7 @@ detection::FallSignals FallController::Signals(const SensorReadings& s) const {
   f.p_WCom = s.com;
   f.v_WCom = s.com_velocity;
   f.specific_force_Imu = s.imu_specific_force;
+  f.gravity_W = config_.gravity;
   for (const ContactSample& c : s.contacts)
     if (c.normal_force > kContactForce) f.support_points_W.push_back(c.point_W);
   const int support = SupportSurface(surfaces_, s.com);
@@ -212,7 +214,7 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
   posture_ = std::make_unique<tasks::PostureTask>(model, target);
   posture_->weight = w.posture;
   posture_->stiffness = w.posture_stiffness;
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up = -config_.gravity.normalized();
   com_ = std::make_unique<tasks::ComTask>(s.com - config_.com_lowering * up);
   com_->weight = w.com;
   com_->stiffness = w.com_stiffness;
@@ -251,7 +253,7 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
                              const detection::FallDirection& dir) {
   if (dir.source == detection::FallDirectionSource::kNone) return;
   const FallWeights& w = config_.weights;
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up = -config_.gravity.normalized();
   const Eigen::Vector3d df = dir.d_f_W;
   last_df_ = df;
   if (log_.fall_type.empty()) {
@@ -276,6 +278,8 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
     if (c.normal_force > kContactForce) contact_points.push_back(c.point_W);
   landing::LandingInput in;
   in.surfaces = surfaces_;
+  in.safe_polygons = safe_polygons_;
+  in.gravity = config_.gravity;
   if (!contact_points.empty()) {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (const auto& c : contact_points) p += c;
@@ -462,7 +466,7 @@ double FallController::PredictImpact(const SensorReadings& s, const RobotModel& 
       if (c.normal_force > kContactForce && (c.point_W - ls.p_W).norm() < 0.1) ls.in_contact = true;
     limbs.push_back(ls);
   }
-  return predictor_.Update(s.t, Eigen::Vector3d(0, 0, -9.81), limbs).time_to_impact();
+  return predictor_.Update(s.t, config_.gravity, limbs).time_to_impact();
 }
 
 void FallController::Log(const SensorReadings& s) {
@@ -476,6 +480,8 @@ void FallController::Log(const SensorReadings& s) {
 }
 
 void FallController::Tick(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool was_falling = phase_enum_ == Phase::kFalling || phase_enum_ == Phase::kStanding;
   ++tick_;
   switch (phase_enum_) {
     case Phase::kStanding: {
@@ -520,6 +526,9 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
       break;
     }
   }
+  // The time of the ticks that ran the fall pipeline (detection + direction + landing + QP).
+  if (was_falling && phase_enum_ == Phase::kFalling)
+    log_.tick_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   Log(s);
 }
 

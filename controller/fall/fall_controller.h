@@ -53,6 +53,7 @@ struct FallControllerConfig {
   double rest_hold_s = 0.1;
   std::string qp_dump_dir;  ///< Dump every 10th QP here (fixtures); empty: none.
   int workspace_samples = 3000;
+  Eigen::Vector3d gravity{0, 0, -9.81};  ///< The scenario's [m/s²].
 };
 
 /// Names accepted by `controller weight TASK W`.
@@ -91,6 +92,7 @@ class FallController final : public ControlHook {
   FallControllerConfig config_;
   FallRobot robot_;
   std::vector<PlanarSurface> surfaces_;
+  std::vector<std::vector<Eigen::Vector2d>> safe_polygons_;  ///< BIP regions, once (static scene).
   landing::ArmWorkspace workspace_[2];
   std::unique_ptr<detection::FallDetector> detector_;
   detection::FallDirectionEstimator direction_;

@@ -30,6 +30,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   if (spec.detect_rule == "freefall")  // The detector takes a fraction of g.
     config.detector_threshold = spec.detect_threshold / scenario.world.sim.gravity;
   config.qp_backend = spec.qp_backend;
+  config.gravity = Eigen::Vector3d(0, 0, -scenario.world.sim.gravity);
   config.period_s = spec.period_s;
   config.landing_search = spec.landing_search;
   for (const auto& [task, weight] : spec.task_weights) {

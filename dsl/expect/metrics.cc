@@ -94,12 +94,14 @@ void ComputeController(const Recording& rec, Metrics& m) {
   m.qp_failures = log.qp_failures;
   m.qp_backend = log.qp_backend;
   m.fall_type = log.fall_type;
-  if (!log.qp_solve_ms.empty()) {
-    std::vector<double> t = log.qp_solve_ms;
+  auto median_max = [](std::vector<double> t, std::optional<double>& median, std::optional<double>& max) {
+    if (t.empty()) return;
     std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
-    m.qp_solve_ms_median = t[t.size() / 2];
-    m.qp_solve_ms_max = *std::max_element(t.begin(), t.end());
-  }
+    median = t[t.size() / 2];
+    max = *std::max_element(t.begin(), t.end());
+  };
+  median_max(log.qp_solve_ms, m.qp_solve_ms_median, m.qp_solve_ms_max);
+  median_max(log.tick_ms, m.control_tick_ms_median, m.control_tick_ms_max);
   const double after = m.fall_detected_s.value_or(0.0);
   for (const ControllerLog::Landing& l : log.landings) {
     Metrics::Landing out;

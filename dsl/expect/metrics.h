@@ -32,6 +32,8 @@ struct Metrics {
   std::optional<double> qp_solve_ms_median;  ///< Over the run's QP solves [ms].
   std::optional<double> qp_solve_ms_max;     ///< [ms]
   std::string qp_backend;                    ///< Empty: no QP ran.
+  std::optional<double> control_tick_ms_median;  ///< Falling-phase controller ticks [ms].
+  std::optional<double> control_tick_ms_max;
   std::string fall_type;                     ///< "front", "back", ... (fall controller).
   /// Where the landing search aimed each hand and where it landed (§3.2.1).
   struct Landing {

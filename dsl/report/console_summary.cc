@@ -48,6 +48,10 @@ std::string FormatConsoleSummary(const RunReport& r, bool unicode) {
                                                l.bip.x(), l.bip.y(), l.bip.z(), *l.distance_m)
                                  : fmt::format("{} BIP ({:.2f}, {:.2f}, {:.2f}), did not land", l.surface, l.bip.x(),
                                                l.bip.y(), l.bip.z())});
+  if (m.control_tick_ms_median)
+    metrics.AddRow({"controller tick", fmt::format("median {} ms, max {} ms (falling phase)",
+                                                   FormatQuantity(m.control_tick_ms_median, ""),
+                                                   FormatQuantity(m.control_tick_ms_max, ""))});
   if (!m.qp_backend.empty())
     metrics.AddRow({"QP", fmt::format("{} solves ({}), {} failed, median {} ms, max {} ms", m.qp_solves,
                                       m.qp_backend, m.qp_failures, FormatQuantity(m.qp_solve_ms_median, ""),

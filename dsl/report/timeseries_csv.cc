@@ -59,6 +59,8 @@ std::vector<std::string> TimeseriesColumns(const Recording& rec, const RobotDesc
     c.push_back(j + (prismatic ? "_B_Ns_per_m" : "_B_Nms_per_rad"));
   }
   for (const std::string& b : rec.contact_bodies) c.push_back(b + "_fn_N");
+  // The controller's own per-tick series (ControllerLog), held from one tick to the next.
+  for (const std::string& name : rec.controller.series_names) c.push_back("controller_" + name);
   return c;
 }
 
@@ -69,6 +71,7 @@ void WriteTimeseriesCsv(std::ostream& out, const Recording& rec, const RobotDesc
   out << row << '\n';
   const size_t nj = rec.nj();
   const size_t nc = rec.contact_bodies.size();
+  size_t tick = 0;  // Ticks up to the current sample.
   for (size_t s = 0; s < rec.num_samples(); ++s) {
     char t[32];
     std::snprintf(t, sizeof t, "%.9g", rec.t[s]);
@@ -97,6 +100,11 @@ void WriteTimeseriesCsv(std::ostream& out, const Recording& rec, const RobotDesc
       AppendNumber(row, At(rec.B, i));
     }
     for (size_t k = 0; k < nc; ++k) AppendNumber(row, At(rec.contact_normal_force, s * nc + k));
+    // Last control tick at or before this sample (NaN before the first).
+    const ControllerLog& log = rec.controller;
+    const size_t ns = log.series_names.size();
+    while (tick < log.tick_t.size() && log.tick_t[tick] <= rec.t[s] + 1e-12) ++tick;
+    for (size_t k = 0; k < ns; ++k) AppendNumber(row, tick == 0 ? NAN : At(log.values, (tick - 1) * ns + k));
     out << row << '\n';
   }
 }

@@ -11,7 +11,8 @@ namespace ukemi {
 namespace fs = std::filesystem;
 
 bool IsTimingMetric(const std::string& key) {
-  return key == "realtime_factor" || key == "qp_solve_ms_median" || key == "qp_solve_ms_max";
+  return key == "realtime_factor" || key == "qp_solve_ms_median" || key == "qp_solve_ms_max" ||
+         key == "control_tick_ms_median" || key == "control_tick_ms_max";
 }
 
 namespace {

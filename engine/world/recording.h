@@ -48,11 +48,12 @@ struct ControllerLog {
   long long qp_solves = 0;
   long long qp_failures = 0;  ///< Solves that did not return an optimum (command kept).
   std::vector<double> qp_solve_ms;  ///< Every solve's time.
+  std::vector<double> tick_ms;      ///< Wall time of each control tick of the falling phase.
   std::string qp_backend;
   /// Def. 1 / Eq. 2.1 at the impact: the smallest angle to a fall singularity [deg].
   std::optional<double> min_singularity_angle_deg;
   struct Landing {
-    std::string limb, body, surface;  ///< E.g. "right_hand", "R_wrist", "table/top".
+    std::string limb, body, surface;  ///< E.g. "right_hand", "R_hand", "table/top".
     Eigen::Vector3d mpip = Eigen::Vector3d::Zero(), bip = Eigen::Vector3d::Zero();
     double chosen_at_s = 0;  ///< Last time the choice was updated (before the impact).
   };
