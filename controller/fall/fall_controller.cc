@@ -455,13 +455,22 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
 double FallController::PredictImpact(const SensorReadings& s, const RobotModel& model) {
   // §3.5.1: time to the first contact of each landing limb; limbs already touching (the
   // supporting feet) are not impacts.
+  // Standing, the limbs' velocities are finite differences of their positions (cheap, and enough
+  // to keep the predictor's history warm); falling, their Jacobians give them exactly.
+  const bool exact = phase_enum_ == Phase::kFalling;
   std::vector<detection::LimbState> limbs;
-  const Eigen::VectorXd v = model.generalized_velocity();
+  const Eigen::VectorXd v = exact ? model.generalized_velocity() : Eigen::VectorXd();
   for (const auto& [name, limb] : robot_.limbs) {
     detection::LimbState ls;
     ls.name = name;
     ls.p_W = model.PointPosition(limb.frame, limb.point);
-    ls.v_W = model.PointJacobian(limb.frame, limb.point) * v;
+    auto& [t_prev, p_prev] = limb_history_[name];
+    if (exact)
+      ls.v_W = model.PointJacobian(limb.frame, limb.point) * v;
+    else if (s.t > t_prev)
+      ls.v_W = (ls.p_W - p_prev) / (s.t - t_prev);
+    t_prev = s.t;
+    p_prev = ls.p_W;
     for (const ContactSample& c : s.contacts)
       if (c.normal_force > kContactForce && (c.point_W - ls.p_W).norm() < 0.1) ls.in_contact = true;
     limbs.push_back(ls);
@@ -527,8 +536,9 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
     }
   }
   // The time of the ticks that ran the fall pipeline (detection + direction + landing + QP).
-  if (was_falling && phase_enum_ == Phase::kFalling)
-    log_.tick_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (was_falling && phase_enum_ == Phase::kFalling) log_.tick_ms.push_back(ms);
+  log_.total_tick_ms += ms;
   Log(s);
 }
 

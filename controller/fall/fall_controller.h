@@ -13,6 +13,7 @@
 //   the fall-singularity angles at the impact (Def. 1, Eq. 2.1) are measured;
 // - rest: the CoM has stayed slower than 1 cm/s for 0.1 s (§3.5.2).
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -118,7 +119,8 @@ class FallController final : public ControlHook {
   bool landing_valid_ = false;
   double landing_time_ = 0;
   int tick_ = 0;
-  std::set<std::string> measured_;  ///< Limbs whose impact singularity angle is measured.
+  std::set<std::string> measured_;
+  std::map<std::string, std::pair<double, Eigen::Vector3d>> limb_history_;  ///< Last (t, p) per limb.  ///< Limbs whose impact singularity angle is measured.
 
   // Log.
   ControllerLog log_;

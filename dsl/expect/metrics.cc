@@ -102,6 +102,7 @@ void ComputeController(const Recording& rec, Metrics& m) {
   };
   median_max(log.qp_solve_ms, m.qp_solve_ms_median, m.qp_solve_ms_max);
   median_max(log.tick_ms, m.control_tick_ms_median, m.control_tick_ms_max);
+  if (!log.qp_backend.empty()) m.controller_time_s = log.total_tick_ms / 1000;
   const double after = m.fall_detected_s.value_or(0.0);
   for (const ControllerLog::Landing& l : log.landings) {
     Metrics::Landing out;

@@ -34,6 +34,7 @@ struct Metrics {
   std::string qp_backend;                    ///< Empty: no QP ran.
   std::optional<double> control_tick_ms_median;  ///< Falling-phase controller ticks [ms].
   std::optional<double> control_tick_ms_max;
+  std::optional<double> controller_time_s;  ///< All the controller's ticks [s] (wall clock).
   std::string fall_type;                     ///< "front", "back", ... (fall controller).
   /// Where the landing search aimed each hand and where it landed (§3.2.1).
   struct Landing {

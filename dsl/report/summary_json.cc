@@ -49,6 +49,7 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
   j["qp_failures"] = m.qp_failures;
   j["control_tick_ms_median"] = Optional(m.control_tick_ms_median);
   j["control_tick_ms_max"] = Optional(m.control_tick_ms_max);
+  j["controller_time_s"] = Optional(m.controller_time_s);
   j["qp_backend"] = m.qp_backend.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.qp_backend);
   j["fall_type"] = m.fall_type.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.fall_type);
   auto vec = [](const Eigen::Vector3d& v) { return nlohmann::ordered_json::array({v.x(), v.y(), v.z()}); };

@@ -12,7 +12,7 @@ namespace fs = std::filesystem;
 
 bool IsTimingMetric(const std::string& key) {
   return key == "realtime_factor" || key == "qp_solve_ms_median" || key == "qp_solve_ms_max" ||
-         key == "control_tick_ms_median" || key == "control_tick_ms_max";
+         key == "control_tick_ms_median" || key == "control_tick_ms_max" || key == "controller_time_s";
 }
 
 namespace {

@@ -49,6 +49,7 @@ struct ControllerLog {
   long long qp_failures = 0;  ///< Solves that did not return an optimum (command kept).
   std::vector<double> qp_solve_ms;  ///< Every solve's time.
   std::vector<double> tick_ms;      ///< Wall time of each control tick of the falling phase.
+  double total_tick_ms = 0;         ///< Wall time of all the controller's ticks.
   std::string qp_backend;
   /// Def. 1 / Eq. 2.1 at the impact: the smallest angle to a fall singularity [deg].
   std::optional<double> min_singularity_angle_deg;

@@ -34,7 +34,7 @@ const std::vector<std::string> kMetricKeys = {
     "fall_detected_s",   "first_impact_s",      "first_impact_bodies", "max_torque_ratio",
     "final_com_speed_mps", "rest_time_s",       "min_singularity_angle_deg", "control_ticks",
     "qp_solve_ms_median", "qp_solve_ms_max",    "realtime_factor", "qp_solves", "qp_failures",
-    "control_tick_ms_median", "control_tick_ms_max", "qp_backend", "fall_type", "landings"};
+    "control_tick_ms_median", "control_tick_ms_max", "controller_time_s", "qp_backend", "fall_type", "landings"};
 
 TEST(SummaryJsonTest, KeysExactlyAsDesignedAndInOrder) {
   const nlohmann::ordered_json j = SummaryJson(testing::MakeReport());
