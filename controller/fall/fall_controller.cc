@@ -391,7 +391,7 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
   // surface normal as the expected impact force; Eq. 2.1 over the impacting contacts.
   double min_angle = INFINITY;
   bool new_limb = false;
-  std::set<std::string> loop_motors;
+  std::set<std::string> loop_motors, loop_limbs;
   std::vector<Eigen::MatrixXd> jacobians;
   std::vector<Eigen::Vector3d> forces;
   for (const ContactSample& c : s.contacts) {
@@ -432,8 +432,11 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
     jacobians.push_back(model.PointJacobian(nearest->frame, p_F));
     forces.push_back(c.normal_force * c.normal_W);
     for (const auto& j : nearest->comply) loop_motors.insert(j);
+    loop_limbs.insert(nearest->name);
   }
-  if (new_limb && jacobians.size() >= 2 && !loop_motors.empty()) {
+  // Eq. 2.1 is the closed kinematic loop of several impacting limbs (one limb's several contact
+  // points are Def. 1's business).
+  if (new_limb && loop_limbs.size() >= 2 && !loop_motors.empty()) {
     std::vector<int> motors;
     const auto& names = model.joint_names();
     for (const auto& j : loop_motors)
@@ -443,8 +446,10 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
         singularity::ClosedLoopSingularityAngle(jacobians, forces, motors);
     if (loop.valid) {
       min_angle = std::min(min_angle, loop.angle_deg);
+      const int off = model.joint_velocity_offset();
+      const std::string motor = loop.argmin >= off ? names[static_cast<size_t>(loop.argmin - off)] : "?";
       log_.events.push_back(
-          {s.t, "impact: Eq. 2.1 loop angle " + std::to_string(loop.angle_deg) + " deg"});
+          {s.t, "impact: Eq. 2.1 loop angle " + std::to_string(loop.angle_deg) + " deg (" + motor + ")"});
     }
   }
   if (std::isfinite(min_angle))
