@@ -4,5 +4,5 @@ add_library(ukemi_controller_fall fall_controller.cc environment.cc ../robot/fal
 target_include_directories(ukemi_controller_fall PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_controller_fall
   PUBLIC ukemi_controller_wbc ukemi_controller_detection ukemi_controller_landing
-         ukemi_controller_singularity ukemi_controller_qp ukemi_engine
+         ukemi_controller_singularity ukemi_controller_reshaping ukemi_controller_qp ukemi_engine
   PRIVATE ukemi_warnings)

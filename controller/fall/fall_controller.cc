@@ -10,6 +10,7 @@
 
 #include "controller/fall/environment.h"
 #include "controller/qp/qp_io.h"
+#include "controller/reshaping/arm_reshaping.h"
 #include "controller/singularity/singularity.h"
 #include "engine/model/robot_model.h"
 
@@ -55,8 +56,8 @@ std::vector<Eigen::Vector3d> Representatives(const std::vector<Eigen::Vector3d>&
 
 const std::vector<std::string>& FallTaskNames() {
   static const std::vector<std::string> kNames = {
-      "posture", "torso_orientation", "hand_position", "hands_distance", "knees_distance", "com",
-      "lambda"};
+      "posture", "torso_orientation", "hand_position", "hands_distance", "knees_distance",
+      "com",     "arm_direction",     "lambda"};
   return kNames;
 }
 
@@ -73,6 +74,8 @@ bool SetFallWeight(FallWeights& w, const std::string& task, double value) {
     w.knees_distance = value;
   else if (task == "com")
     w.com = value;
+  else if (task == "arm_direction")
+    w.arm_direction = value;
   else if (task == "lambda")
     w.lambda = value;
   else
@@ -99,6 +102,13 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
   if (!solver_)
     throw std::invalid_argument("FallController: unknown QP backend '" + config_.qp_backend + "'");
   collisions_ = robot_.CollisionPairs();
+  airborne_arm_joint_.assign(model.joint_names().size(), 0);
+  for (int side = 0; side < 2; ++side)
+    for (const auto& j : robot_.arm_joints[side]) {
+      const auto& names = model.joint_names();
+      airborne_arm_joint_[static_cast<size_t>(std::find(names.begin(), names.end(), j) -
+                                              names.begin())] = side + 1;
+    }
   safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
   log_.qp_backend = solver_->name();
   log_.series_names = {"time_to_impact_s", "fall_direction_x", "fall_direction_y", "qp_solve_ms",
@@ -232,6 +242,13 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
     hand_[k]->weight = 0;
     hand_[k]->stiffness = w.hand_stiffness;
   }
+  for (int k = 0; k < 2; ++k) {
+    const Limb& l = robot_.limb(hands[k]);
+    arm_[k] = std::make_unique<tasks::DirectionTask>(robot_.shoulder[k], Eigen::Vector3d::Zero(),
+                                                     l.frame, l.point, -up);
+    arm_[k]->weight = 0;
+    arm_[k]->stiffness = w.arm_stiffness;
+  }
   const Limb &lh = robot_.limb("left_hand"), &rh = robot_.limb("right_hand");
   hands_distance_ = std::make_unique<tasks::RelativeDistanceTask>(
       tasks::RelativeDistanceTask::Side{lh.frame, lh.point, {}, Eigen::Vector3d::UnitZ()},
@@ -270,6 +287,7 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   torso_->set_target(target);
   torso_->weight = w.torso_orientation;
   knees_distance_->weight = front_ ? w.knees_distance : 0;
+  ReshapeArms(model, df);
 
   if (!config_.landing_search) return;
   // §3.2.1 landing search with the current points.
@@ -326,14 +344,64 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   }
 }
 
+void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df) {
+  // §2.3 arm reshaping, in the sagittal plane of the fall (controller/reshaping): the
+  // shoulder-to-wrist direction at the shoulder angle δ (Fig. 2.4 front, Fig. 2.6 / Eq. 2.3
+  // back) and the elbows' flexion (Yoshikawa, bounded in a back fall).
+  const FallWeights& w = config_.weights;
+  const Eigen::Vector3d up = -config_.gravity.normalized();
+  const char* hands[2] = {"left_hand", "right_hand"};
+  const std::vector<std::string>& names = model.joint_names();
+  for (int k = 0; k < 2; ++k) {
+    const landing::HandLanding& hl = k == 0 ? landing_.left : landing_.right;
+    const Eigen::Vector3d n =
+        landing_valid_ && hl.found ? surfaces_[static_cast<size_t>(hl.surface)].normal : up;
+    const Limb& hand = robot_.limb(hands[k]);
+    const Eigen::Vector3d O = model.PointPosition(robot_.shoulder[k], Eigen::Vector3d::Zero());
+    const double R = (model.PointPosition(hand.frame, hand.point) - O).norm();
+    double delta = config_.front_shoulder_angle;
+    if (!front_) {
+      delta = config_.back_shoulder_min;
+      if (!robot_.buttock_frame.empty()) {
+        const reshaping::BackFallShoulder b = reshaping::SolveBackFallShoulder(
+            O, R, model.PointPosition(robot_.buttock_frame, robot_.buttock_point), n, df,
+            config_.buttock_offset);
+        // δ⁺: the hands lead the fall, beyond the shoulders (Fig. 2.6), within the shoulder's
+        // backward range (the ad hoc bound back_shoulder_max).
+        if (b.reachable) delta = b.delta_plus;
+      }
+      delta = std::clamp(delta, config_.back_shoulder_min, config_.back_shoulder_max);
+    }
+    arm_[k]->set_target(reshaping::ArmDirection(n, df, delta, config_.gravity));
+    arm_[k]->weight = w.arm_direction;
+    if (robot_.elbow[k].empty()) continue;
+    const int j =
+        static_cast<int>(std::find(names.begin(), names.end(), robot_.elbow[k]) - names.begin());
+    const double lo = model.joint_lower()(j), hi = model.joint_upper()(j);
+    // Flexion is toward the limit farther from 0 (the elbow's range is one-sided).
+    const double sign = std::abs(lo) > std::abs(hi) ? -1.0 : 1.0;
+    const double range = std::max(std::abs(lo), std::abs(hi)) - 0.05;
+    const double flexion = reshaping::ElbowFlexion(!front_, delta, config_.line_clearance,
+                                                   config_.min_elbow_flexion, range);
+    posture_->set_target(j, sign * flexion);
+  }
+}
+
+bool FallController::HandsInTheAir(double t) const {
+  if (t - impact_time_ > config_.reshape_after_impact_s) return false;
+  return !measured_.count("left_hand") || !measured_.count("right_hand");
+}
+
 void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
                                        ServoCommand& cmd) {
   std::vector<const tasks::Task*> active = {
-      posture_.get(),        com_.get(),           torso_.get(), hand_[0].get(), hand_[1].get(),
-      hands_distance_.get(), knees_distance_.get()};
+      posture_.get(),        com_.get(),     torso_.get(),
+      hand_[0].get(),        hand_[1].get(), hands_distance_.get(),
+      knees_distance_.get(), arm_[0].get(),  arm_[1].get()};
   const std::vector<wbc::SupportContact> contacts = SupportContacts(s, model);
   const wbc::WbcProblem p = wbc_.Build(model, active, contacts, collisions_);
   const qp::QpResult r = solver_->Solve(p.qp);
+
   ++log_.qp_solves;
   log_.qp_solve_ms.push_back(r.solve_time_ms);
   last_solve_ms_ = r.solve_time_ms;
@@ -422,8 +490,12 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
           singularity::LimbSingularityAngle(first, c.normal_W, origins);
       if (ls.valid) {
         min_angle = std::min(min_angle, ls.angle_deg);
+        std::string lines;
+        for (double a : ls.line_angles_deg)
+          lines += (lines.empty() ? "" : ", ") + std::to_string(a);
         log_.events.push_back({s.t, "impact on " + nearest->name + ": Def. 1 angle " +
-                                        std::to_string(ls.angle_deg) + " deg"});
+                                        std::to_string(ls.angle_deg) + " deg (lines " + lines +
+                                        ")"});
       }
     }
     const Eigen::Vector3d p_F =
@@ -447,9 +519,10 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
     if (loop.valid) {
       min_angle = std::min(min_angle, loop.angle_deg);
       const int off = model.joint_velocity_offset();
-      const std::string motor = loop.argmin >= off ? names[static_cast<size_t>(loop.argmin - off)] : "?";
-      log_.events.push_back(
-          {s.t, "impact: Eq. 2.1 loop angle " + std::to_string(loop.angle_deg) + " deg (" + motor + ")"});
+      const std::string motor =
+          loop.argmin >= off ? names[static_cast<size_t>(loop.argmin - off)] : "?";
+      log_.events.push_back({s.t, "impact: Eq. 2.1 loop angle " + std::to_string(loop.angle_deg) +
+                                      " deg (" + motor + ")"});
     }
   }
   if (std::isfinite(min_angle))
@@ -509,6 +582,7 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
     case Phase::kFalling: {
       if (ImpactDetected(s)) {
         impact_time_ = s.t;
+        q_impact_ = q_ref_;
         MeasureSingularity(s, model);
         log_.events.push_back({s.t, "impact"});
         SetPhase(Phase::kImpact);
@@ -525,10 +599,27 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
     }
     case Phase::kImpact:
     case Phase::kRest: {
+      if (s.t - impact_time_ <= 0.3) MeasureSingularity(s, model);  // Limbs landing later.
+      if (phase_enum_ == Phase::kImpact && HandsInTheAir(s.t)) {
+        // The hands still in the air keep reshaping until they land (their shoulder angle is
+        // what Fig. 2.4 / 2.6 are about, and the body keeps turning after the knees landed).
+        // Only their arms move: every other joint keeps its reference from the impact (stiff).
+        Reshape(s, model, direction_.Update(Signals(s)));
+        SolveAndIntegrate(s, model, cmd);
+        for (int j = 0; j < q_ref_.size(); ++j)
+          if (!airborne_arm_joint_[static_cast<size_t>(j)] ||
+              measured_.count(airborne_arm_joint_[static_cast<size_t>(j)] == 1 ? "left_hand"
+                                                                               : "right_hand")) {
+            q_ref_(j) = q_impact_(j);
+            qd_ref_(j) = 0;
+          }
+        cmd.q_ref = q_ref_;
+        cmd.qd_ref = qd_ref_;
+        break;
+      }
       // Stiff: the references stay where the impact found them (Fig. 3.14's "Stiff").
       cmd.q_ref = q_ref_;
       cmd.qd_ref.setZero();
-      if (s.t - impact_time_ <= 0.3) MeasureSingularity(s, model);  // Limbs landing later.
       if (phase_enum_ == Phase::kImpact) {
         if (s.com_velocity.norm() < config_.rest_speed) {
           if (slow_since_ < 0) slow_since_ = s.t;
@@ -541,7 +632,8 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
     }
   }
   // The time of the ticks that ran the fall pipeline (detection + direction + landing + QP).
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (was_falling && phase_enum_ == Phase::kFalling) log_.tick_ms.push_back(ms);
   log_.total_tick_ms += ms;
   Log(s);

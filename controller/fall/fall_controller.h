@@ -36,9 +36,9 @@ namespace ukemi::fall {
 /// Task weights and gains (docs/controller.md lists the defaults and why).
 struct FallWeights {
   double posture = 5, torso_orientation = 100, hand_position = 30, hands_distance = 50,
-         knees_distance = 20, com = 10, lambda = 1e-3;
+         knees_distance = 20, com = 10, arm_direction = 50, lambda = 1e-3;
   double posture_stiffness = 40, torso_stiffness = 60, hand_stiffness = 80, distance_stiffness = 40,
-         com_stiffness = 20;
+         com_stiffness = 20, arm_stiffness = 80;
 };
 
 struct FallControllerConfig {
@@ -50,7 +50,16 @@ struct FallControllerConfig {
   FallWeights weights;
   double friction = 0.6;       ///< μ of the contact model in the QP (conservative).
   double com_lowering = 0.15;  ///< CoM height target below its height at detection [m].
-  double rest_speed = 0.01;    ///< [m/s] (§3.5.2).
+  // Arm reshaping (§2.3, controller/reshaping) [rad]: the front fall's shoulder angle δ
+  // (Fig. 2.4, "set ad hoc" in the thesis), the bounds of the back fall's Eq. 2.3 solution, the
+  // clearance kept between each arm link and the force line in a back fall (23°: §2.2's 10° and
+  // the error of ElbowFlexion's equal-link model), the least elbow flexion; the buttock offset
+  // of Fig. 2.6 [m]. Chosen on front_fall, back_fall and back_fall_mattress (docs/controller.md).
+  double front_shoulder_angle = 0.6, back_shoulder_min = 0.55, back_shoulder_max = 1.0;
+  double line_clearance = 0.4, min_elbow_flexion = 0.3, buttock_offset = 0.05;
+  /// After the first impact, the hands still in the air keep reshaping this long [s].
+  double reshape_after_impact_s = 0.3;
+  double rest_speed = 0.01;  ///< [m/s] (§3.5.2).
   double rest_hold_s = 0.1;
   std::string qp_dump_dir;  ///< Dump every 10th QP here (fixtures); empty: none.
   int workspace_samples = 3000;
@@ -81,6 +90,8 @@ class FallController final : public ControlHook {
   void StartFall(const SensorReadings& s, const RobotModel& model, const ServoCommand& cmd);
   void Reshape(const SensorReadings& s, const RobotModel& model,
                const detection::FallDirection& dir);
+  void ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df);
+  bool HandsInTheAir(double t) const;
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   bool ImpactDetected(const SensorReadings& s) const;
   void MeasureSingularity(const SensorReadings& s, const RobotModel& model);
@@ -108,6 +119,7 @@ class FallController final : public ControlHook {
   std::unique_ptr<tasks::VectorOrientationTask> torso_;
   std::unique_ptr<tasks::PositionTask> hand_[2];
   std::unique_ptr<tasks::RelativeDistanceTask> hands_distance_, knees_distance_;
+  std::unique_ptr<tasks::DirectionTask> arm_[2];
 
   Phase phase_enum_ = Phase::kStanding;
   std::string phase_ = "standing";
@@ -115,12 +127,16 @@ class FallController final : public ControlHook {
   bool front_ = true;
   std::vector<bool> support_at_detection_;  ///< Per contact body.
   Eigen::VectorXd q_ref_, qd_ref_;          ///< The integrated references.
+  Eigen::VectorXd q_impact_;                ///< q_ref at the first impact.
+  std::vector<int> airborne_arm_joint_;     ///< Per joint: 1 left arm, 2 right arm, 0 neither.
   landing::LandingResult landing_;
   bool landing_valid_ = false;
   double landing_time_ = 0;
   int tick_ = 0;
   std::set<std::string> measured_;
-  std::map<std::string, std::pair<double, Eigen::Vector3d>> limb_history_;  ///< Last (t, p) per limb.  ///< Limbs whose impact singularity angle is measured.
+  std::map<std::string, std::pair<double, Eigen::Vector3d>>
+      limb_history_;  ///< Last (t, p) per limb.  ///< Limbs whose impact singularity angle is
+                      ///< measured.
 
   // Log.
   ControllerLog log_;

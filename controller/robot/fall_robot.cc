@@ -164,6 +164,14 @@ FallRobot ReadFallRobot(const std::string& path, const RobotModel& model) {
       const std::string joint = rd.Joint(t, 1);
       r.fall_posture[joint] = rd.Number(t, 2);
       rd.End(t, 3);
+    } else if (key == "elbow") {
+      const int side = rd.Side(t, 1);
+      r.elbow[side] = rd.Joint(t, 2);
+      rd.End(t, 3);
+    } else if (key == "buttock") {
+      r.buttock_frame = rd.Frame(t, 1);
+      r.buttock_point = rd.Vector(t, 2);
+      rd.End(t, 5);
     } else if (key == "capsule") {
       if (t.size() < 2) rd.FailEnd("expected a capsule name");
       wbc::Capsule c;
@@ -181,8 +189,10 @@ FallRobot ReadFallRobot(const std::string& path, const RobotModel& model) {
           rd.Fail(t[i], "no capsule '" + t[i].text + "' defined above");
       r.avoid.emplace_back(t[1].text, t[2].text);
     } else {
-      rd.Fail(t[0], "unknown key '" + key + "'",
-              "keys: torso torso_forward torso_up shoulder limb arm fall_posture capsule avoid");
+      rd.Fail(
+          t[0], "unknown key '" + key + "'",
+          "keys: torso torso_forward torso_up shoulder limb arm fall_posture elbow buttock capsule "
+          "avoid");
     }
   }
   rd.SetLine(0, "");

@@ -41,6 +41,13 @@ struct FallRobot {
   /// Pre-impact posture: joint → angle added to the posture at detection (knees bent, elbows
   /// away from their singularity, wrists pulled up) [rad].
   std::map<std::string, double> fall_posture;
+  /// The elbow joints whose flexion the reshaping sets (Yoshikawa, §2.3); empty: left to
+  /// `fall_posture`.
+  std::string elbow[2];
+  /// The buttock's point nearest the ground in a back fall (Fig. 2.6's P_b); empty frame: the
+  /// back fall uses the front fall's fixed shoulder angle.
+  std::string buttock_frame;
+  Eigen::Vector3d buttock_point = Eigen::Vector3d::Zero();
   std::map<std::string, wbc::Capsule> capsules;
   std::vector<std::pair<std::string, std::string>> avoid;  ///< Capsule pairs.
 

@@ -1,5 +1,6 @@
 #include "controller/tasks/tasks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -60,6 +61,39 @@ TaskTerms VectorOrientationTask::Evaluate(const RobotModel& model) const {
   t.error = target_ - model.FrameRotation(frame_) * body_vector_;
   t.J = model.PointJacobian(frame_, body_vector_) - model.PointJacobian(frame_, zero);
   t.JdotV = model.PointJdotV(frame_, body_vector_) - model.PointJdotV(frame_, zero);
+  return t;
+}
+
+DirectionTask::DirectionTask(std::string frame_a, Eigen::Vector3d point_a, std::string frame_b,
+                             Eigen::Vector3d point_b, Eigen::Vector3d target)
+    : frame_a_(std::move(frame_a)),
+      frame_b_(std::move(frame_b)),
+      point_a_(point_a),
+      point_b_(point_b),
+      target_(target.normalized()) {}
+
+Eigen::Vector3d DirectionTask::Current(const RobotModel& model) const {
+  return (model.PointPosition(frame_b_, point_b_) - model.PointPosition(frame_a_, point_a_))
+      .normalized();
+}
+
+TaskTerms DirectionTask::Evaluate(const RobotModel& model) const {
+  // Eq. 3.2 on u = d/‖d‖; its derivatives as in the class comment (Eq. 3.3–3.4's role).
+  const Eigen::Vector3d d =
+      model.PointPosition(frame_b_, point_b_) - model.PointPosition(frame_a_, point_a_);
+  const double L = std::max(d.norm(), 1e-9);
+  const Eigen::Vector3d u = d / L;
+  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
+  const Eigen::MatrixXd Jd =
+      model.PointJacobian(frame_b_, point_b_) - model.PointJacobian(frame_a_, point_a_);
+  const Eigen::Vector3d dd = Jd * model.generalized_velocity();
+  const Eigen::Vector3d ddd_v =
+      model.PointJdotV(frame_b_, point_b_) - model.PointJdotV(frame_a_, point_a_);
+  const Eigen::Vector3d ud = P * dd / L;
+  TaskTerms t;
+  t.error = target_ - u;
+  t.J = P * Jd / L;
+  t.JdotV = P * ddd_v / L - (ud * u.transpose() + u * ud.transpose()) * dd / L - ud * u.dot(dd) / L;
   return t;
 }
 

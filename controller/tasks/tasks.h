@@ -109,6 +109,29 @@ class VectorOrientationTask final : public Task {
   Eigen::Vector3d body_vector_, target_;
 };
 
+/// Direction between two robot points (Eq. 3.2 with the vector from point a of frame A to point
+/// b of frame B, normalized, in place of a body-fixed vector): ϑ = u* − d/‖d‖, d = p_b − p_a.
+/// Used for the arm's shoulder-to-wrist direction that sets the shoulder angle δ of Fig. 2.4 /
+/// Fig. 2.6 whatever the elbow's bend. With u = d/‖d‖ and P = I − uuᵀ:
+///   u̇ = P ḋ / ‖d‖,   ü = P d̈ / ‖d‖ − (u̇uᵀ + uu̇ᵀ) ḋ / ‖d‖ − u̇ (uᵀḋ) / ‖d‖,
+/// so J = P (J_b − J_a) / ‖d‖ and J̇q̇ is ü at q̈ = 0 (d̈ = J̇_b q̇ − J̇_a q̇).
+class DirectionTask final : public Task {
+ public:
+  DirectionTask(std::string frame_a, Eigen::Vector3d point_a, std::string frame_b,
+                Eigen::Vector3d point_b, Eigen::Vector3d target);
+  std::string name() const override { return "direction:" + frame_a_ + "/" + frame_b_; }
+  int dim() const override { return 3; }
+  TaskTerms Evaluate(const RobotModel& model) const override;
+  void set_target(const Eigen::Vector3d& u) { target_ = u.normalized(); }
+  const Eigen::Vector3d& target() const { return target_; }
+  /// The current direction d/‖d‖ (world).
+  Eigen::Vector3d Current(const RobotModel& model) const;
+
+ private:
+  std::string frame_a_, frame_b_;
+  Eigen::Vector3d point_a_, point_b_, target_;
+};
+
 /// Relative distance (Eq. 3.5–3.8): two robot points p_1, p_2 and two fixed surfaces (a point
 /// s_i and a unit normal u_i each); ϑ = 0 − (d_1·u_1 − d_2·u_2), d_i = p_i − s_i, so that the two
 /// bodies come to their surfaces together.

@@ -149,6 +149,17 @@ TEST_P(TaskFiniteDifferences, RelativeDistance) {
       "relative distance");
 }
 
+TEST_P(TaskFiniteDifferences, DirectionBetweenTwoBodies) {
+  // Shoulder-to-wrist direction (Fig. 2.4's OP_h), across the arm's chain.
+  Check(
+      [&](const RobotModel&) {
+        return std::make_unique<tasks::DirectionTask>(Torso(), Eigen::Vector3d(0, -0.2, 0.3),
+                                                      Hand(), Eigen::Vector3d(0, 0, -0.05),
+                                                      Eigen::Vector3d(0.3, 0, -1));
+      },
+      "direction");
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, TaskFiniteDifferences, ::testing::Values("hrp4like", "jvrc1"));
 
 TEST(VectorOrientationTask, ErrorIsZeroWhenAligned) {
