@@ -1,0 +1,247 @@
+#include "controller/gains/adaptive_qp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "engine/model/robot_model.h"
+
+namespace ukemi::gains {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void Fail(const std::string& what) {
+  throw std::invalid_argument("AdaptiveQp::Build: " + what);
+}
+
+void CheckSize(const Eigen::VectorXd& v, int expected, const char* name, bool may_be_empty) {
+  if (v.size() == expected || (may_be_empty && v.size() == 0)) return;
+  Fail(std::string(name) + " has " + std::to_string(v.size()) + " entries, expected " +
+       std::to_string(expected) + " (num_joints)" + (may_be_empty ? " or none" : ""));
+}
+
+double PerJoint(double scalar, const Eigen::VectorXd& per_joint, int joint) {
+  return per_joint.size() > 0 ? per_joint(joint) : scalar;
+}
+
+}  // namespace
+
+AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
+                                  const std::vector<const tasks::Task*>& tasks,
+                                  const std::vector<wbc::SupportContact>& contacts,
+                                  const std::vector<int>& selected, const Eigen::VectorXd& q_ref,
+                                  const Eigen::VectorXd& qd_ref,
+                                  const NonSelectedServos& others) const {
+  const AdaptiveQpSettings& s = settings_;
+  const int nv = model.nv(), nj = model.num_joints(), off = model.joint_velocity_offset();
+  CheckSize(q_ref, nj, "q_ref", false);
+  CheckSize(qd_ref, nj, "qd_ref", false);
+  CheckSize(s.max_stiffness_per_joint, nj, "max_stiffness_per_joint", true);
+  CheckSize(s.max_damping_per_joint, nj, "max_damping_per_joint", true);
+  CheckSize(others.K, nj, "NonSelectedServos::K", true);
+  CheckSize(others.B, nj, "NonSelectedServos::B", others.K.size() == 0);
+  if (!(s.dt > 0)) Fail("dt = " + std::to_string(s.dt) + ", must be > 0");
+  if (s.generators < 1) Fail("generators = " + std::to_string(s.generators) + ", must be ≥ 1");
+  std::vector<int> slot(static_cast<size_t>(nj), -1);  // Joint → index in K, B.
+  for (size_t i = 0; i < selected.size(); ++i) {
+    const int j = selected[i];
+    if (j < 0 || j >= nj)
+      Fail("selected joint " + std::to_string(j) + " outside [0, " + std::to_string(nj) + ")");
+    if (slot[static_cast<size_t>(j)] >= 0) Fail("joint " + std::to_string(j) + " selected twice");
+    slot[static_cast<size_t>(j)] = static_cast<int>(i);
+  }
+  const bool servo_law = others.K.size() > 0;
+
+  // The task cost Σ w_k E_k, the friction-cone generators and the Eq. 3.22 rows are the
+  // pre-impact QP's: built by it (no tasks' weights change, no limits, no torque rows), then
+  // extended with the columns of K and B.
+  wbc::WbcSettings ws;
+  ws.dt = s.dt;
+  ws.lambda_weight = 2 * s.lambda_weight;  // Eq. 3.25: w_λ‖λ‖², wbc's is ½w_λ‖λ‖².
+  ws.regularization = s.regularization;
+  ws.generators = s.generators;
+  ws.torque_limits = false;
+  const wbc::WbcProblem w = wbc::WholeBodyQp(ws).Build(model, tasks, contacts, {});
+  int num_points = 0;
+  for (const wbc::SupportContact& sc : contacts) num_points += static_cast<int>(sc.points_W.size());
+  const int num_contacts = static_cast<int>(contacts.size());
+  if (w.nv != nv || w.num_equalities != off + 2 * num_contacts || w.num_inequalities != num_points)
+    throw std::logic_error("AdaptiveQp: the row layout of wbc::WholeBodyQp changed");
+
+  const int nl = w.num_lambda, ns = static_cast<int>(selected.size()), n = nv + nl + 2 * ns;
+  AdaptiveProblem out;
+  out.nv = nv;
+  out.num_lambda = nl;
+  out.num_selected = ns;
+  out.selected = selected;
+  out.generator_points = w.generator_points;
+  out.generator_dirs = w.generator_dirs;
+  for (const wbc::SupportContact& sc : contacts)
+    out.generator_frames.insert(out.generator_frames.end(), sc.points_W.size() * s.generators,
+                                sc.frame);
+  const int k0 = out.stiffness_offset(), b0 = out.damping_offset();
+
+  const Eigen::VectorXd e_all = q_ref - model.joint_q(), ed_all = qd_ref - model.joint_qd();
+  const Eigen::VectorXd& effort = model.joint_effort();
+  out.e.resize(ns);
+  out.ed.resize(ns);
+  out.max_torque.resize(ns);
+  for (int i = 0; i < ns; ++i) {
+    const int j = selected[static_cast<size_t>(i)];
+    out.e(i) = e_all(j);
+    out.ed(i) = ed_all(j);
+    out.max_torque(i) = effort(j);
+  }
+
+  qp::QpProblem& qp = out.qp;
+  qp.H = Eigen::MatrixXd::Zero(n, n);
+  qp.g = Eigen::VectorXd::Zero(n);
+  qp.H.topLeftCorner(nv + nl, nv + nl) = w.qp.H;
+  qp.g.head(nv + nl) = w.qp.g;
+  qp.H.diagonal().segment(k0, ns).array() += 2 * s.stiffness_weight;  // Eq. 3.25: w_K‖K‖²
+  qp.H.diagonal().segment(b0, ns).array() += 2 * s.damping_weight;    // Eq. 3.25: w_B‖B‖²
+
+  // JᵀG (nv × nl), the generalized force of each generator, in wbc's generator order.
+  const Eigen::MatrixXd M = model.MassMatrix();
+  const Eigen::VectorXd c = model.Bias();
+  Eigen::MatrixXd JtG(nv, nl);
+  {
+    int k = 0;
+    for (const wbc::SupportContact& sc : contacts) {
+      const Eigen::Matrix3d R_WF = model.FrameRotation(sc.frame);
+      const Eigen::Vector3d p_WF = model.PointPosition(sc.frame, Eigen::Vector3d::Zero());
+      for (const Eigen::Vector3d& p_W : sc.points_W) {
+        const Eigen::MatrixXd J = model.PointJacobian(sc.frame, R_WF.transpose() * (p_W - p_WF));
+        for (int g = 0; g < s.generators; ++g, ++k)
+          JtG.col(k) = J.transpose() * out.generator_dirs[static_cast<size_t>(k)];
+      }
+    }
+  }
+
+  int num_servo = 0, num_selected_torque = 0, num_other_torque = 0;
+  for (int j = 0; j < nj; ++j) {
+    const int i = slot[static_cast<size_t>(j)];
+    const bool limited = s.torque_limits && std::isfinite(effort(j));
+    if (i >= 0) {
+      num_selected_torque += limited && (out.e(i) != 0 || out.ed(i) != 0);
+    } else if (servo_law) {
+      ++num_servo;
+    } else {
+      num_other_torque += limited;
+    }
+  }
+  const int m_eq = off + ns + 2 * num_contacts + num_servo;
+  const int m_in = num_selected_torque + num_other_torque + num_points;
+  qp.A_eq = Eigen::MatrixXd::Zero(m_eq, n);
+  qp.b_eq = Eigen::VectorXd::Zero(m_eq);
+  qp.C = Eigen::MatrixXd::Zero(m_in, n);
+  qp.c_lower = Eigen::VectorXd::Zero(m_in);
+  qp.c_upper = Eigen::VectorXd::Zero(m_in);
+  auto eom_row = [&](Eigen::MatrixXd& A, int row, int r) {
+    A.row(row).head(nv) = M.row(r);
+    A.row(row).segment(nv, nl) = -JtG.row(r);
+  };
+
+  int r = 0;
+  // Eq. 3.9, unactuated rows: H_b q̈ + c_b − (JᵀGλ)_b = 0.
+  for (; r < off; ++r) {
+    eom_row(qp.A_eq, r, r);
+    qp.b_eq(r) = -c(r);
+  }
+  // Eq. 3.26, selected rows: H_S q̈ + c_S − (JᵀGλ)_S − K∘e_S − B∘ė_S = 0.
+  for (int i = 0; i < ns; ++i, ++r) {
+    const int j = selected[static_cast<size_t>(i)];
+    eom_row(qp.A_eq, r, off + j);
+    qp.A_eq(r, k0 + i) = -out.e(i);
+    qp.A_eq(r, b0 + i) = -out.ed(i);
+    qp.b_eq(r) = -c(off + j);
+  }
+  // Eq. 3.22, tangential rows (λ columns are zero there).
+  qp.A_eq.block(r, 0, 2 * num_contacts, nv + nl) = w.qp.A_eq.bottomRows(2 * num_contacts);
+  qp.b_eq.segment(r, 2 * num_contacts) = w.qp.b_eq.tail(2 * num_contacts);
+  r += 2 * num_contacts;
+  // Non-selected joints held by their own servos: τ_j = clamp(K_j e_j + B_j ė_j, ±τ̄_j).
+  if (servo_law) {
+    for (int j = 0; j < nj; ++j) {
+      if (slot[static_cast<size_t>(j)] >= 0) continue;
+      double tau = others.K(j) * e_all(j) + others.B(j) * ed_all(j);
+      if (std::isfinite(effort(j))) tau = std::clamp(tau, -effort(j), effort(j));
+      eom_row(qp.A_eq, r, off + j);
+      qp.b_eq(r++) = tau - c(off + j);
+    }
+  }
+
+  r = 0;
+  if (s.torque_limits) {
+    // Eq. 3.26, −τ̄_S ≤ K∘e_S + B∘ė_S ≤ τ̄_S (a row with e = ė = 0 is 0 ≤ τ̄: left out).
+    for (int i = 0; i < ns; ++i) {
+      if (!std::isfinite(out.max_torque(i)) || (out.e(i) == 0 && out.ed(i) == 0)) continue;
+      qp.C(r, k0 + i) = out.e(i);
+      qp.C(r, b0 + i) = out.ed(i);
+      qp.c_lower(r) = -out.max_torque(i);
+      qp.c_upper(r++) = out.max_torque(i);
+    }
+    // Eq. 3.26, −τ̄_NS ≤ H_NS q̈ + c_NS − (JᵀGλ)_NS ≤ τ̄_NS.
+    for (int j = 0; j < nj && !servo_law; ++j) {
+      if (slot[static_cast<size_t>(j)] >= 0 || !std::isfinite(effort(j))) continue;
+      eom_row(qp.C, r, off + j);
+      qp.c_lower(r) = -effort(j) - c(off + j);
+      qp.c_upper(r++) = effort(j) - c(off + j);
+    }
+  }
+  // Eq. 3.22, normal rows of each contact point.
+  qp.C.block(r, 0, num_points, nv + nl) = w.qp.C;
+  qp.c_lower.segment(r, num_points) = w.qp.c_lower;
+  qp.c_upper.segment(r, num_points) = w.qp.c_upper;
+  out.num_equalities = m_eq;
+  out.num_inequalities = m_in;
+
+  // Eq. 3.24: q̈ within its bounds (joints only), λ ≥ 0, 0 ≤ K ≤ K̄, 0 ≤ B ≤ B̄.
+  qp.x_lower = Eigen::VectorXd::Constant(n, -kInf);
+  qp.x_upper = Eigen::VectorXd::Constant(n, kInf);
+  qp.x_lower.segment(off, nj).setConstant(-s.max_joint_acceleration);
+  qp.x_upper.segment(off, nj).setConstant(s.max_joint_acceleration);
+  qp.x_lower.segment(nv, nl + 2 * ns).setZero();
+  for (int i = 0; i < ns; ++i) {
+    const int j = selected[static_cast<size_t>(i)];
+    qp.x_upper(k0 + i) = PerJoint(s.max_stiffness, s.max_stiffness_per_joint, j);
+    qp.x_upper(b0 + i) = PerJoint(s.max_damping, s.max_damping_per_joint, j);
+  }
+  return out;
+}
+
+AdaptiveGains AdaptiveQp::Decode(const RobotModel& model, const AdaptiveProblem& p,
+                                 const Eigen::VectorXd& x) {
+  AdaptiveGains out;
+  out.qdd = x.segment(model.joint_velocity_offset(), model.num_joints());
+  out.lambda = x.segment(p.lambda_offset(), p.num_lambda);
+  out.K = x.segment(p.stiffness_offset(), p.num_selected);
+  out.B = x.segment(p.damping_offset(), p.num_selected);
+  out.tau = p.e.cwiseProduct(out.K) + p.ed.cwiseProduct(out.B);  // Eq. 3.28
+  return out;
+}
+
+std::vector<int> SelectImpactJoints(const RobotModel& model,
+                                    const std::vector<std::string>& frames) {
+  const int nj = model.num_joints(), off = model.joint_velocity_offset();
+  std::vector<bool> on_chain(static_cast<size_t>(nj), false);
+  for (const std::string& frame : frames) {
+    if (!model.HasFrame(frame))
+      throw std::invalid_argument("SelectImpactJoints: no frame '" + frame + "' in the model");
+    for (const Eigen::Vector3d& p_F : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0),
+                                       Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d(0, 0, 0.1)}) {
+      const Eigen::MatrixXd J = model.PointJacobian(frame, p_F);
+      for (int j = 0; j < nj; ++j)
+        if (J.col(off + j).norm() > 1e-12) on_chain[static_cast<size_t>(j)] = true;
+    }
+  }
+  std::vector<int> out;
+  for (int j = 0; j < nj; ++j)
+    if (on_chain[static_cast<size_t>(j)]) out.push_back(j);
+  return out;
+}
+
+}  // namespace ukemi::gains

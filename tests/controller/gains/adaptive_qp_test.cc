@@ -1,0 +1,547 @@
+// The post-impact adaptive-gain QP (thesis §3.3.2, Eq. 3.22–3.26):
+//   - on hrp4like and JVRC-1 kneeling on knees and hands just after the impact (contact points at
+//     rest, joints still moving): the solution satisfies Eq. 3.26 recomputed from the model (not
+//     from the QP's rows), the bounds of Eq. 3.24, the torque limits and Eq. 3.22; both backends
+//     and Ipopt agree;
+//   - a 1-dof joint whose optimal K, B have a closed form (interior and with B at its bound B̄);
+//   - no task and no load: the gains are 0;
+//   - torque limits that cannot hold the dynamics: a non-ok status, no throw, no NaN.
+#include "controller/gains/adaptive_qp.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+
+#include "controller/qp/qp.h"
+#include "engine/model/robot_model.h"
+#include "engine/robot/urdf_loader.h"
+#include "engine/world/world.h"
+#include "tests/common/test_paths.h"
+#include "tests/controller/qp/ipopt_reference.h"
+
+namespace ukemi::gains {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------------------------------------
+// A robot kneeling forward on its knees and hands just after they hit the ground.
+
+struct RobotCase {
+  std::string name, urdf;
+  std::vector<std::string> knees, hands;
+  // Joint → posture (clamped into the limits), the rest 0.
+  std::map<std::string, double> posture;
+};
+
+RobotCase Hrp4like() {
+  return {"hrp4like",
+          test::Hrp4likeUrdf(),
+          {"R_shank", "L_shank"},
+          {"R_wrist", "L_wrist"},
+          {{"R_HIP_P", -1.2},
+           {"L_HIP_P", -1.2},
+           {"R_KNEE_P", 1.4},
+           {"L_KNEE_P", 1.4},
+           {"R_SHOULDER_P", -1.2},
+           {"L_SHOULDER_P", -1.2},
+           {"R_ELBOW_P", -0.4},
+           {"L_ELBOW_P", -0.4},
+           {"CHEST_P", 0.3}}};
+}
+
+RobotCase Jvrc1() {
+  return {"jvrc1",
+          test::Jvrc1Urdf(),
+          {"R_KNEE_S", "L_KNEE_S"},
+          {"r_wrist", "l_wrist"},
+          {{"R_HIP_P", -1.2},
+           {"L_HIP_P", -1.2},
+           {"R_KNEE", 1.4},
+           {"L_KNEE", 1.4},
+           {"R_SHOULDER_P", -1.2},
+           {"L_SHOULDER_P", -1.2},
+           {"R_ELBOW_P", -0.4},
+           {"L_ELBOW_P", -0.4},
+           {"WAIST_P", 0.3}}};
+}
+
+/// The points of the landing bodies: two across each knee, one per hand (frame coordinates).
+std::vector<std::pair<std::string, Eigen::Vector3d>> LandingPoints(const RobotCase& rc) {
+  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
+  for (const std::string& k : rc.knees) {
+    out.emplace_back(k, Eigen::Vector3d(0.06, 0.03, -0.05));
+    out.emplace_back(k, Eigen::Vector3d(0.06, -0.03, -0.05));
+  }
+  for (const std::string& h : rc.hands) out.emplace_back(h, Eigen::Vector3d::Zero());
+  return out;
+}
+
+/// The world at the kneeling pose; with `v` (nv, empty: at rest) as generalized speeds.
+std::unique_ptr<World> KneelingWorld(const RobotDescription& robot, const RobotCase& rc,
+                                     const Eigen::VectorXd& v, double effort_scale = 1.0) {
+  WorldSpec spec;
+  spec.sim.gravity = 9.81;
+  spec.robot.ground_clearance.reset();
+  spec.robot.base_position = Eigen::Vector3d(0, 0, 0.6);
+  spec.robot.base_rpy = Eigen::Vector3d(0.05, 0.7, 0.1);
+  spec.robot.effort_scale = effort_scale;
+  int j = 0;
+  for (const auto& b : robot.bodies) {
+    const auto& joint = b.joint;
+    if (joint.type != JointType::kRevolute) continue;
+    auto it = rc.posture.find(joint.name);
+    double q = it == rc.posture.end() ? 0.0 : it->second;
+    if (joint.has_limits) q = std::clamp(q, joint.lower + 0.05, joint.upper - 0.05);
+    spec.robot.posture[joint.name] = q;
+    if (v.size() > 0) spec.robot.joint_velocity[joint.name] = v(6 + j);
+    ++j;
+  }
+  if (v.size() > 0) {
+    spec.robot.base_angular_velocity = v.head<3>();
+    spec.robot.base_linear_velocity = v.segment<3>(3);
+  }
+  return std::make_unique<World>(robot, spec);
+}
+
+class KneelingAfterImpact : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    rc_ = GetParam() == "hrp4like" ? Hrp4like() : Jvrc1();
+    robot_ = std::make_unique<RobotDescription>(LoadUrdf(rc_.urdf));
+    // Post-impact: the landing points are at rest (inelastic impact), the rest still moves:
+    // v in the null space of the points' Jacobians, joints up to 1.5 rad/s.
+    auto rest = KneelingWorld(*robot_, rc_, {});
+    const RobotModel& m0 = rest->model();
+    Eigen::MatrixXd Jc(3 * static_cast<int>(LandingPoints(rc_).size()), m0.nv());
+    int r = 0;
+    for (const auto& [frame, p] : LandingPoints(rc_)) {
+      Jc.middleRows(r, 3) = m0.PointJacobian(frame, p);
+      r += 3;
+    }
+    const Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(Jc).kernel();
+    std::mt19937 rng(11);
+    std::normal_distribution<double> gauss;
+    Eigen::VectorXd z(N.cols());
+    for (int i = 0; i < z.size(); ++i) z(i) = gauss(rng);
+    Eigen::VectorXd v = N * z;
+    v *= 1.5 / v.tail(m0.num_joints()).cwiseAbs().maxCoeff();
+    v_ = v;
+    world_ = KneelingWorld(*robot_, rc_, v);
+  }
+
+  const RobotModel& model() const { return world_->model(); }
+
+  std::vector<wbc::SupportContact> Contacts() const {
+    std::vector<wbc::SupportContact> out;
+    for (const std::vector<std::string>* bodies : {&rc_.knees, &rc_.hands}) {
+      for (const std::string& frame : *bodies) {
+        wbc::SupportContact sc;
+        sc.frame = frame;
+        for (const auto& [f, p] : LandingPoints(rc_))
+          if (f == frame) sc.points_W.push_back(model().PointPosition(f, p));
+        out.push_back(sc);
+      }
+    }
+    return out;
+  }
+
+  RobotCase rc_;
+  std::unique_ptr<RobotDescription> robot_;
+  std::unique_ptr<World> world_;
+  Eigen::VectorXd v_;
+};
+
+TEST_P(KneelingAfterImpact, StateIsPostImpact) {
+  // The world took the speeds as given, and the landing points are at rest.
+  ASSERT_LE((model().generalized_velocity() - v_).cwiseAbs().maxCoeff(), 1e-9);
+  for (const auto& [frame, p] : LandingPoints(rc_))
+    EXPECT_LE((model().PointJacobian(frame, p) * v_).norm(), 1e-9) << frame;
+  EXPECT_GE(model().joint_qd().cwiseAbs().maxCoeff(), 1.0);
+}
+
+TEST_P(KneelingAfterImpact, SelectionIsTheChainsToTheRoot) {
+  const RobotModel& m = model();
+  std::vector<std::string> frames = rc_.knees;
+  frames.insert(frames.end(), rc_.hands.begin(), rc_.hands.end());
+  std::set<std::string> got;
+  for (int j : SelectImpactJoints(m, frames)) got.insert(m.joint_names()[static_cast<size_t>(j)]);
+  // Legs down to the knees (not the ankles), the arms, the waist/chest; never neck nor ankles.
+  for (const std::string& name : m.joint_names()) {
+    const bool ankle = name.find("ANKLE") != std::string::npos;
+    const bool neck = name.find("NECK") != std::string::npos;
+    const bool finger = name.find("THUMB") != std::string::npos ||
+                        name.find("INDEX") != std::string::npos ||
+                        name.find("LITTLE") != std::string::npos;
+    const bool expected = !ankle && !neck && !finger;
+    EXPECT_EQ(got.count(name) == 1, expected) << name;
+  }
+  EXPECT_THROW(SelectImpactJoints(m, {"no_such_frame"}), std::invalid_argument);
+}
+
+TEST_P(KneelingAfterImpact, SatisfiesEq326AndAgreesAcrossBackendsAndIpopt) {
+  const RobotModel& m = model();
+  const int nv = m.nv(), nj = m.num_joints(), off = m.joint_velocity_offset();
+  const std::vector<wbc::SupportContact> contacts = Contacts();
+  std::vector<std::string> frames;
+  for (const auto& c : contacts) frames.push_back(c.frame);
+  const std::vector<int> selected = SelectImpactJoints(m, frames);
+  // q_ref: the configuration at the impact, a few ticks ago along the motion; q̇_ref = 0 (§3.3).
+  const Eigen::VectorXd q_ref = m.joint_q() - 0.02 * m.joint_qd();
+  const Eigen::VectorXd qd_ref = Eigen::VectorXd::Zero(nj);
+  // The joint limits as a high-weight posture task toward q_ref (§3.3.2), and the CoM held.
+  tasks::PostureTask posture(m, q_ref);
+  posture.weight = 100;
+  posture.stiffness = 100;
+  tasks::ComTask com(m.Com());
+  com.weight = 10;
+  AdaptiveQpSettings settings;
+  const AdaptiveQp builder(settings);
+  const AdaptiveProblem p = builder.Build(m, {&posture, &com}, contacts, selected, q_ref, qd_ref);
+  const int ns = static_cast<int>(selected.size());
+  ASSERT_EQ(p.num_selected, ns);
+  ASSERT_EQ(p.qp.num_variables(), nv + p.num_lambda + 2 * ns);  // N_dof + N_c N_g + 2 N_m
+  EXPECT_EQ(p.num_lambda, 6 * settings.generators);
+  EXPECT_EQ(p.num_equalities, off + ns + 2 * static_cast<int>(contacts.size()));
+
+  auto gi = qp::MakeQpSolver("goldfarb_idnani");
+  const qp::QpResult r = gi->Solve(p.qp);
+  ASSERT_TRUE(r.ok()) << qp::ToString(r.status);
+  EXPECT_LE(qp::ConstraintViolation(p.qp, r.x), 1e-8);
+  const AdaptiveGains a = AdaptiveQp::Decode(m, p, r.x);
+
+  // Eq. 3.26 from the model: τ = H q̈ + c − Σ_points J_pᵀ f_p, f_p = Σ λ_k u_k.
+  const Eigen::VectorXd qdd = r.x.head(nv);
+  Eigen::VectorXd tau = m.MassMatrix() * qdd + m.Bias();
+  for (int k = 0; k < p.num_lambda; ++k) {
+    const size_t ku = static_cast<size_t>(k);
+    const std::string& f = p.generator_frames[ku];
+    const Eigen::Vector3d p_F =
+        m.FrameRotation(f).transpose() *
+        (p.generator_points[ku] - m.PointPosition(f, Eigen::Vector3d::Zero()));
+    tau -= m.PointJacobian(f, p_F).transpose() * (a.lambda(k) * p.generator_dirs[ku]);
+  }
+  const double scale = std::max(1.0, m.Bias().cwiseAbs().maxCoeff());
+  EXPECT_LE(tau.head(off).cwiseAbs().maxCoeff(), 1e-8 * scale) << "floating base (Eq. 3.9)";
+  const Eigen::VectorXd& effort = m.joint_effort();
+  double selected_residual = 0;
+  for (int i = 0; i < ns; ++i)
+    selected_residual = std::max(selected_residual,
+                                 std::abs(tau(off + selected[static_cast<size_t>(i)]) - a.tau(i)));
+  for (int i = 0; i < ns; ++i) {
+    const int j = selected[static_cast<size_t>(i)];
+    const std::string& name = m.joint_names()[static_cast<size_t>(j)];
+    EXPECT_NEAR(tau(off + j), a.tau(i), 1e-8 * scale) << name << " (Eq. 3.26)";
+    EXPECT_NEAR(a.tau(i), a.K(i) * (q_ref(j) - m.joint_q()(j)) - a.B(i) * m.joint_qd()(j), 1e-9)
+        << name;
+    EXPECT_GE(a.K(i), -1e-9) << name;
+    EXPECT_LE(a.K(i), settings.max_stiffness + 1e-9) << name;
+    EXPECT_GE(a.B(i), -1e-9) << name;
+    EXPECT_LE(a.B(i), settings.max_damping + 1e-9) << name;
+  }
+  for (int j = 0; j < nj; ++j)
+    EXPECT_LE(std::abs(tau(off + j)), effort(j) * (1 + 1e-9) + 1e-8)
+        << m.joint_names()[static_cast<size_t>(j)];
+  EXPECT_GE(a.lambda.minCoeff(), -1e-9);
+  // Eq. 3.22: tangential acceleration of each body's centroid cancels its velocity within ΔT
+  // (≈ 0 here), each point's normal velocity after ΔT ≥ 0.
+  const Eigen::VectorXd v = m.generalized_velocity();
+  for (const wbc::SupportContact& sc : contacts) {
+    const Eigen::Matrix3d R = m.FrameRotation(sc.frame);
+    const Eigen::Vector3d o = m.PointPosition(sc.frame, Eigen::Vector3d::Zero());
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& pw : sc.points_W) centroid += pw / static_cast<double>(sc.points_W.size());
+    const Eigen::Vector3d c_F = R.transpose() * (centroid - o);
+    const Eigen::Vector3d vel = m.PointJacobian(sc.frame, c_F) * v;
+    const Eigen::Vector3d acc = m.PointJacobian(sc.frame, c_F) * qdd + m.PointJdotV(sc.frame, c_F);
+    const Eigen::Vector3d next = vel + settings.dt * acc;
+    EXPECT_LE((next - next.dot(sc.normal_W) * sc.normal_W).norm(), 1e-8) << sc.frame;
+    for (const auto& pw : sc.points_W) {
+      const Eigen::Vector3d p_F = R.transpose() * (pw - o);
+      const double vn = sc.normal_W.dot(
+          m.PointJacobian(sc.frame, p_F) * v +
+          settings.dt * (m.PointJacobian(sc.frame, p_F) * qdd + m.PointJdotV(sc.frame, p_F)));
+      EXPECT_GE(vn, -1e-8) << sc.frame;
+    }
+  }
+  // Not a trivial solution: the contacts carry the robot, the joints damp their motion.
+  EXPECT_GT(a.lambda.sum(), 0.3 * m.total_mass() * 9.81);
+  EXPECT_GT(a.B.maxCoeff(), 1.0);
+  EXPECT_GT(a.tau.cwiseAbs().maxCoeff(), 1.0);
+
+  // The same problem by the interior-point backend and by Ipopt.
+  auto alglib = qp::MakeQpSolver("alglib");
+  const qp::QpResult ra = alglib->Solve(p.qp);
+  ASSERT_TRUE(ra.ok()) << qp::ToString(ra.status);
+  const double obj_tol = 1e-6 * std::max(1.0, std::abs(r.objective));
+  EXPECT_NEAR(ra.objective, r.objective, obj_tol);
+  EXPECT_LE(qp::ConstraintViolation(p.qp, ra.x), 1e-6);
+  const double x_scale = std::max(1.0, r.x.cwiseAbs().maxCoeff());
+  EXPECT_LE((ra.x - r.x).cwiseAbs().maxCoeff(), 1e-3 * x_scale);
+  const qp::testing::IpoptReference ref = qp::testing::SolveWithIpopt(p.qp);
+  ASSERT_TRUE(ref.solved) << "Ipopt status " << ref.status;
+  EXPECT_NEAR(ref.objective, r.objective, obj_tol);
+  EXPECT_LE((ref.x - r.x).cwiseAbs().maxCoeff(), 1e-3 * x_scale);
+  // Solution agreement on the gains themselves, in their units.
+  EXPECT_LE((ref.x - r.x).tail(2 * ns).cwiseAbs().maxCoeff(), 1e-2 * std::max(1.0, a.B.maxCoeff()));
+  std::printf(
+      "[ %s ] n = %d, m_eq = %d, m_in = %d; goldfarb_idnani %.3f ms (%d it), alglib %.3f ms"
+      " (%d it); max |K| %.1f, max |B| %.1f, max |τ_S| %.1f; Eq. 3.26 residuals: base %.1e,"
+      " selected %.1e; |Δobjective| alglib %.1e, Ipopt %.1e (objective %.6g)\n",
+      GetParam().c_str(), p.qp.num_variables(), p.num_equalities, p.num_inequalities,
+      r.solve_time_ms, r.iterations, ra.solve_time_ms, ra.iterations, a.K.maxCoeff(),
+      a.B.maxCoeff(), a.tau.cwiseAbs().maxCoeff(), tau.head(off).cwiseAbs().maxCoeff(),
+      selected_residual, std::abs(ra.objective - r.objective),
+      std::abs(ref.objective - r.objective), r.objective);
+}
+
+TEST_P(KneelingAfterImpact, NonSelectedServoLawFixesTheirTorques) {
+  const RobotModel& m = model();
+  const int nj = m.num_joints(), off = m.joint_velocity_offset();
+  const std::vector<wbc::SupportContact> contacts = Contacts();
+  std::vector<std::string> frames;
+  for (const auto& c : contacts) frames.push_back(c.frame);
+  const std::vector<int> selected = SelectImpactJoints(m, frames);
+  const Eigen::VectorXd q_ref = m.joint_q() - 0.02 * m.joint_qd();
+  tasks::PostureTask posture(m, q_ref);
+  posture.weight = 100;
+  NonSelectedServos servos;
+  servos.K = Eigen::VectorXd::Constant(nj, 50);
+  servos.B = Eigen::VectorXd::Constant(nj, 2);
+  const AdaptiveQp builder(AdaptiveQpSettings{});
+  const AdaptiveProblem p =
+      builder.Build(m, {&posture}, contacts, selected, q_ref, Eigen::VectorXd::Zero(nj), servos);
+  auto gi = qp::MakeQpSolver("goldfarb_idnani");
+  const qp::QpResult r = gi->Solve(p.qp);
+  ASSERT_TRUE(r.ok()) << qp::ToString(r.status);
+  const Eigen::VectorXd qdd = r.x.head(m.nv());
+  Eigen::VectorXd tau = m.MassMatrix() * qdd + m.Bias();
+  const Eigen::VectorXd lambda = r.x.segment(p.lambda_offset(), p.num_lambda);
+  for (int k = 0; k < p.num_lambda; ++k) {
+    const size_t ku = static_cast<size_t>(k);
+    const std::string& f = p.generator_frames[ku];
+    const Eigen::Vector3d p_F =
+        m.FrameRotation(f).transpose() *
+        (p.generator_points[ku] - m.PointPosition(f, Eigen::Vector3d::Zero()));
+    tau -= m.PointJacobian(f, p_F).transpose() * (lambda(k) * p.generator_dirs[ku]);
+  }
+  std::set<int> sel(selected.begin(), selected.end());
+  int checked = 0;
+  for (int j = 0; j < nj; ++j) {
+    if (sel.count(j)) continue;
+    const double law = std::clamp(50 * (q_ref(j) - m.joint_q()(j)) - 2 * m.joint_qd()(j),
+                                  -m.joint_effort()(j), m.joint_effort()(j));
+    EXPECT_NEAR(tau(off + j), law, 1e-8 * std::max(1.0, m.Bias().cwiseAbs().maxCoeff()))
+        << m.joint_names()[static_cast<size_t>(j)];
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, KneelingAfterImpact, ::testing::Values("hrp4like", "jvrc1"),
+                         [](const auto& info) { return info.param; });
+
+// ---------------------------------------------------------------------------------------------
+// One joint, fixed base: inertia I, bias c (gravity), no contacts.
+
+class OneJointModel final : public RobotModel {
+ public:
+  OneJointModel(double inertia, double bias, double q, double qd, double effort)
+      : inertia_(inertia),
+        bias_(bias),
+        q_(Eigen::VectorXd::Constant(1, q)),
+        qd_(Eigen::VectorXd::Constant(1, qd)),
+        lower_(Eigen::VectorXd::Constant(1, -3)),
+        upper_(Eigen::VectorXd::Constant(1, 3)),
+        effort_(Eigen::VectorXd::Constant(1, effort)),
+        vmax_(Eigen::VectorXd::Constant(1, 10)) {}
+  int nv() const override { return 1; }
+  int num_joints() const override { return 1; }
+  int joint_velocity_offset() const override { return 0; }
+  const std::vector<std::string>& joint_names() const override { return names_; }
+  const Eigen::VectorXd& joint_lower() const override { return lower_; }
+  const Eigen::VectorXd& joint_upper() const override { return upper_; }
+  const Eigen::VectorXd& joint_effort() const override { return effort_; }
+  const Eigen::VectorXd& joint_velocity_limit() const override { return vmax_; }
+  double total_mass() const override { return 1; }
+  Eigen::VectorXd generalized_velocity() const override { return qd_; }
+  Eigen::VectorXd joint_q() const override { return q_; }
+  Eigen::VectorXd joint_qd() const override { return qd_; }
+  Eigen::MatrixXd MassMatrix() const override { return Eigen::MatrixXd::Constant(1, 1, inertia_); }
+  Eigen::VectorXd Bias() const override { return Eigen::VectorXd::Constant(1, bias_); }
+  bool HasFrame(const std::string&) const override { return false; }
+  Eigen::Vector3d PointPosition(const std::string&, const Eigen::Vector3d& p) const override {
+    return p;
+  }
+  Eigen::MatrixXd PointJacobian(const std::string&, const Eigen::Vector3d&) const override {
+    return Eigen::MatrixXd::Zero(3, 1);
+  }
+  Eigen::Vector3d PointJdotV(const std::string&, const Eigen::Vector3d&) const override {
+    return Eigen::Vector3d::Zero();
+  }
+  Eigen::Matrix3d FrameRotation(const std::string&) const override {
+    return Eigen::Matrix3d::Identity();
+  }
+  Eigen::Vector3d Com() const override { return Eigen::Vector3d::Zero(); }
+  Eigen::MatrixXd ComJacobian() const override { return Eigen::MatrixXd::Zero(3, 1); }
+  Eigen::Vector3d ComJdotV() const override { return Eigen::Vector3d::Zero(); }
+  Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd&, const std::string&,
+                                          const Eigen::Vector3d& p,
+                                          const std::string&) const override {
+    return p;
+  }
+
+ private:
+  double inertia_, bias_;
+  Eigen::VectorXd q_, qd_, lower_, upper_, effort_, vmax_;
+  std::vector<std::string> names_{"joint"};
+};
+
+// I q̈ + c = K e + B ė with a posture task (w, a* = k_p (q* − q) − k_v q̇). With w' = w + ε,
+// â = w a*/w', the objective is ½w'(q̈ − â)² + w_K K² + w_B B² + const; its stationary point:
+//   δ = â − q̈ = (â + c/I) / (1 + w' (e²/w_K + ė²/w_B) / 2I²),
+//   K = w' δ e / (2 I w_K),  B = w' δ ė / (2 I w_B),
+// interior when δe, δė ≥ 0 and within K̄, B̄, τ̄. With B at B̄: δ = (â + (c − B̄ė)/I) /
+// (1 + w' e²/(2 I² w_K)) and K as above.
+TEST(AdaptiveQpOneJoint, OptimalGainsMatchTheClosedForm) {
+  const double I = 0.5, c = 2.0, q = 0.1, qd = -2.0, q_ref = 0.15;
+  const OneJointModel m(I, c, q, qd, 100);
+  tasks::PostureTask posture(m, Eigen::VectorXd::Constant(1, q_ref));
+  posture.weight = 1;
+  posture.stiffness = 100;
+  posture.damping = 20;
+  const double e = q_ref - q, ed = 0 - qd;
+  const double a_star = 100 * e - 20 * qd;
+  for (const std::string& backend : qp::QpBackends()) {
+    for (const bool clip : {false, true}) {
+      AdaptiveQpSettings s;
+      s.stiffness_weight = 1e-3;
+      s.damping_weight = 2e-3;
+      s.regularization = 1e-6;
+      if (clip) s.max_damping = 5;
+      const double w = 1 + s.regularization, a_hat = a_star / w;
+      double delta, K, B;
+      if (!clip) {
+        delta = (a_hat + c / I) /
+                (1 + w * (e * e / s.stiffness_weight + ed * ed / s.damping_weight) / (2 * I * I));
+        B = w * delta * ed / (2 * I * s.damping_weight);
+      } else {
+        B = s.max_damping;
+        delta = (a_hat + (c - B * ed) / I) / (1 + w * e * e / (2 * I * I * s.stiffness_weight));
+      }
+      K = w * delta * e / (2 * I * s.stiffness_weight);
+      ASSERT_GT(K, 0);
+      ASSERT_GT(B, 0);
+      const AdaptiveProblem p = AdaptiveQp(s).Build(
+          m, {&posture}, {}, {0}, Eigen::VectorXd::Constant(1, q_ref), Eigen::VectorXd::Zero(1));
+      const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+      ASSERT_TRUE(r.ok()) << backend << ": " << qp::ToString(r.status);
+      const AdaptiveGains a = AdaptiveQp::Decode(m, p, r.x);
+      const double tol = backend == "goldfarb_idnani" ? 1e-8 : 1e-5;
+      EXPECT_NEAR(a.K(0), K, tol * std::max(1.0, K)) << backend << " clip " << clip;
+      EXPECT_NEAR(a.B(0), B, tol * std::max(1.0, B)) << backend << " clip " << clip;
+      EXPECT_NEAR(a.qdd(0), a_hat - delta, tol * std::abs(a_hat)) << backend << " clip " << clip;
+      EXPECT_NEAR(a.tau(0), K * e + B * ed, tol * std::max(1.0, K * e + B * ed)) << backend;
+      EXPECT_NEAR(I * a.qdd(0) + c, a.tau(0), 1e-6) << backend << " (Eq. 3.26)";
+    }
+  }
+}
+
+TEST(AdaptiveQpOneJoint, NoTaskNoLoadGivesZeroGains) {
+  const OneJointModel m(0.5, 0.0, 0.1, -2.0, 100);
+  const AdaptiveProblem p =
+      AdaptiveQp(AdaptiveQpSettings{})
+          .Build(m, {}, {}, {0}, Eigen::VectorXd::Constant(1, 0.15), Eigen::VectorXd::Zero(1));
+  for (const std::string& backend : qp::QpBackends()) {
+    const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+    ASSERT_TRUE(r.ok()) << backend;
+    // The interior-point backend stops ~1e-5 inside the active bounds K, B ≥ 0.
+    EXPECT_LE(r.x.cwiseAbs().maxCoeff(), backend == "goldfarb_idnani" ? 1e-12 : 1e-4) << backend;
+  }
+}
+
+TEST(AdaptiveQpOneJoint, TorqueLimitsThatCannotHoldTheLoadAreInfeasible) {
+  // q̈ ≥ −1 (Eq. 3.24) needs τ = I q̈ + c ≥ 1.5 N·m; the motor gives 1 N·m.
+  const OneJointModel m(0.5, 2.0, 0.1, -2.0, 1.0);
+  AdaptiveQpSettings s;
+  s.max_joint_acceleration = 1;
+  const AdaptiveProblem p = AdaptiveQp(s).Build(m, {}, {}, {0}, Eigen::VectorXd::Constant(1, 0.15),
+                                                Eigen::VectorXd::Zero(1));
+  for (const std::string& backend : qp::QpBackends()) {
+    qp::QpResult r;
+    EXPECT_NO_THROW(r = qp::MakeQpSolver(backend)->Solve(p.qp)) << backend;
+    EXPECT_FALSE(r.ok()) << backend << ": " << qp::ToString(r.status);
+    EXPECT_TRUE(r.x.allFinite()) << backend;
+  }
+}
+
+TEST(AdaptiveQpOneJoint, RejectsBadArguments) {
+  const OneJointModel m(0.5, 2.0, 0.1, -2.0, 1.0);
+  const AdaptiveQp b(AdaptiveQpSettings{});
+  const Eigen::VectorXd one = Eigen::VectorXd::Zero(1);
+  EXPECT_THROW(b.Build(m, {}, {}, {1}, one, one), std::invalid_argument);
+  EXPECT_THROW(b.Build(m, {}, {}, {0, 0}, one, one), std::invalid_argument);
+  EXPECT_THROW(b.Build(m, {}, {}, {0}, Eigen::VectorXd::Zero(2), one), std::invalid_argument);
+}
+
+// hrp4like without gravity, at rest, no contacts, no task: nothing asks for torque, K = B = 0.
+TEST(AdaptiveQpHrp4like, NoTaskNoGravityGivesZeroGains) {
+  const RobotDescription robot = LoadUrdf(test::Hrp4likeUrdf());
+  WorldSpec spec;
+  spec.sim.gravity = 0;
+  spec.robot.ground_clearance.reset();
+  spec.robot.base_position = Eigen::Vector3d(0, 0, 1);
+  World world(robot, spec);
+  const RobotModel& m = world.model();
+  std::vector<int> all(static_cast<size_t>(m.num_joints()));
+  for (int j = 0; j < m.num_joints(); ++j) all[static_cast<size_t>(j)] = j;
+  const Eigen::VectorXd q_ref = m.joint_q() + Eigen::VectorXd::Constant(m.num_joints(), 0.05);
+  const AdaptiveProblem p =
+      AdaptiveQp(AdaptiveQpSettings{})
+          .Build(m, {}, {}, all, q_ref, Eigen::VectorXd::Zero(m.num_joints()));
+  for (const std::string& backend : qp::QpBackends()) {
+    const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+    ASSERT_TRUE(r.ok()) << backend;
+    const AdaptiveGains a = AdaptiveQp::Decode(m, p, r.x);
+    const double tol = backend == "goldfarb_idnani" ? 1e-9 : 1e-4;  // IPM: inside K, B ≥ 0.
+    EXPECT_LE(a.K.cwiseAbs().maxCoeff(), tol) << backend;
+    EXPECT_LE(a.B.cwiseAbs().maxCoeff(), tol) << backend;
+    EXPECT_LE(r.x.head(m.nv()).cwiseAbs().maxCoeff(), tol) << backend;
+  }
+}
+
+// hrp4like kneeling with motors 1000 times too weak and q̈ bounded: cannot hold itself up.
+TEST(AdaptiveQpHrp4like, WeakMotorsAreInfeasibleWithoutThrowOrNaN) {
+  const RobotCase rc = Hrp4like();
+  const RobotDescription robot = LoadUrdf(rc.urdf);
+  auto world = KneelingWorld(robot, rc, {}, 1e-3);
+  const RobotModel& m = world->model();
+  std::vector<wbc::SupportContact> contacts;
+  for (const std::string& frame : rc.knees) {
+    wbc::SupportContact sc;
+    sc.frame = frame;
+    sc.points_W.push_back(m.PointPosition(frame, Eigen::Vector3d(0.06, 0, -0.05)));
+    contacts.push_back(sc);
+  }
+  AdaptiveQpSettings s;
+  s.max_joint_acceleration = 0.5;
+  const AdaptiveProblem p = AdaptiveQp(s).Build(m, {}, contacts, SelectImpactJoints(m, rc.knees),
+                                                m.joint_q(), Eigen::VectorXd::Zero(m.num_joints()));
+  for (const std::string& backend : qp::QpBackends()) {
+    qp::QpResult r;
+    EXPECT_NO_THROW(r = qp::MakeQpSolver(backend)->Solve(p.qp)) << backend;
+    EXPECT_FALSE(r.ok()) << backend << ": " << qp::ToString(r.status);
+    EXPECT_TRUE(r.x.allFinite()) << backend;
+  }
+  EXPECT_FALSE(qp::testing::SolveWithIpopt(p.qp).solved);
+}
+
+}  // namespace
+}  // namespace ukemi::gains
