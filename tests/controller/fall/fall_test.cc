@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -67,6 +68,27 @@ TEST_F(Hrp4likeWorld, ReadsTheRobotFile) {
   EXPECT_EQ(r.CollisionPairs().size(), r.avoid.size());
 }
 
+TEST_F(Hrp4likeWorld, ReadsTheArmReshapingKeys) {
+  const fall::FallRobot r = fall::ReadFallRobot(Hrp4likeFile(), model());
+  EXPECT_EQ(r.elbow[0], "L_ELBOW_P");
+  EXPECT_EQ(r.elbow[1], "R_ELBOW_P");
+  EXPECT_EQ(r.buttock_frame, "waist");
+  EXPECT_TRUE(r.buttock_point.isApprox(Eigen::Vector3d(-0.06, 0, -0.09)));
+}
+
+TEST(FallWeights, EveryTaskNameSetsItsOwnWeight) {
+  for (const std::string& name : fall::FallTaskNames()) {
+    fall::FallWeights w;
+    ASSERT_TRUE(fall::SetFallWeight(w, name, 1234.5)) << name;
+    const double all[] = {
+        w.posture, w.torso_orientation, w.hand_position, w.hands_distance, w.knees_distance,
+        w.com,     w.arm_direction,     w.lambda};
+    EXPECT_EQ(std::count(std::begin(all), std::end(all), 1234.5), 1) << name;
+  }
+  fall::FallWeights w;
+  EXPECT_FALSE(fall::SetFallWeight(w, "elbow", 1));
+}
+
 TEST_F(Hrp4likeWorld, RobotFileErrorsPointAtTheText) {
   const std::string path =
       test::WriteTempFile("bad_fall_controller.txt", "torso torso\nshoulder left L_shoulderr\n");
@@ -82,6 +104,18 @@ TEST_F(Hrp4likeWorld, RobotFileErrorsPointAtTheText) {
   }
   const std::string bad_number = test::WriteTempFile("bad_number.txt", "torso_up 0 0 up\n");
   EXPECT_THROW(fall::ReadFallRobot(bad_number, model()), InputError);
+  const std::string bad_elbow = test::WriteTempFile("bad_elbow.txt", "elbow left L_ELBOW\n");
+  try {
+    fall::ReadFallRobot(bad_elbow, model());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.Format().find(":1:12: error: the robot has no movable joint 'L_ELBOW'"),
+              std::string::npos)
+        << e.Format();
+  }
+  const std::string bad_buttock =
+      test::WriteTempFile("bad_buttock.txt", "buttock waist -0.06 0 -0.09 extra\n");
+  EXPECT_THROW(fall::ReadFallRobot(bad_buttock, model()), InputError);
   const std::string missing = test::WriteTempFile("missing.txt", "torso torso\n");
   try {
     fall::ReadFallRobot(missing, model());
