@@ -7,17 +7,34 @@ namespace ukemi {
 const std::vector<std::string>& KnownStrategies() {
   // Gain strategies of thesis §3.4 and the preview controller of chapter 4 join this list as
   // they are built (controller issues).
-  static const std::vector<std::string> kNames = {"none", "stiff"};
+  static const std::vector<std::string> kNames = {"none", "stiff", "oneshot", "zero", "adaptive"};
   return kNames;
 }
 
-bool StrategyDetectsFalls(const std::string& strategy) { return strategy == "stiff"; }
+bool StrategyDetectsFalls(const std::string& strategy) {
+  return strategy == "stiff" || strategy == "oneshot" || strategy == "zero" ||
+         strategy == "adaptive";
+}
 
 std::string DescribeStrategy(const std::string& strategy) {
-  if (strategy == "none") return "none: no controller; servos hold the initial posture with the scenario's gains";
+  if (strategy == "none")
+    return "none: no controller; servos hold the initial posture with the scenario's gains";
   if (strategy == "stiff")
-    return "stiff: the thesis's fall controller (detection, fall direction, landing search, posture reshaping "
-           "on a whole-body QP) with the default stiff gains kept through the impact (Fig. 3.14's reference)";
+    return "stiff: the thesis's fall controller (detection, fall direction, landing search, "
+           "posture reshaping "
+           "on a whole-body QP) with the default stiff gains kept through the impact (Fig. 3.14's "
+           "reference)";
+  if (strategy == "oneshot")
+    return "oneshot: stiff's controller, and the landing limbs' gains cut to P/1000, D/100 2-3 "
+           "control "
+           "ticks before their predicted impact (thesis §2.4)";
+  if (strategy == "zero")
+    return "zero: stiff's controller, and the landing limbs' servos off (K = B = 0) 2-3 control "
+           "ticks "
+           "before their predicted impact";
+  if (strategy == "adaptive")
+    return "adaptive: zero gains just before each landing limb's impact, then the adaptive-gain QP "
+           "(Eq. 3.22-3.26) chooses its joints' K and B; gains ramp back at rest (§3.3, §3.5)";
   return strategy + ": unknown";
 }
 

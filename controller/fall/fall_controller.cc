@@ -102,6 +102,7 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
   if (!solver_)
     throw std::invalid_argument("FallController: unknown QP backend '" + config_.qp_backend + "'");
   collisions_ = robot_.CollisionPairs();
+  InitCompliance(model);
   airborne_arm_joint_.assign(model.joint_names().size(), 0);
   for (int side = 0; side < 2; ++side)
     for (const auto& j : robot_.arm_joints[side]) {
@@ -204,6 +205,8 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
   detection_time_ = s.t;
   q_ref_ = cmd.q_ref;
   qd_ref_ = Eigen::VectorXd::Zero(cmd.q_ref.size());
+  K0_ = cmd.K;
+  B0_ = cmd.B;
   support_at_detection_.assign(s.contact_bodies ? s.contact_bodies->size() : 0, false);
   for (const ContactSample& c : s.contacts)
     if (c.normal_force > kContactForce && c.contact_body >= 0)
@@ -535,7 +538,7 @@ double FallController::PredictImpact(const SensorReadings& s, const RobotModel& 
   // supporting feet) are not impacts.
   // Standing, the limbs' velocities are finite differences of their positions (cheap, and enough
   // to keep the predictor's history warm); falling, their Jacobians give them exactly.
-  const bool exact = phase_enum_ == Phase::kFalling;
+  const bool exact = phase_enum_ != Phase::kStanding;
   std::vector<detection::LimbState> limbs;
   const Eigen::VectorXd v = exact ? model.generalized_velocity() : Eigen::VectorXd();
   for (const auto& [name, limb] : robot_.limbs) {
@@ -553,7 +556,10 @@ double FallController::PredictImpact(const SensorReadings& s, const RobotModel& 
       if (c.normal_force > kContactForce && (c.point_W - ls.p_W).norm() < 0.1) ls.in_contact = true;
     limbs.push_back(ls);
   }
-  return predictor_.Update(s.t, config_.gravity, limbs).time_to_impact();
+  prediction_names_.clear();
+  for (const auto& l : limbs) prediction_names_.push_back(l.name);
+  prediction_ = predictor_.Update(s.t, config_.gravity, limbs);
+  return prediction_.time_to_impact();
 }
 
 void FallController::Log(const SensorReadings& s) {
@@ -587,6 +593,7 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
         log_.events.push_back({s.t, "impact"});
         SetPhase(Phase::kImpact);
         qd_ref_.setZero();
+        ComplyLanded(s, model, cmd);
         cmd.q_ref = q_ref_;
         cmd.qd_ref = qd_ref_;
         break;
@@ -594,12 +601,21 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
       const detection::FallDirection& dir = direction_.Update(Signals(s));
       Reshape(s, model, dir);
       last_time_to_impact_ = PredictImpact(s, model);
+      SoftenBeforeImpact(s.t, cmd);
       SolveAndIntegrate(s, model, cmd);
       break;
     }
     case Phase::kImpact:
     case Phase::kRest: {
       if (s.t - impact_time_ <= 0.3) MeasureSingularity(s, model);  // Limbs landing later.
+      if (config_.gains != GainStrategy::kStiff && phase_enum_ == Phase::kImpact) {
+        // Limbs landing later get their gains changed before their own impact, and comply
+        // from it on (§3.3.2: legs can comply while the arms still reshape).
+        last_time_to_impact_ = PredictImpact(s, model);
+        SoftenBeforeImpact(s.t, cmd);
+        ComplyLanded(s, model, cmd);
+      }
+      if (phase_enum_ == Phase::kRest) RampBack(s.t, model, cmd);
       if (phase_enum_ == Phase::kImpact && HandsInTheAir(s.t)) {
         // The hands still in the air keep reshaping until they land (their shoulder angle is
         // what Fig. 2.4 / 2.6 are about, and the body keeps turning after the knees landed).

@@ -23,6 +23,7 @@
 #include "controller/detection/detector.h"
 #include "controller/detection/fall_direction.h"
 #include "controller/detection/impact_prediction.h"
+#include "controller/gains/adaptive_qp.h"
 #include "controller/landing/search.h"
 #include "controller/landing/workspace.h"
 #include "controller/qp/qp.h"
@@ -41,7 +42,26 @@ struct FallWeights {
          com_stiffness = 20, arm_stiffness = 80;
 };
 
+/// What the landing limbs' servos do around the impact (§2.4, §3.3; docs/controller.md).
+enum class GainStrategy {
+  kStiff,     ///< Default gains throughout (Fig. 3.14's reference).
+  kOneShot,   ///< P ÷ 1000, D ÷ 100 from 2–3 ticks before the predicted impact (§2.4).
+  kZero,      ///< K = B = 0 from 2–3 ticks before the predicted impact.
+  kAdaptive,  ///< Zero before the impact, then the adaptive-gain QP (Eq. 3.22–3.26).
+};
+/// "stiff", "oneshot", "zero", "adaptive"; nullopt for another name.
+std::optional<GainStrategy> ParseGainStrategy(const std::string& name);
+const char* ToString(GainStrategy g);
+
 struct FallControllerConfig {
+  GainStrategy gains = GainStrategy::kStiff;
+  /// Gains change this long before a limb's predicted impact [s] (§3.5.1: "2 to 3 control loop
+  /// time step"): 2.5 periods.
+  double gain_lead_s = 0.0125;
+  /// Adaptive QP: the posture task holding q_ref (§3.3.2's "important note": joint limits are
+  /// kept by a high-weight posture task, not by constraints) and the ramp back to the default
+  /// gains at rest (§3.5.2) [s].
+  double hold_weight = 10, hold_stiffness = 100, ramp_s = 0.5;
   std::string detector = "tilt";
   std::optional<double> detector_threshold;  ///< In the detector's unit (MakeDetector).
   std::string qp_backend = "goldfarb_idnani";
@@ -91,6 +111,13 @@ class FallController final : public ControlHook {
   void Reshape(const SensorReadings& s, const RobotModel& model,
                const detection::FallDirection& dir);
   void ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df);
+  // Post-impact compliance (compliance.cc).
+  void InitCompliance(const RobotModel& model);
+  void SoftenBeforeImpact(double t, ServoCommand& cmd);
+  void Soften(const std::string& limb, double t, const std::string& why, ServoCommand& cmd);
+  void ComplyLanded(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
+  void SolveAdaptive(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
+  void RampBack(double t, const RobotModel& model, ServoCommand& cmd);
   bool HandsInTheAir(double t) const;
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   bool ImpactDetected(const SensorReadings& s) const;
@@ -137,6 +164,18 @@ class FallController final : public ControlHook {
   std::map<std::string, std::pair<double, Eigen::Vector3d>>
       limb_history_;  ///< Last (t, p) per limb.  ///< Limbs whose impact singularity angle is
                       ///< measured.
+
+  // Compliance.
+  std::map<std::string, std::vector<int>> limb_joints_;  ///< The limb's own joints (indices).
+  std::set<std::string> softened_, landed_;
+  Eigen::VectorXd K0_, B0_;  ///< The servos' gains at detection (the stable set).
+  std::unique_ptr<gains::AdaptiveQp> adaptive_;
+  std::unique_ptr<qp::QpSolver> adaptive_solver_;
+  std::unique_ptr<tasks::PostureTask> hold_;
+  double rest_time_ = -1;
+  Eigen::VectorXd K_rest_, B_rest_;
+  detection::ImpactPrediction prediction_;
+  std::vector<std::string> prediction_names_;
 
   // Log.
   ControllerLog log_;

@@ -13,9 +13,10 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
                                              const std::vector<std::string>& robot_dirs) {
   const ControllerSpec& spec = scenario.controller;
   if (spec.strategy == "none") return nullptr;
-  if (spec.strategy != "stiff")
+  const std::optional<fall::GainStrategy> gains = fall::ParseGainStrategy(spec.strategy);
+  if (!gains)
     throw InputError(spec.where, "strategy '" + spec.strategy + "' cannot be run by this build",
-                     "use 'none' or 'stiff'");
+                     "use none, stiff, oneshot, zero or adaptive");
   const std::string file = fall::FindFallRobotFile(scenario.world.robot.urdf_path, robot_dirs);
   if (file.empty())
     throw InputError(
@@ -25,6 +26,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
             " beside " + scenario.world.robot.urdf_path,
         "docs/robots.md says what it holds; robots/hrp4like/fall_controller.txt is an example");
   fall::FallControllerConfig config;
+  config.gains = *gains;
   config.detector = spec.detect_rule;
   config.detector_threshold = spec.detect_threshold;
   if (spec.detect_rule == "freefall")  // The detector takes a fraction of g.

@@ -1,0 +1,172 @@
+// Post-impact compliance of the fall controller (thesis §2.4, §3.3, §3.5): the gain strategies
+// oneshot, zero and adaptive act on each landing limb's own joints, from 2–3 control ticks
+// before its predicted impact (§3.5.1) until the robot is at rest, when the gains ramp back to
+// the default set (§3.5.2).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "controller/fall/fall_controller.h"
+#include "engine/model/robot_model.h"
+
+namespace ukemi::fall {
+
+std::optional<GainStrategy> ParseGainStrategy(const std::string& name) {
+  if (name == "stiff") return GainStrategy::kStiff;
+  if (name == "oneshot") return GainStrategy::kOneShot;
+  if (name == "zero") return GainStrategy::kZero;
+  if (name == "adaptive") return GainStrategy::kAdaptive;
+  return std::nullopt;
+}
+
+const char* ToString(GainStrategy g) {
+  switch (g) {
+    case GainStrategy::kStiff:
+      return "stiff";
+    case GainStrategy::kOneShot:
+      return "oneshot";
+    case GainStrategy::kZero:
+      return "zero";
+    case GainStrategy::kAdaptive:
+      return "adaptive";
+  }
+  return "?";
+}
+
+void FallController::InitCompliance(const RobotModel& model) {
+  // A limb's own joints: those on the chain from its body to the root (§3.3.2) that are not on
+  // the torso's, so that a hand does not soften the chest the other hand also hangs from.
+  const std::vector<int> torso = gains::SelectImpactJoints(model, {robot_.torso});
+  for (const auto& [name, limb] : robot_.limbs) {
+    std::vector<int> own;
+    for (int j : gains::SelectImpactJoints(model, {limb.frame}))
+      if (!std::binary_search(torso.begin(), torso.end(), j)) own.push_back(j);
+    limb_joints_[name] = std::move(own);
+  }
+  if (config_.gains != GainStrategy::kAdaptive) return;
+  gains::AdaptiveQpSettings a;
+  a.dt = config_.period_s;
+  adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
+  adaptive_solver_ = qp::MakeQpSolver(config_.qp_backend);
+}
+
+void FallController::Soften(const std::string& limb, double t, const std::string& why,
+                            ServoCommand& cmd) {
+  if (config_.gains == GainStrategy::kStiff || softened_.count(limb)) return;
+  softened_.insert(limb);
+  for (int j : limb_joints_.at(limb)) {
+    if (config_.gains == GainStrategy::kOneShot) {  // §2.4: P ÷ 1000, D ÷ 100.
+      cmd.K(j) = K0_(j) / 1000;
+      cmd.B(j) = B0_(j) / 100;
+    } else {  // zero, and adaptive until its QP runs at the detected impact (§3.3).
+      cmd.K(j) = 0;
+      cmd.B(j) = 0;
+    }
+  }
+  log_.events.push_back(
+      {t, std::string(ToString(config_.gains)) + " gains on " + limb + " (" + why + ")"});
+}
+
+void FallController::SoftenBeforeImpact(double t, ServoCommand& cmd) {
+  // §3.5.1: the gains change 2–3 control periods before the predicted impact.
+  for (size_t i = 0; i < prediction_.limbs.size() && i < prediction_names_.size(); ++i) {
+    const detection::LimbImpact& l = prediction_.limbs[i];
+    if (l.touching || l.time_to_impact > config_.gain_lead_s) continue;
+    char why[64];
+    std::snprintf(why, sizeof why, "impact predicted in %.1f ms", 1e3 * l.time_to_impact);
+    Soften(prediction_names_[i], t, why, cmd);
+  }
+}
+
+void FallController::ComplyLanded(const SensorReadings& s, const RobotModel& model,
+                                  ServoCommand& cmd) {
+  if (config_.gains == GainStrategy::kStiff) return;
+  // A limb lands when a contact carrying > 1 N is within 10 cm of its point and it was not a
+  // support at detection; from then on its joints' reference is the configuration at its
+  // impact, q̇_ref = 0 (§3.3).
+  const Eigen::VectorXd q = model.joint_q();
+  for (const auto& [name, limb] : robot_.limbs) {
+    if (landed_.count(name)) continue;
+    const Eigen::Vector3d p = model.PointPosition(limb.frame, limb.point);
+    bool touching = false;
+    for (const ContactSample& c : s.contacts) {
+      if (c.normal_force <= 1.0 || (c.point_W - p).norm() > 0.1) continue;
+      const auto b = static_cast<size_t>(c.contact_body);
+      if (c.contact_body >= 0 && b < support_at_detection_.size() && support_at_detection_[b])
+        continue;
+      touching = true;
+    }
+    if (!touching) continue;
+    landed_.insert(name);
+    Soften(name, s.t, "impact detected", cmd);
+    for (int j : limb_joints_.at(name)) {
+      q_ref_(j) = q(j);
+      qd_ref_(j) = 0;
+      if (q_impact_.size() == q.size()) q_impact_(j) = q(j);
+    }
+  }
+  if (config_.gains == GainStrategy::kAdaptive && !landed_.empty()) SolveAdaptive(s, model, cmd);
+}
+
+void FallController::SolveAdaptive(const SensorReadings& s, const RobotModel& model,
+                                   ServoCommand& cmd) {
+  // Eq. 3.22–3.26 over the landed limbs' joints: the QP chooses K and B so that the servos'
+  // torques K e + B ė absorb the impact within the torque limits.
+  std::vector<int> selected;
+  for (const auto& name : landed_)
+    for (int j : limb_joints_.at(name)) selected.push_back(j);
+  std::sort(selected.begin(), selected.end());
+  selected.erase(std::unique(selected.begin(), selected.end()), selected.end());
+  if (selected.empty()) return;
+  if (!hold_) {
+    hold_ = std::make_unique<tasks::PostureTask>(model, q_ref_);
+    hold_->weight = config_.hold_weight;
+    hold_->stiffness = config_.hold_stiffness;
+  }
+  hold_->set_target(q_ref_);
+  const std::vector<const tasks::Task*> active = {hold_.get()};
+  const Eigen::VectorXd qd_ref = Eigen::VectorXd::Zero(q_ref_.size());
+  gains::AdaptiveProblem p;
+  try {
+    p = adaptive_->Build(model, active, SupportContacts(s, model), selected, q_ref_, qd_ref);
+  } catch (const std::exception& e) {
+    ++log_.qp_failures;
+    log_.events.push_back({s.t, std::string("adaptive qp not built: ") + e.what()});
+    return;
+  }
+  const qp::QpResult r = adaptive_solver_->Solve(p.qp);
+  ++log_.qp_solves;
+  log_.qp_solve_ms.push_back(r.solve_time_ms);
+  if (!r.ok() || !r.x.allFinite()) {
+    // The previous gains stay (§3.3.2); counted and logged.
+    ++log_.qp_failures;
+    if (log_.qp_failures <= 20)
+      log_.events.push_back(
+          {s.t, std::string("adaptive qp ") + qp::ToString(r.status) + ": previous gains kept"});
+    return;
+  }
+  const gains::AdaptiveGains g = gains::AdaptiveQp::Decode(model, p, r.x);
+  for (size_t i = 0; i < p.selected.size(); ++i) {
+    cmd.K(p.selected[i]) = g.K(static_cast<Eigen::Index>(i));
+    cmd.B(p.selected[i]) = g.B(static_cast<Eigen::Index>(i));
+  }
+}
+
+void FallController::RampBack(double t, const RobotModel& model, ServoCommand& cmd) {
+  // §3.5.2: once at rest the gains go back to a stable set (the ones at detection), linearly
+  // over ramp_s, around the configuration at rest.
+  if (config_.gains == GainStrategy::kStiff || softened_.empty()) return;
+  if (rest_time_ < 0) {
+    rest_time_ = t;
+    K_rest_ = cmd.K;
+    B_rest_ = cmd.B;
+    q_ref_ = model.joint_q();
+    qd_ref_.setZero();
+    log_.events.push_back({t, "at rest: gains ramp back to the default set"});
+  }
+  const double a = std::clamp((t - rest_time_) / config_.ramp_s, 0.0, 1.0);
+  cmd.K = (1 - a) * K_rest_ + a * K0_;
+  cmd.B = (1 - a) * B_rest_ + a * B0_;
+}
+
+}  // namespace ukemi::fall

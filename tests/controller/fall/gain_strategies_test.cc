@@ -1,0 +1,106 @@
+// The post-impact gain strategies (thesis §2.4, §3.3) on hrp4like dropped 1 m onto its feet
+// (scenes/drop_1m.fall, shortened): what each does to the landing legs' servo gains, and when.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "ukemi/ukemi.h"
+
+namespace ukemi {
+namespace {
+
+struct DropRun {
+  RunResult r;
+  size_t nj = 0;
+  int knee = -1, chest = -1;
+  double first_impact = -1;  ///< The first "impact" event [s].
+  double K(size_t sample, int j) const {
+    return r.recording.K[sample * nj + static_cast<size_t>(j)];
+  }
+  double B(size_t sample, int j) const {
+    return r.recording.B[sample * nj + static_cast<size_t>(j)];
+  }
+  size_t SampleAt(double t) const {
+    const auto& ts = r.recording.t;
+    return static_cast<size_t>(std::lower_bound(ts.begin(), ts.end(), t - 1e-9) - ts.begin());
+  }
+};
+
+DropRun Drop(const std::string& strategy) {
+  LoadOptions o;
+  o.strategy = strategy;
+  o.sets = {"duration=0.8 s"};
+  DropRun run;
+  run.r = Simulate(LoadScene(UKEMI_SOURCE_DIR "/scenes/drop_1m.fall", o));
+  const auto& names = run.r.recording.joint_names;
+  run.nj = names.size();
+  run.knee = static_cast<int>(std::find(names.begin(), names.end(), "R_KNEE_P") - names.begin());
+  run.chest = static_cast<int>(std::find(names.begin(), names.end(), "CHEST_P") - names.begin());
+  for (const auto& e : run.r.recording.controller.events)
+    if (e.what == "impact") {
+      run.first_impact = e.time_s;
+      break;
+    }
+  return run;
+}
+
+bool HasEvent(const DropRun& run, const std::string& text) {
+  for (const auto& e : run.r.recording.controller.events)
+    if (e.what.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(GainStrategies, StiffKeepsTheDefaultGains) {
+  const DropRun s = Drop("stiff");
+  ASSERT_TRUE(s.r.simulated) << s.r.messages;
+  ASSERT_GT(s.first_impact, 0.4);
+  const double K0 = s.K(0, s.knee);
+  EXPECT_GT(K0, 100);
+  for (size_t i = 0; i < s.r.recording.t.size(); ++i) EXPECT_EQ(s.K(i, s.knee), K0);
+}
+
+TEST(GainStrategies, OneShotAndZeroChangeTheLegsGainsBeforeTheImpact) {
+  const DropRun stiff = Drop("stiff");
+  for (const char* name : {"oneshot", "zero"}) {
+    const DropRun g = Drop(name);
+    ASSERT_TRUE(g.r.simulated) << g.r.messages;
+    const double K0 = stiff.K(0, stiff.knee), B0 = stiff.B(0, stiff.knee);
+    EXPECT_TRUE(HasEvent(g, std::string(name) + " gains on right_foot (impact predicted in"))
+        << name << ": the gains changed before the impact, on the prediction (§3.5.1)";
+    // At the first impact the right leg's knee already has the new gains...
+    const size_t at = g.SampleAt(g.first_impact);
+    const double k = std::string(name) == "zero" ? 0.0 : K0 / 1000;
+    const double b = std::string(name) == "zero" ? 0.0 : B0 / 100;
+    EXPECT_NEAR(g.K(at, g.knee), k, 1e-9) << name;
+    EXPECT_NEAR(g.B(at, g.knee), b, 1e-9) << name;
+    // ... and had the default ones 20 ms before (2–3 ticks of 5 ms, not earlier).
+    const size_t before = g.SampleAt(g.first_impact - 0.02);
+    EXPECT_EQ(g.K(before, g.knee), K0) << name;
+    // The chest is not a leg joint: it keeps its gains.
+    EXPECT_EQ(g.K(at, g.chest), stiff.K(0, stiff.chest)) << name;
+  }
+}
+
+TEST(GainStrategies, AdaptiveSolvesItsQpAfterTheImpact) {
+  const DropRun a = Drop("adaptive");
+  ASSERT_TRUE(a.r.simulated) << a.r.messages;
+  const DropRun s = Drop("stiff");
+  // One adaptive QP per tick after the impact, beside the pre-impact QPs.
+  EXPECT_GT(a.r.recording.controller.qp_solves, s.r.recording.controller.qp_solves + 40);
+  EXPECT_TRUE(HasEvent(a, "adaptive gains on right_foot (impact predicted in"));
+  // After the impact the knee's gains come from the QP: within Eq. 3.24's bounds, not all zero.
+  double K_max = 0, B_max = 0;
+  for (size_t i = a.SampleAt(a.first_impact + 0.01); i < a.r.recording.t.size(); ++i) {
+    EXPECT_GE(a.K(i, a.knee), -1e-6);
+    EXPECT_LE(a.K(i, a.knee), 5000 + 1e-6);
+    EXPECT_GE(a.B(i, a.knee), -1e-6);
+    EXPECT_LE(a.B(i, a.knee), 300 + 1e-6);
+    K_max = std::max(K_max, a.K(i, a.knee));
+    B_max = std::max(B_max, a.B(i, a.knee));
+  }
+  EXPECT_GT(K_max + B_max, 1.0);
+}
+
+}  // namespace
+}  // namespace ukemi
