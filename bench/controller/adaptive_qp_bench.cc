@@ -8,11 +8,9 @@
 // taskset -c 1 nice bin/adaptive_qp_bench.
 #include <benchmark/benchmark.h>
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -21,48 +19,15 @@
 #include "engine/model/robot_model.h"
 #include "engine/robot/urdf_loader.h"
 #include "engine/world/world.h"
+#include "tests/common/kneeling.h"
 
 namespace ukemi::gains {
 namespace {
 
-const std::vector<std::pair<std::string, Eigen::Vector3d>>& LandingPoints() {
-  static const std::vector<std::pair<std::string, Eigen::Vector3d>> points = {
-      {"R_shank", {0.06, 0.03, -0.05}}, {"R_shank", {0.06, -0.03, -0.05}},
-      {"L_shank", {0.06, 0.03, -0.05}}, {"L_shank", {0.06, -0.03, -0.05}},
-      {"R_wrist", {0, 0, 0}},           {"L_wrist", {0, 0, 0}}};
-  return points;
-}
-
-std::unique_ptr<World> Kneeling(const RobotDescription& robot, const Eigen::VectorXd& v) {
-  const std::map<std::string, double> posture = {
-      {"R_HIP_P", -1.2},   {"L_HIP_P", -1.2},      {"R_KNEE_P", 1.4},
-      {"L_KNEE_P", 1.4},   {"R_SHOULDER_P", -1.2}, {"L_SHOULDER_P", -1.2},
-      {"R_ELBOW_P", -0.4}, {"L_ELBOW_P", -0.4},    {"CHEST_P", 0.3}};
-  WorldSpec spec;
-  spec.robot.ground_clearance.reset();
-  spec.robot.base_position = Eigen::Vector3d(0, 0, 0.6);
-  spec.robot.base_rpy = Eigen::Vector3d(0.05, 0.7, 0.1);
-  int j = 0;
-  for (const auto& b : robot.bodies) {
-    if (b.joint.type != JointType::kRevolute) continue;
-    auto it = posture.find(b.joint.name);
-    double q = it == posture.end() ? 0.0 : it->second;
-    if (b.joint.has_limits) q = std::clamp(q, b.joint.lower + 0.05, b.joint.upper - 0.05);
-    spec.robot.posture[b.joint.name] = q;
-    if (v.size() > 0) spec.robot.joint_velocity[b.joint.name] = v(6 + j);
-    ++j;
-  }
-  if (v.size() > 0) {
-    spec.robot.base_angular_velocity = v.head<3>();
-    spec.robot.base_linear_velocity = v.segment<3>(3);
-  }
-  return std::make_unique<World>(robot, spec);
-}
-
 /// The post-impact state, the tasks and the problem, built once.
 struct Scene {
-  RobotDescription robot =
-      LoadUrdf(std::string(UKEMI_SOURCE_DIR) + "/robots/hrp4like/hrp4like.urdf");
+  std::string urdf = std::string(UKEMI_SOURCE_DIR) + "/robots/hrp4like/hrp4like.urdf";
+  RobotDescription robot = LoadUrdf(urdf);
   std::unique_ptr<World> world;
   std::unique_ptr<tasks::PostureTask> posture;
   std::unique_ptr<tasks::ComTask> com;
@@ -72,28 +37,14 @@ struct Scene {
   AdaptiveProblem problem;
 
   Scene() {
-    auto rest = Kneeling(robot, {});
-    const RobotModel& m0 = rest->model();
-    Eigen::MatrixXd Jc(3 * static_cast<int>(LandingPoints().size()), m0.nv());
-    int r = 0;
-    for (const auto& [frame, p] : LandingPoints()) {
-      Jc.middleRows(r, 3) = m0.PointJacobian(frame, p);
-      r += 3;
-    }
-    const Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(Jc).kernel();
-    std::mt19937 rng(11);
-    std::normal_distribution<double> gauss;
-    Eigen::VectorXd z(N.cols());
-    for (int i = 0; i < z.size(); ++i) z(i) = gauss(rng);
-    Eigen::VectorXd v = N * z;
-    v *= 1.5 / v.tail(m0.num_joints()).cwiseAbs().maxCoeff();
-    world = Kneeling(robot, v);
+    const test::KneelingCase kneeling = test::Hrp4likeKneeling(urdf);
+    world = test::KneelingWorld(robot, kneeling, test::PostImpactVelocity(robot, kneeling));
     const RobotModel& m = world->model();
     std::vector<std::string> frames;
     for (const char* f : {"R_shank", "L_shank", "R_wrist", "L_wrist"}) {
       wbc::SupportContact sc;
       sc.frame = f;
-      for (const auto& [pf, p] : LandingPoints())
+      for (const auto& [pf, p] : test::KneelingPoints(kneeling))
         if (pf == f) sc.points_W.push_back(m.PointPosition(pf, p));
       contacts.push_back(sc);
       frames.push_back(f);

@@ -23,6 +23,7 @@
 #include "engine/model/robot_model.h"
 #include "engine/robot/urdf_loader.h"
 #include "engine/world/world.h"
+#include "tests/common/kneeling.h"
 #include "tests/common/test_paths.h"
 #include "tests/controller/qp/ipopt_reference.h"
 
@@ -34,82 +35,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // ---------------------------------------------------------------------------------------------
 // A robot kneeling forward on its knees and hands just after they hit the ground.
 
-struct RobotCase {
-  std::string name, urdf;
-  std::vector<std::string> knees, hands;
-  // Joint → posture (clamped into the limits), the rest 0.
-  std::map<std::string, double> posture;
-};
-
-RobotCase Hrp4like() {
-  return {"hrp4like",
-          test::Hrp4likeUrdf(),
-          {"R_shank", "L_shank"},
-          {"R_wrist", "L_wrist"},
-          {{"R_HIP_P", -1.2},
-           {"L_HIP_P", -1.2},
-           {"R_KNEE_P", 1.4},
-           {"L_KNEE_P", 1.4},
-           {"R_SHOULDER_P", -1.2},
-           {"L_SHOULDER_P", -1.2},
-           {"R_ELBOW_P", -0.4},
-           {"L_ELBOW_P", -0.4},
-           {"CHEST_P", 0.3}}};
-}
-
-RobotCase Jvrc1() {
-  return {"jvrc1",
-          test::Jvrc1Urdf(),
-          {"R_KNEE_S", "L_KNEE_S"},
-          {"r_wrist", "l_wrist"},
-          {{"R_HIP_P", -1.2},
-           {"L_HIP_P", -1.2},
-           {"R_KNEE", 1.4},
-           {"L_KNEE", 1.4},
-           {"R_SHOULDER_P", -1.2},
-           {"L_SHOULDER_P", -1.2},
-           {"R_ELBOW_P", -0.4},
-           {"L_ELBOW_P", -0.4},
-           {"WAIST_P", 0.3}}};
-}
-
-/// The points of the landing bodies: two across each knee, one per hand (frame coordinates).
-std::vector<std::pair<std::string, Eigen::Vector3d>> LandingPoints(const RobotCase& rc) {
-  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
-  for (const std::string& k : rc.knees) {
-    out.emplace_back(k, Eigen::Vector3d(0.06, 0.03, -0.05));
-    out.emplace_back(k, Eigen::Vector3d(0.06, -0.03, -0.05));
-  }
-  for (const std::string& h : rc.hands) out.emplace_back(h, Eigen::Vector3d::Zero());
-  return out;
-}
-
-/// The world at the kneeling pose; with `v` (nv, empty: at rest) as generalized speeds.
-std::unique_ptr<World> KneelingWorld(const RobotDescription& robot, const RobotCase& rc,
-                                     const Eigen::VectorXd& v, double effort_scale = 1.0) {
-  WorldSpec spec;
-  spec.sim.gravity = 9.81;
-  spec.robot.ground_clearance.reset();
-  spec.robot.base_position = Eigen::Vector3d(0, 0, 0.6);
-  spec.robot.base_rpy = Eigen::Vector3d(0.05, 0.7, 0.1);
-  spec.robot.effort_scale = effort_scale;
-  int j = 0;
-  for (const auto& b : robot.bodies) {
-    const auto& joint = b.joint;
-    if (joint.type != JointType::kRevolute) continue;
-    auto it = rc.posture.find(joint.name);
-    double q = it == rc.posture.end() ? 0.0 : it->second;
-    if (joint.has_limits) q = std::clamp(q, joint.lower + 0.05, joint.upper - 0.05);
-    spec.robot.posture[joint.name] = q;
-    if (v.size() > 0) spec.robot.joint_velocity[joint.name] = v(6 + j);
-    ++j;
-  }
-  if (v.size() > 0) {
-    spec.robot.base_angular_velocity = v.head<3>();
-    spec.robot.base_linear_velocity = v.segment<3>(3);
-  }
-  return std::make_unique<World>(robot, spec);
-}
+using RobotCase = test::KneelingCase;
+RobotCase Hrp4like() { return test::Hrp4likeKneeling(test::Hrp4likeUrdf()); }
+RobotCase Jvrc1() { return test::Jvrc1Kneeling(test::Jvrc1Urdf()); }
+using test::KneelingWorld;
+auto LandingPoints(const RobotCase& rc) { return test::KneelingPoints(rc); }
 
 class KneelingAfterImpact : public ::testing::TestWithParam<std::string> {
  protected:
@@ -118,21 +48,7 @@ class KneelingAfterImpact : public ::testing::TestWithParam<std::string> {
     robot_ = std::make_unique<RobotDescription>(LoadUrdf(rc_.urdf));
     // Post-impact: the landing points are at rest (inelastic impact), the rest still moves:
     // v in the null space of the points' Jacobians, joints up to 1.5 rad/s.
-    auto rest = KneelingWorld(*robot_, rc_, {});
-    const RobotModel& m0 = rest->model();
-    Eigen::MatrixXd Jc(3 * static_cast<int>(LandingPoints(rc_).size()), m0.nv());
-    int r = 0;
-    for (const auto& [frame, p] : LandingPoints(rc_)) {
-      Jc.middleRows(r, 3) = m0.PointJacobian(frame, p);
-      r += 3;
-    }
-    const Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(Jc).kernel();
-    std::mt19937 rng(11);
-    std::normal_distribution<double> gauss;
-    Eigen::VectorXd z(N.cols());
-    for (int i = 0; i < z.size(); ++i) z(i) = gauss(rng);
-    Eigen::VectorXd v = N * z;
-    v *= 1.5 / v.tail(m0.num_joints()).cwiseAbs().maxCoeff();
+    const Eigen::VectorXd v = test::PostImpactVelocity(*robot_, rc_);
     v_ = v;
     world_ = KneelingWorld(*robot_, rc_, v);
   }
