@@ -501,9 +501,7 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
                                         ")"});
       }
     }
-    const Eigen::Vector3d p_F =
-        model.FrameRotation(nearest->frame).transpose() *
-        (c.point_W - model.PointPosition(nearest->frame, Eigen::Vector3d::Zero()));
+    const Eigen::Vector3d p_F = wbc::PointInFrame(model, nearest->frame, c.point_W);
     jacobians.push_back(model.PointJacobian(nearest->frame, p_F));
     forces.push_back(c.normal_force * c.normal_W);
     for (const auto& j : nearest->comply) loop_motors.insert(j);

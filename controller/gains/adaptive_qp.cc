@@ -104,22 +104,10 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
   qp.H.diagonal().segment(k0, ns).array() += 2 * s.stiffness_weight;  // Eq. 3.25: w_K‖K‖²
   qp.H.diagonal().segment(b0, ns).array() += 2 * s.damping_weight;    // Eq. 3.25: w_B‖B‖²
 
-  // JᵀG (nv × nl), the generalized force of each generator, in wbc's generator order.
-  const Eigen::MatrixXd M = model.MassMatrix();
-  const Eigen::VectorXd c = model.Bias();
-  Eigen::MatrixXd JtG(nv, nl);
-  {
-    int k = 0;
-    for (const wbc::SupportContact& sc : contacts) {
-      const Eigen::Matrix3d R_WF = model.FrameRotation(sc.frame);
-      const Eigen::Vector3d p_WF = model.PointPosition(sc.frame, Eigen::Vector3d::Zero());
-      for (const Eigen::Vector3d& p_W : sc.points_W) {
-        const Eigen::MatrixXd J = model.PointJacobian(sc.frame, R_WF.transpose() * (p_W - p_WF));
-        for (int g = 0; g < s.generators; ++g, ++k)
-          JtG.col(k) = J.transpose() * out.generator_dirs[static_cast<size_t>(k)];
-      }
-    }
-  }
+  // H, c and JᵀG (nv × nl, in wbc's generator order) as the whole-body QP built them.
+  const Eigen::MatrixXd& M = w.mass;
+  const Eigen::VectorXd& c = w.bias;
+  const Eigen::MatrixXd& JtG = w.generator_forces;
 
   int num_servo = 0, num_selected_torque = 0, num_other_torque = 0;
   for (int j = 0; j < nj; ++j) {

@@ -12,21 +12,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Point (world) of `frame` given in world coordinates, in the frame's coordinates.
-Eigen::Vector3d InFrame(const RobotModel& model, const std::string& frame,
-                        const Eigen::Vector3d& p_W) {
-  return model.FrameRotation(frame).transpose() *
-         (p_W - model.PointPosition(frame, Eigen::Vector3d::Zero()));
-}
-
-/// Two unit vectors spanning the plane orthogonal to n.
-void Tangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
-  const Eigen::Vector3d seed =
-      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  t1 = n.cross(seed).normalized();
-  t2 = n.cross(t1);
-}
-
 /// Closest points of segments p1–q1 and p2–q2 (parameters s, t in [0, 1]).
 void ClosestOnSegments(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
                        const Eigen::Vector3d& p2, const Eigen::Vector3d& q2, double& s, double& t) {
@@ -81,6 +66,19 @@ double CapsuleDistance(const RobotModel& model, const Capsule& a, const Capsule&
   return (ca - cb).norm() - a.radius - b.radius;
 }
 
+Eigen::Vector3d PointInFrame(const RobotModel& model, const std::string& frame,
+                             const Eigen::Vector3d& p_W) {
+  return model.FrameRotation(frame).transpose() *
+         (p_W - model.PointPosition(frame, Eigen::Vector3d::Zero()));
+}
+
+void SurfaceTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
+  const Eigen::Vector3d seed =
+      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  t1 = n.cross(seed).normalized();
+  t2 = n.cross(t1);
+}
+
 WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
                               const std::vector<SupportContact>& contacts,
                               const std::vector<CollisionPair>& collisions) const {
@@ -97,9 +95,9 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
   for (size_t c = 0; c < contacts.size(); ++c) {
     const SupportContact& sc = contacts[c];
     Eigen::Vector3d t1, t2;
-    Tangents(sc.normal_W, t1, t2);
+    SurfaceTangents(sc.normal_W, t1, t2);
     for (const Eigen::Vector3d& p : sc.points_W) {
-      const Eigen::Vector3d p_F = InFrame(model, sc.frame, p);
+      const Eigen::Vector3d p_F = PointInFrame(model, sc.frame, p);
       point_J.push_back(model.PointJacobian(sc.frame, p_F));
       point_Jdv.push_back(model.PointJdotV(sc.frame, p_F));
       point_contact.push_back(static_cast<int>(c));
@@ -118,7 +116,8 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
   const int n = nv + nl;
 
   // JᵀG: generalized force of each generator (nv × nl).
-  Eigen::MatrixXd JtG(nv, nl);
+  out.generator_forces.resize(nv, nl);
+  Eigen::MatrixXd& JtG = out.generator_forces;
   for (int k = 0; k < nl; ++k) {
     const int point = k / s.generators;
     JtG.col(k) = point_J[static_cast<size_t>(point)].transpose() *
@@ -142,8 +141,10 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
   qp.H.topLeftCorner(nv, nv).diagonal().array() += s.regularization;
   if (nl > 0) qp.H.bottomRightCorner(nl, nl).diagonal().array() += s.lambda_weight;  // w_λ‖λ‖²
 
-  const Eigen::MatrixXd M = model.MassMatrix();
-  const Eigen::VectorXd c = model.Bias();
+  out.mass = model.MassMatrix();
+  out.bias = model.Bias();
+  const Eigen::MatrixXd& M = out.mass;
+  const Eigen::VectorXd& c = out.bias;
   std::vector<Eigen::RowVectorXd> eq_rows, in_rows;
   std::vector<double> eq_rhs, in_lo, in_hi;
   // Eq. 1.1 / 3.9, unactuated (floating-base) rows: H_b q̈ + c_b = (JᵀGλ)_b.
@@ -171,11 +172,11 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
     size_t point = 0;
     for (const SupportContact& sc : contacts) {
       Eigen::Vector3d t1, t2;
-      Tangents(sc.normal_W, t1, t2);
+      SurfaceTangents(sc.normal_W, t1, t2);
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
       for (const auto& p : sc.points_W) centroid += p;
       centroid /= static_cast<double>(std::max<size_t>(1, sc.points_W.size()));
-      const Eigen::Vector3d c_F = InFrame(model, sc.frame, centroid);
+      const Eigen::Vector3d c_F = PointInFrame(model, sc.frame, centroid);
       const Eigen::MatrixXd Jc = model.PointJacobian(sc.frame, c_F);
       const Eigen::Vector3d jdv = model.PointJdotV(sc.frame, c_F), vc = Jc * v;
       for (const Eigen::Vector3d& t : {t1, t2}) {
@@ -202,8 +203,8 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
     const Eigen::Vector3d diff = pa - pb;
     if (diff.norm() < 1e-9) continue;  // Axes crossing: no direction to push along.
     const Eigen::Vector3d nrm = diff.normalized();
-    const Eigen::Vector3d pa_F = InFrame(model, pair.first.frame, pa),
-                          pb_F = InFrame(model, pair.second.frame, pb);
+    const Eigen::Vector3d pa_F = PointInFrame(model, pair.first.frame, pa),
+                          pb_F = PointInFrame(model, pair.second.frame, pb);
     const Eigen::MatrixXd J =
         model.PointJacobian(pair.first.frame, pa_F) - model.PointJacobian(pair.second.frame, pb_F);
     const double jdv = nrm.dot(model.PointJdotV(pair.first.frame, pa_F) -

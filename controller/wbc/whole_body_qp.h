@@ -62,6 +62,11 @@ struct WbcProblem {
   int num_equalities = 0, num_inequalities = 0;
   std::vector<Eigen::Vector3d> generator_points;  ///< World point of each λ.
   std::vector<Eigen::Vector3d> generator_dirs;    ///< Unit force direction of each λ.
+  /// The model quantities the rows were built from, for QPs that extend this one (the
+  /// adaptive-gain QP, controller/gains): the mass matrix H (nv × nv), the bias c (nv) and JᵀG
+  /// (nv × num_lambda), each generator's generalized force.
+  Eigen::MatrixXd mass, generator_forces;
+  Eigen::VectorXd bias;
 };
 
 class WholeBodyQp {
@@ -81,6 +86,13 @@ class WholeBodyQp {
  private:
   WbcSettings settings_;
 };
+
+/// A world point in a frame's coordinates (for the frame's point Jacobians).
+Eigen::Vector3d PointInFrame(const RobotModel& model, const std::string& frame,
+                             const Eigen::Vector3d& p_W);
+
+/// Two unit vectors t1, t2 with (t1, t2, n) a right-handed orthonormal basis (n unit).
+void SurfaceTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
 
 /// Distance between two capsules at the model's state, and the closest points (world).
 double CapsuleDistance(const RobotModel& model, const Capsule& a, const Capsule& b,

@@ -34,14 +34,8 @@ class Hrp4likeWorld : public ::testing::Test {
     ground.name = "ground";
     spec.surfaces.push_back(ground);
     // Half-sitting, standing on the ground.
-    std::ifstream in(test::SourceDir() + "/robots/hrp4like/half_sitting.txt");
-    std::string name;
-    double q = 0;
-    for (std::string line; std::getline(in, line);) {
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream ss(line);
-      if (ss >> name >> q) spec.robot.posture[name] = q;
-    }
+    spec.robot.posture =
+        LoadPosture(test::SourceDir() + "/robots/hrp4like/half_sitting.txt", *robot_);
     world_ = new World(*robot_, spec);
   }
   static void TearDownTestSuite() {

@@ -25,3 +25,5 @@ target_include_directories(adaptive_qp_tests PRIVATE ${UKEMI_SOURCE_DIR})
 target_compile_definitions(adaptive_qp_tests PRIVATE
   UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}" UKEMI_TEST_SHARED_DIR="${UKEMI_SHARED_DIR}")
 gtest_discover_tests(adaptive_qp_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;controller")
+# CMake 3.25 keeps only the first of gtest_discover_tests LABELS: label the folder instead.
+set_property(DIRECTORY PROPERTY LABELS unit controller)

@@ -5,3 +5,5 @@ target_include_directories(tasks_tests PRIVATE ${UKEMI_SOURCE_DIR})
 target_compile_definitions(tasks_tests PRIVATE
   UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}" UKEMI_TEST_SHARED_DIR="${UKEMI_SHARED_DIR}")
 gtest_discover_tests(tasks_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;controller")
+# CMake 3.25 keeps only the first of gtest_discover_tests LABELS: label the folder instead.
+set_property(DIRECTORY PROPERTY LABELS unit controller)
