@@ -89,13 +89,8 @@ void FallController::ComplyLanded(const SensorReadings& s, const RobotModel& mod
     if (landed_.count(name)) continue;
     const Eigen::Vector3d p = model.PointPosition(limb.frame, limb.point);
     bool touching = false;
-    for (const ContactSample& c : s.contacts) {
-      if (c.normal_force <= 1.0 || (c.point_W - p).norm() > 0.1) continue;
-      const auto b = static_cast<size_t>(c.contact_body);
-      if (c.contact_body >= 0 && b < support_at_detection_.size() && support_at_detection_[b])
-        continue;
-      touching = true;
-    }
+    for (const ContactSample& c : s.contacts)
+      if (IsImpact(c) && (c.point_W - p).norm() <= 0.1) touching = true;
     if (!touching) continue;
     landed_.insert(name);
     Soften(name, s.t, "impact detected", cmd);

@@ -167,7 +167,7 @@ detection::FallSignals FallController::Signals(const SensorReadings& s) const {
   f.specific_force_Imu = s.imu_specific_force;
   f.gravity_W = config_.gravity;
   for (const ContactSample& c : s.contacts)
-    if (c.normal_force > kContactForce) f.support_points_W.push_back(c.point_W);
+    if (Loaded(c)) f.support_points_W.push_back(c.point_W);
   const int support = SupportSurface(surfaces_, s.com);
   if (support >= 0) {
     f.support_plane_point_W = surfaces_[static_cast<size_t>(support)].origin;
@@ -183,7 +183,7 @@ std::vector<wbc::SupportContact> FallController::SupportContacts(const SensorRea
   std::vector<std::vector<Eigen::Vector3d>> points(s.contact_bodies->size());
   std::vector<Eigen::Vector3d> normals(s.contact_bodies->size(), Eigen::Vector3d::Zero());
   for (const ContactSample& c : s.contacts) {
-    if (c.normal_force <= kContactForce || c.contact_body < 0) continue;
+    if (!Loaded(c) || c.contact_body < 0) continue;
     points[static_cast<size_t>(c.contact_body)].push_back(c.point_W);
     normals[static_cast<size_t>(c.contact_body)] += c.normal_W;
   }
@@ -209,7 +209,7 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
   B0_ = cmd.B;
   support_at_detection_.assign(s.contact_bodies ? s.contact_bodies->size() : 0, false);
   for (const ContactSample& c : s.contacts)
-    if (c.normal_force > kContactForce && c.contact_body >= 0)
+    if (Loaded(c) && c.contact_body >= 0)
       support_at_detection_[static_cast<size_t>(c.contact_body)] = true;
   direction_.Start(Signals(s));
   log_.events.push_back({s.t, "fall detected: " + detector_->reason()});
@@ -296,7 +296,7 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   // §3.2.1 landing search with the current points.
   std::vector<Eigen::Vector3d> contact_points;
   for (const ContactSample& c : s.contacts)
-    if (c.normal_force > kContactForce) contact_points.push_back(c.point_W);
+    if (Loaded(c)) contact_points.push_back(c.point_W);
   landing::LandingInput in;
   in.surfaces = surfaces_;
   in.safe_polygons = safe_polygons_;
@@ -449,12 +449,16 @@ void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel
 }
 
 bool FallController::ImpactDetected(const SensorReadings& s) const {
-  for (const ContactSample& c : s.contacts) {
-    if (c.normal_force <= kContactForce || c.contact_body < 0) continue;
-    const auto b = static_cast<size_t>(c.contact_body);
-    if (b >= support_at_detection_.size() || !support_at_detection_[b]) return true;
-  }
-  return false;
+  return std::any_of(s.contacts.begin(), s.contacts.end(),
+                     [this](const ContactSample& c) { return IsImpact(c); });
+}
+
+bool FallController::Loaded(const ContactSample& c) { return c.normal_force > kContactForce; }
+
+bool FallController::IsImpact(const ContactSample& c) const {
+  if (!Loaded(c) || c.contact_body < 0) return false;  // < 0: not a robot body of the model.
+  const auto b = static_cast<size_t>(c.contact_body);
+  return b >= support_at_detection_.size() || !support_at_detection_[b];
 }
 
 void FallController::MeasureSingularity(const SensorReadings& s, const RobotModel& model) {
@@ -466,9 +470,7 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
   std::vector<Eigen::MatrixXd> jacobians;
   std::vector<Eigen::Vector3d> forces;
   for (const ContactSample& c : s.contacts) {
-    if (c.normal_force <= kContactForce || c.contact_body < 0) continue;
-    const auto b = static_cast<size_t>(c.contact_body);
-    if (b < support_at_detection_.size() && support_at_detection_[b]) continue;
+    if (!IsImpact(c)) continue;
     const Limb* nearest = nullptr;
     double best = 0.15;
     for (const auto& [name, limb] : robot_.limbs) {
@@ -551,7 +553,7 @@ double FallController::PredictImpact(const SensorReadings& s, const RobotModel& 
     t_prev = s.t;
     p_prev = ls.p_W;
     for (const ContactSample& c : s.contacts)
-      if (c.normal_force > kContactForce && (c.point_W - ls.p_W).norm() < 0.1) ls.in_contact = true;
+      if (Loaded(c) && (c.point_W - ls.p_W).norm() < 0.1) ls.in_contact = true;
     limbs.push_back(ls);
   }
   prediction_names_.clear();

@@ -121,6 +121,10 @@ class FallController final : public ControlHook {
   bool HandsInTheAir(double t) const;
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   bool ImpactDetected(const SensorReadings& s) const;
+  /// A contact carrying more than 1 N (lighter ones are not counted anywhere).
+  static bool Loaded(const ContactSample& c);
+  /// A loaded contact on a body that was not supporting the robot at detection.
+  bool IsImpact(const ContactSample& c) const;
   void MeasureSingularity(const SensorReadings& s, const RobotModel& model);
   std::vector<wbc::SupportContact> SupportContacts(const SensorReadings& s,
                                                    const RobotModel& model) const;
