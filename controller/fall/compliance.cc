@@ -81,20 +81,17 @@ void FallController::SoftenBeforeImpact(double t, ServoCommand& cmd) {
 void FallController::ComplyLanded(const SensorReadings& s, const RobotModel& model,
                                   ServoCommand& cmd) {
   if (config_.gains == GainStrategy::kStiff) return;
-  // A limb lands when a contact carrying > 1 N is within 10 cm of its point and it was not a
-  // support at detection; from then on its joints' reference is the configuration at its
-  // impact, q̇_ref = 0 (§3.3).
+  // A limb lands at an impact contact (> 1 N, on a body that was not a support at detection)
+  // whose nearest limb point it is (within 15 cm, as for the singularity measure); from then on
+  // its joints' reference is the configuration at its impact, q̇_ref = 0 (§3.3).
   const Eigen::VectorXd q = model.joint_q();
-  for (const auto& [name, limb] : robot_.limbs) {
-    if (landed_.count(name)) continue;
-    const Eigen::Vector3d p = model.PointPosition(limb.frame, limb.point);
-    bool touching = false;
-    for (const ContactSample& c : s.contacts)
-      if (IsImpact(c) && (c.point_W - p).norm() <= 0.1) touching = true;
-    if (!touching) continue;
-    landed_.insert(name);
-    Soften(name, s.t, "impact detected", cmd);
-    for (int j : limb_joints_.at(name)) {
+  for (const ContactSample& c : s.contacts) {
+    if (!IsImpact(c)) continue;
+    const Limb* limb = NearestLimb(model, c.point_W);
+    if (!limb || landed_.count(limb->name)) continue;
+    landed_.insert(limb->name);
+    Soften(limb->name, s.t, "impact detected", cmd);
+    for (int j : limb_joints_.at(limb->name)) {
       q_ref_(j) = q(j);
       qd_ref_(j) = 0;
       if (q_impact_.size() == q.size()) q_impact_(j) = q(j);

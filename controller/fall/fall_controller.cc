@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
@@ -214,22 +215,15 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
   direction_.Start(Signals(s));
   log_.events.push_back({s.t, "fall detected: " + detector_->reason()});
 
-  // The pre-impact posture: the posture at detection plus the robot file's offsets (knees bent,
-  // elbows away from their singular stretch, wrists pulled up; §2.3), inside the joint limits.
+  // The posture at detection; the reshaping's offsets and the CoM lowering join once the fall
+  // has a direction (Reshape): a vertical drop keeps its posture.
   const FallWeights& w = config_.weights;
-  Eigen::VectorXd target = cmd.q_ref;
-  const std::vector<std::string>& names = model.joint_names();
-  for (const auto& [joint, offset] : robot_.fall_posture) {
-    const int j = static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
-    target(j) = std::clamp(target(j) + offset, model.joint_lower()(j) + 0.05,
-                           model.joint_upper()(j) - 0.05);
-  }
-  posture_ = std::make_unique<tasks::PostureTask>(model, target);
+  posture_ = std::make_unique<tasks::PostureTask>(model, cmd.q_ref);
   posture_->weight = w.posture;
   posture_->stiffness = w.posture_stiffness;
   const Eigen::Vector3d up = -config_.gravity.normalized();
   com_ = std::make_unique<tasks::ComTask>(s.com - config_.com_lowering * up);
-  com_->weight = w.com;
+  com_->weight = 0;
   com_->stiffness = w.com_stiffness;
   com_->dim_weight = Eigen::Vector3d(0, 0, 1);  // Height only: the fall itself is not resisted.
   const Eigen::Vector3d lateral = robot_.torso_up.cross(robot_.torso_forward);
@@ -283,6 +277,17 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
                       std::abs(dir.theta) < 3 * M_PI / 4;
     log_.fall_type = side ? (front_ ? "side (turned front)" : "side (turned back)")
                           : (front_ ? "front" : "back");
+    // The pre-impact posture: the posture at detection plus the robot file's offsets (knees
+    // bent to lower the CoM, §2.3), inside the joint limits; the CoM height task with it.
+    const std::vector<std::string>& names = model.joint_names();
+    Eigen::VectorXd target = posture_->target();
+    for (const auto& [joint, offset] : robot_.fall_posture) {
+      const int j = static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
+      target(j) = std::clamp(target(j) + offset, model.joint_lower()(j) + 0.05,
+                             model.joint_upper()(j) - 0.05);
+    }
+    posture_->set_target(target);
+    com_->weight = w.com;
   }
   // §3.2.2 vector orientation: the torso's lateral axis horizontal and orthogonal to d^f
   // (u* ∈ D_0, u*·d^f = 0), its sign facing the fall (front) or opposing it (back).
@@ -391,8 +396,14 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
 }
 
 bool FallController::HandsInTheAir(double t) const {
-  if (t - impact_time_ > config_.reshape_after_impact_s) return false;
-  return !measured_.count("left_hand") || !measured_.count("right_hand");
+  // Only hands with a landing to reach (a drop has none).
+  if (t - impact_time_ > config_.reshape_after_impact_s || !landing_valid_) return false;
+  return HandAirborne(0) || HandAirborne(1);
+}
+
+bool FallController::HandAirborne(int side) const {
+  const landing::HandLanding& hl = side == 0 ? landing_.left : landing_.right;
+  return landing_valid_ && hl.found && !measured_.count(side == 0 ? "left_hand" : "right_hand");
 }
 
 void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
@@ -453,6 +464,19 @@ bool FallController::ImpactDetected(const SensorReadings& s) const {
                      [this](const ContactSample& c) { return IsImpact(c); });
 }
 
+const Limb* FallController::NearestLimb(const RobotModel& model, const Eigen::Vector3d& p_W) const {
+  const Limb* nearest = nullptr;
+  double best = 0.15;
+  for (const auto& [name, limb] : robot_.limbs) {
+    const double d = (model.PointPosition(limb.frame, limb.point) - p_W).norm();
+    if (d < best) {
+      best = d;
+      nearest = &limb;
+    }
+  }
+  return nearest;
+}
+
 bool FallController::Loaded(const ContactSample& c) { return c.normal_force > kContactForce; }
 
 bool FallController::IsImpact(const ContactSample& c) const {
@@ -471,15 +495,7 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
   std::vector<Eigen::Vector3d> forces;
   for (const ContactSample& c : s.contacts) {
     if (!IsImpact(c)) continue;
-    const Limb* nearest = nullptr;
-    double best = 0.15;
-    for (const auto& [name, limb] : robot_.limbs) {
-      const double d = (model.PointPosition(limb.frame, limb.point) - c.point_W).norm();
-      if (d < best) {
-        best = d;
-        nearest = &limb;
-      }
-    }
+    const Limb* nearest = NearestLimb(model, c.point_W);
     if (!nearest || nearest->chain.size() < 2) continue;
     if (!measured_.count(nearest->name)) {
       measured_.insert(nearest->name);
@@ -623,9 +639,8 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
         Reshape(s, model, direction_.Update(Signals(s)));
         SolveAndIntegrate(s, model, cmd);
         for (int j = 0; j < q_ref_.size(); ++j)
-          if (!airborne_arm_joint_[static_cast<size_t>(j)] ||
-              measured_.count(airborne_arm_joint_[static_cast<size_t>(j)] == 1 ? "left_hand"
-                                                                               : "right_hand")) {
+          if (const int arm = airborne_arm_joint_[static_cast<size_t>(j)];
+              arm == 0 || !HandAirborne(arm - 1)) {
             q_ref_(j) = q_impact_(j);
             qd_ref_(j) = 0;
           }

@@ -119,12 +119,15 @@ class FallController final : public ControlHook {
   void SolveAdaptive(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   void RampBack(double t, const RobotModel& model, ServoCommand& cmd);
   bool HandsInTheAir(double t) const;
+  bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   bool ImpactDetected(const SensorReadings& s) const;
   /// A contact carrying more than 1 N (lighter ones are not counted anywhere).
   static bool Loaded(const ContactSample& c);
   /// A loaded contact on a body that was not supporting the robot at detection.
   bool IsImpact(const ContactSample& c) const;
+  /// The landing limb whose impact point is nearest `p_W`, within 15 cm; nullptr if none.
+  const Limb* NearestLimb(const RobotModel& model, const Eigen::Vector3d& p_W) const;
   void MeasureSingularity(const SensorReadings& s, const RobotModel& model);
   std::vector<wbc::SupportContact> SupportContacts(const SensorReadings& s,
                                                    const RobotModel& model) const;
