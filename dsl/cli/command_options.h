@@ -19,6 +19,7 @@ struct CommandOptions {
   std::string video;                     ///< --video FILE.mp4
   std::vector<std::string> snapshots;    ///< --snapshot T, as written ("0.8s").
   std::string junit;                     ///< --junit FILE (run).
+  bool plots = false;                    ///< --plots (run, compare): PNG plots (docs/plots.md).
   bool quiet = false;
   int jobs = 1;
   std::vector<std::string> variations;   ///< --vary 'KEY ...' (sweep, check, run).

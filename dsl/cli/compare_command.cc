@@ -1,6 +1,7 @@
 #include "dsl/cli/compare_command.h"
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -8,7 +9,9 @@
 #include "dsl/cli/interrupt.h"
 #include "dsl/cli/ordered_parallel.h"
 #include "dsl/cli/scene_runner.h"
+#include "dsl/plot/run_plots.h"
 #include "dsl/report/compare_report.h"
+#include "dsl/report/compare_table.h"
 #include "dsl/report/slug.h"
 #ifdef UKEMI_HAVE_RENDER
 #include "engine/render/video.h"
@@ -38,6 +41,29 @@ void RenderComparison(const std::vector<SceneOutcome>&, const std::string&) {
   PrintToStderr("warning: this build has no renderer (UKEMI_BUILD_RENDER=OFF): no video\n");
 }
 #endif
+
+/// The per-run plots into each strategy's folder, then the overlays into `dir`. Returns false
+/// (after printing why) when a plot cannot be written.
+bool WritePlots(const std::vector<SceneOutcome>& outcomes,
+                const std::vector<std::string>& strategies, const std::string& dir) {
+  std::vector<StrategyRecording> runs;
+  try {
+    for (size_t i = 0; i < outcomes.size(); ++i) {
+      const SceneOutcome& o = outcomes[i];
+      if (!o.recording || !o.robot) continue;
+      if (!o.out_dir.empty()) WriteRunPlots(o.out_dir, *o.recording, *o.robot);
+      runs.push_back(StrategyRecording{strategies[i], o.recording.get(), o.robot.get()});
+    }
+    const std::vector<std::string> files = WriteComparePlots(dir, runs);
+    std::string list;
+    for (const std::string& f : files) list += (list.empty() ? "" : ", ") + f;
+    if (!files.empty()) std::printf("  plots: %s/{%s}\n", dir.c_str(), list.c_str());
+  } catch (const std::exception& e) {
+    PrintToStderr(fmt::format("error: cannot write the plots: {}\n", e.what()));
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -97,7 +123,7 @@ ExitCode CompareCommand(const CommandOptions& options) {
         }
         SceneRunSettings settings;
         settings.out_dir = (fs::path(dir) / Slugify(options.strategies[i])).string();
-        settings.keep_recording = !options.video.empty();
+        settings.keep_recording = true;  // The knee stop of the table, plots, video.
         outcomes[i] = RunScene(parsed[i], settings, progress);
       },
       [&](size_t i) {
@@ -106,8 +132,13 @@ ExitCode CompareCommand(const CommandOptions& options) {
       });
 
   std::vector<CompareEntry> entries;
-  for (const SceneOutcome& o : outcomes) entries.push_back(CompareEntry{o.report, o.out_dir});
-  std::printf("%s\n%s", entries.front().report.scenario.c_str(), FormatCompareTable(entries).c_str());
+  std::vector<KneeStop> knee;
+  for (const SceneOutcome& o : outcomes) {
+    entries.push_back(CompareEntry{o.report, o.out_dir});
+    knee.push_back(o.recording ? KneeStopOf(*o.recording) : KneeStop{});
+  }
+  std::printf("%s\n%s", entries.front().report.scenario.c_str(),
+              FormatStrategyTable(entries, knee).c_str());
   try {
     WriteCompareJson((fs::path(dir) / "compare.json").string(), entries);
     std::printf("  outputs: %s\n", dir.c_str());
@@ -115,6 +146,8 @@ ExitCode CompareCommand(const CommandOptions& options) {
     PrintToStderr(fmt::format("error: cannot write compare.json: {}\n", e.what()));
     code = WorseExitCode(code, ExitCode::kRuntimeFailure);
   }
+  if (options.plots && !WritePlots(outcomes, options.strategies, dir))
+    code = WorseExitCode(code, ExitCode::kRuntimeFailure);
   std::fflush(stdout);
   if (!options.video.empty()) RenderComparison(outcomes, options.video);
   return code;

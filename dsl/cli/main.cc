@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
       ->type_name("T");
   run_cmd->add_option("--junit", run.junit, "Write one JUnit XML file for all scenes")
       ->type_name("FILE");
+  run_cmd->add_flag("--plots", run.plots, "Write PNG plots into the output folder (docs/plots.md)");
   AddCommon(*run_cmd, run);
 
   CLI::App* check_cmd = app.add_subcommand("check", "Parse and validate without simulating");
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("-o,--out", compare.out, "Output folder (default results/<scenario>/)");
   compare_cmd->add_option("--video", compare.video, "Render the runs side by side into an MP4")
       ->type_name("FILE.mp4");
+  compare_cmd->add_flag("--plots", compare.plots,
+                        "Write PNG plots overlaying the strategies (docs/plots.md)");
   AddCommon(*compare_cmd, compare);
 
   CLI::App* sweep_cmd =

@@ -1,6 +1,7 @@
 #include "dsl/cli/run_command.h"
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fmt/format.h>
 #include <set>
@@ -9,6 +10,7 @@
 #include "dsl/cli/interrupt.h"
 #include "dsl/cli/ordered_parallel.h"
 #include "dsl/cli/scene_runner.h"
+#include "dsl/plot/run_plots.h"
 #include "dsl/report/console_summary.h"
 #include "dsl/report/junit_xml.h"
 #include "dsl/report/slug.h"
@@ -35,6 +37,22 @@ std::vector<std::string> OutDirs(const std::vector<ParsedScene>& parsed, const s
       dirs[i] = (fs::path(out.empty() ? "results" : out) / slug).string();
   }
   return dirs;
+}
+
+/// `--plots`: the standard set into the run's output folder (dsl/plot/run_plots.h), then frees
+/// the recording. A plot that cannot be written is a runtime failure (exit code 3).
+void WritePlots(SceneOutcome& o) {
+  if (o.recording && o.robot && !o.out_dir.empty()) {
+    try {
+      WriteRunPlots(o.out_dir, *o.recording, *o.robot);
+    } catch (const std::exception& e) {
+      o.messages += fmt::format("error: cannot write the plots: {}\n", e.what());
+      o.code = WorseExitCode(o.code, ExitCode::kRuntimeFailure);
+    }
+  }
+  o.recording.reset();
+  o.robot.reset();
+  o.scenario.reset();
 }
 
 }  // namespace
@@ -88,7 +106,9 @@ ExitCode RunCommand(const CommandOptions& options) {
           settings.out_dir = dirs[i];
           settings.video_path = options.video;
           settings.snapshot_times_s = snapshots;
+          settings.keep_recording = options.plots;
           outcomes[i] = RunScene(parsed[i], settings, progress);
+          if (options.plots) WritePlots(outcomes[i]);
         }
       },
       [&](size_t i) {

@@ -10,6 +10,7 @@ add_library(ukemi_dsl_report
   junit_xml.cc
   console_summary.cc
   compare_report.cc
+  compare_table.cc
 )
 target_include_directories(ukemi_dsl_report PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_dsl_report
