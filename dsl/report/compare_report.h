@@ -14,9 +14,6 @@ struct CompareEntry {
   std::string out_dir;
 };
 
-/// Rows: IMU peak, joint limit hits, max torque ratio, first impact, rest time, passed;
-/// one column per entry, in the given order.
-std::string FormatCompareTable(const std::vector<CompareEntry>& entries);
 
 /// {"scenario", "file", "runs": [{"strategy", "out", "passed", "complete", "metrics"}]}.
 nlohmann::ordered_json CompareJson(const std::vector<CompareEntry>& entries);

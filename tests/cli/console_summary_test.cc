@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dsl/report/compare_report.h"
+#include "dsl/report/compare_table.h"
 #include "dsl/report/slug.h"
 #include "tests/cli/report_fixtures.h"
 
@@ -39,7 +40,7 @@ TEST(ConsoleSummaryTest, CompareTableHasAColumnPerStrategy) {
   a.report.strategy = "none";
   CompareEntry b{testing::MakeReport(), "out/stiff"};
   b.report.expectations.pop_back();
-  const std::string table = FormatCompareTable({a, b});
+  const std::string table = FormatStrategyTable({a, b}, {});
   EXPECT_NE(table.find("strategy"), std::string::npos);
   EXPECT_NE(table.find("none"), std::string::npos);
   EXPECT_NE(table.find("stiff"), std::string::npos);
