@@ -1,6 +1,7 @@
 #pragma once
 // The console table of `ukemi compare` (docs/cli.md): one column per strategy, the rows of
-// FormatCompareTable plus the IMU peak along z and whether (and when) a knee reached its stop.
+// IMU peak and its z part, the knee stop (whether and when), joint limit hits, torque ratio,
+// first impact, rest time, passed.
 #include <optional>
 #include <string>
 #include <vector>
