@@ -4,6 +4,7 @@
 
 #include "controller/fall/environment.h"
 #include "controller/fall/fall_controller.h"
+#include "controller/fall/post_impact_hook.h"
 #include "controller/robot/fall_robot.h"
 #include "engine/common/error.h"
 
@@ -18,6 +19,14 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
     throw InputError(spec.where, "strategy '" + spec.strategy + "' cannot be run by this build",
                      "use none, stiff, oneshot, zero or adaptive");
   const std::string file = fall::FindFallRobotFile(scenario.world.robot.urdf_path, robot_dirs);
+  if (file.empty() && *gains != fall::GainStrategy::kStiff) {
+    // No landing limbs to reshape: the post-impact part alone (thesis §3.4's pendulum).
+    fall::PostImpactConfig post;
+    post.gains = *gains;
+    post.qp_backend = spec.qp_backend;
+    post.period_s = spec.period_s;
+    return std::make_unique<fall::PostImpactHook>(post, model);
+  }
   if (file.empty())
     throw InputError(
         spec.where,

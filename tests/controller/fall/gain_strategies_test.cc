@@ -27,18 +27,21 @@ struct DropRun {
   }
 };
 
-DropRun Drop(const std::string& strategy) {
+DropRun Drop(const std::string& strategy, const std::string& scene = "drop_1m",
+             const std::string& duration = "0.8 s") {
   LoadOptions o;
   o.strategy = strategy;
-  o.sets = {"duration=0.8 s"};
+  o.sets = {"duration=" + duration};
   DropRun run;
-  run.r = Simulate(LoadScene(UKEMI_SOURCE_DIR "/scenes/drop_1m.fall", o));
+  run.r = Simulate(LoadScene(UKEMI_SOURCE_DIR "/scenes/" + scene + ".fall", o));
   const auto& names = run.r.recording.joint_names;
   run.nj = names.size();
   run.knee = static_cast<int>(std::find(names.begin(), names.end(), "R_KNEE_P") - names.begin());
+  if (run.knee == static_cast<int>(names.size())) run.knee = 1;  // The pendulum's J1.
   run.chest = static_cast<int>(std::find(names.begin(), names.end(), "CHEST_P") - names.begin());
   for (const auto& e : run.r.recording.controller.events)
-    if (e.what == "impact") {
+    if (e.what.rfind("impact", 0) == 0 && e.what.find("Def. 1") == std::string::npos &&
+        e.what.find("Eq. 2.1") == std::string::npos) {
       run.first_impact = e.time_s;
       break;
     }
@@ -100,6 +103,23 @@ TEST(GainStrategies, AdaptiveSolvesItsQpAfterTheImpact) {
     B_max = std::max(B_max, a.B(i, a.knee));
   }
   EXPECT_GT(K_max + B_max, 1.0);
+}
+
+TEST(GainStrategies, WithoutARobotFileOnlyThePostImpactPartRuns) {
+  // The 2-DoF pendulum (§3.4): the impulse at 1 s is the impact (a joint-velocity jump).
+  const DropRun z = Drop("zero", "pendulum_2dof", "3 s");
+  ASSERT_TRUE(z.r.simulated) << z.r.messages;
+  EXPECT_NEAR(z.first_impact, 1.0, 0.006);
+  EXPECT_GT(z.K(z.SampleAt(0.99), z.knee), 100);
+  EXPECT_EQ(z.K(z.SampleAt(1.02), z.knee), 0);
+  const DropRun a = Drop("adaptive", "pendulum_2dof", "3 s");
+  ASSERT_TRUE(a.r.simulated) << a.r.messages;
+  EXPECT_GT(a.r.recording.controller.qp_solves, 100);
+  EXPECT_EQ(a.r.recording.controller.qp_failures, 0);
+  EXPECT_TRUE(HasEvent(a, "at rest: gains ramp back"));
+  // §3.4: B jumps at the impact, K rises back afterwards.
+  EXPECT_GT(a.B(a.SampleAt(1.02), a.knee), 1.0);
+  EXPECT_GT(a.K(a.SampleAt(1.9), a.knee), 10 * a.K(a.SampleAt(1.02), a.knee));
 }
 
 }  // namespace

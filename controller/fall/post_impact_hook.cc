@@ -1,0 +1,110 @@
+#include "controller/fall/post_impact_hook.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "engine/model/robot_model.h"
+
+namespace ukemi::fall {
+
+PostImpactHook::PostImpactHook(PostImpactConfig config, const RobotModel& model)
+    : config_(std::move(config)) {
+  solver_ = qp::MakeQpSolver(config_.qp_backend);
+  if (!solver_)
+    throw std::invalid_argument("PostImpactHook: unknown QP backend '" + config_.qp_backend + "'");
+  gains::AdaptiveQpSettings a;
+  a.dt = config_.period_s;
+  adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
+  log_.qp_backend = solver_->name();
+  q_ref_ = model.joint_q();
+}
+
+bool PostImpactHook::ImpactDetected(const SensorReadings& s) const {
+  for (const ContactSample& c : s.contacts)
+    if (c.normal_force > 1.0) return true;
+  return has_prev_ && (s.qd - qd_prev_).cwiseAbs().maxCoeff() > config_.velocity_jump;
+}
+
+void PostImpactHook::Comply(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {
+  if (config_.gains != GainStrategy::kAdaptive) return;  // oneshot, zero: set at the impact.
+  // Eq. 3.22–3.26 over every joint, no contact; the hold posture task keeps the joints near
+  // q_ref (the thesis's high-weight posture task in place of joint-limit rows).
+  std::vector<int> selected(static_cast<size_t>(model.num_joints()));
+  std::iota(selected.begin(), selected.end(), 0);
+  if (!hold_) {
+    hold_ = std::make_unique<tasks::PostureTask>(model, q_ref_);
+    hold_->weight = config_.hold_weight;
+    hold_->stiffness = config_.hold_stiffness;
+  }
+  const Eigen::VectorXd qd_ref = Eigen::VectorXd::Zero(q_ref_.size());
+  const gains::AdaptiveProblem p =
+      adaptive_->Build(model, {hold_.get()}, {}, selected, q_ref_, qd_ref);
+  const qp::QpResult r = solver_->Solve(p.qp);
+  ++log_.qp_solves;
+  log_.qp_solve_ms.push_back(r.solve_time_ms);
+  if (!r.ok() || !r.x.allFinite()) {
+    ++log_.qp_failures;  // The previous gains stay (§3.3.2).
+    if (log_.qp_failures <= 20)
+      log_.events.push_back(
+          {s.t, std::string("adaptive qp ") + qp::ToString(r.status) + ": previous gains kept"});
+    return;
+  }
+  const gains::AdaptiveGains g = gains::AdaptiveQp::Decode(model, p, r.x);
+  for (size_t i = 0; i < p.selected.size(); ++i) {
+    cmd.K(p.selected[i]) = g.K(static_cast<Eigen::Index>(i));
+    cmd.B(p.selected[i]) = g.B(static_cast<Eigen::Index>(i));
+  }
+}
+
+void PostImpactHook::Tick(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {
+  if (phase_ == "standing") {
+    if (ImpactDetected(s)) {
+      phase_ = "impact";
+      K0_ = cmd.K;
+      B0_ = cmd.B;
+      q_ref_ = model.joint_q();
+      char what[96];
+      std::snprintf(what, sizeof what, "impact: %s gains on every joint", ToString(config_.gains));
+      log_.events.push_back({s.t, what});
+      if (config_.gains == GainStrategy::kOneShot) {  // §2.4: P ÷ 1000, D ÷ 100.
+        cmd.K = K0_ / 1000;
+        cmd.B = B0_ / 100;
+      } else {
+        cmd.K.setZero();
+        cmd.B.setZero();
+      }
+    }
+  }
+  if (phase_ == "impact") {
+    cmd.q_ref = q_ref_;
+    cmd.qd_ref.setZero();
+    Comply(s, model, cmd);
+    if (s.qd.cwiseAbs().maxCoeff() < config_.rest_speed) {
+      if (slow_since_ < 0) slow_since_ = s.t;
+      if (s.t - slow_since_ >= config_.rest_hold_s) {
+        phase_ = "rest";
+        rest_time_ = s.t;
+        K_rest_ = cmd.K;
+        B_rest_ = cmd.B;
+        q_ref_ = model.joint_q();
+        log_.events.push_back({s.t, "at rest: gains ramp back to the default set"});
+      }
+    } else {
+      slow_since_ = -1;
+    }
+  }
+  if (phase_ == "rest") {
+    // §3.5.2: back to the initial gains, linearly, around the configuration at rest.
+    const double a = std::clamp((s.t - rest_time_) / config_.ramp_s, 0.0, 1.0);
+    cmd.q_ref = q_ref_;
+    cmd.qd_ref.setZero();
+    cmd.K = (1 - a) * K_rest_ + a * K0_;
+    cmd.B = (1 - a) * B_rest_ + a * B0_;
+  }
+  qd_prev_ = s.qd;
+  has_prev_ = true;
+}
+
+}  // namespace ukemi::fall
