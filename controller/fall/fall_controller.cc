@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
@@ -352,12 +351,20 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   }
 }
 
-void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df) {
+void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df_in) {
   // §2.3 arm reshaping, in the sagittal plane of the fall (controller/reshaping): the
   // shoulder-to-wrist direction at the shoulder angle δ (Fig. 2.4 front, Fig. 2.6 / Eq. 2.3
   // back) and the elbows' flexion (Yoshikawa, bounded in a back fall).
   const FallWeights& w = config_.weights;
   const Eigen::Vector3d up = -config_.gravity.normalized();
+  Eigen::Vector3d df = df_in;
+  if (log_.fall_type.rfind("side", 0) == 0) {
+    // A side fall is being turned into a front or back one: the arms reason in the torso's
+    // sagittal plane (its forward axis, or backward), where their pitch joints can comply.
+    const Eigen::Vector3d f = model.FrameRotation(robot_.torso) * robot_.torso_forward;
+    const Eigen::Vector3d fh = f - f.dot(up) * up;
+    if (fh.norm() > 1e-6) df = (front_ ? 1.0 : -1.0) * fh.normalized();
+  }
   const char* hands[2] = {"left_hand", "right_hand"};
   const std::vector<std::string>& names = model.joint_names();
   for (int k = 0; k < 2; ++k) {

@@ -46,6 +46,17 @@ void ComputeFirstImpact(const Recording& rec, double period, Metrics& m) {
         m.first_impact_bodies.end())
       m.first_impact_bodies.push_back(c.body);
   }
+  const size_t nb = rec.contact_bodies.size();
+  if (nb == 0) return;
+  const size_t n = std::min(rec.num_samples(), rec.contact_normal_force.size() / nb);
+  for (const std::string& body : m.first_impact_bodies) {
+    const auto it = std::find(rec.contact_bodies.begin(), rec.contact_bodies.end(), body);
+    if (it == rec.contact_bodies.end()) continue;
+    const auto k = static_cast<size_t>(it - rec.contact_bodies.begin());
+    double peak = 0;
+    for (size_t s = 0; s < n; ++s) peak = std::max(peak, rec.contact_normal_force[s * nb + k]);
+    m.first_impact_peak_force_n = std::max(m.first_impact_peak_force_n.value_or(0.0), peak);
+  }
 }
 
 void ComputeTorqueRatio(const Recording& rec, Metrics& m) {
@@ -94,7 +105,8 @@ void ComputeController(const Recording& rec, Metrics& m) {
   m.qp_failures = log.qp_failures;
   m.qp_backend = log.qp_backend;
   m.fall_type = log.fall_type;
-  auto median_max = [](std::vector<double> t, std::optional<double>& median, std::optional<double>& max) {
+  auto median_max = [](std::vector<double> t, std::optional<double>& median,
+                       std::optional<double>& max) {
     if (t.empty()) return;
     std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
     median = t[t.size() / 2];
@@ -124,7 +136,8 @@ void ComputeController(const Recording& rec, Metrics& m) {
       }
     }
     for (const FirstContact& f : rec.first_contacts)
-      if (f.body == l.body && out.landed_s && f.time_s <= *out.landed_s + 1e-9) out.landed_surface = f.surface;
+      if (f.body == l.body && out.landed_s && f.time_s <= *out.landed_s + 1e-9)
+        out.landed_surface = f.surface;
     m.landings.push_back(out);
   }
 }

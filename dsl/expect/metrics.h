@@ -19,6 +19,9 @@ struct Metrics {
   std::optional<double> first_impact_s;   ///< First contact of a body not touching at t = 0 [s].
   /// Bodies whose first contact lies within one record period of first_impact_s.
   std::vector<std::string> first_impact_bodies;
+  /// Peak total normal contact force on the first-impact bodies over the run (the largest of
+  /// them) [N]: "the arm is not crushed" of a side fall.
+  std::optional<double> first_impact_peak_force_n;
   std::optional<double> max_torque_ratio;  ///< max |τ|/τ_max over limited joints and samples [-].
   std::optional<double> final_com_speed_mps;  ///< ‖v_WCom‖ at the last sample [m/s].
   /// First time at or after the first impact (t = 0 without impact) from which ‖v_WCom‖ stays

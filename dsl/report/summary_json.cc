@@ -37,6 +37,7 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
   j["fall_detected_s"] = Optional(m.fall_detected_s);
   j["first_impact_s"] = Optional(m.first_impact_s);
   j["first_impact_bodies"] = m.first_impact_bodies;
+  j["first_impact_peak_force_n"] = Optional(m.first_impact_peak_force_n);
   j["max_torque_ratio"] = Optional(m.max_torque_ratio);
   j["final_com_speed_mps"] = Optional(m.final_com_speed_mps);
   j["rest_time_s"] = Optional(m.rest_time_s);

@@ -60,12 +60,26 @@ TEST(MetricsTest, FirstImpactSkipsContactsAtStartAndGroupsOneRecordPeriod) {
   ASSERT_TRUE(m.first_impact_s);
   EXPECT_DOUBLE_EQ(*m.first_impact_s, 0.4515);
   EXPECT_EQ(m.first_impact_bodies, (std::vector<std::string>{"BODY", "L_ANKLE_R_LINK"}));
+  EXPECT_FALSE(m.first_impact_peak_force_n);  // No contact forces recorded.
+}
+
+TEST(MetricsTest, FirstImpactPeakForceIsTheLargestOnTheFirstImpactBodies) {
+  Recording r = MakeRecording();
+  r.first_contacts = {{"FOOT", "ground", 0.0, true}, {"HAND", "ground", 0.45, false}};
+  r.contact_bodies = {"FOOT", "HAND"};
+  r.contact_normal_force.assign(r.num_samples() * 2, 0.0);
+  r.contact_normal_force[100 * 2 + 0] = 900;  // The foot, a support from t = 0: not counted.
+  r.contact_normal_force[460 * 2 + 1] = 350;
+  r.contact_normal_force[470 * 2 + 1] = 420;
+  const Metrics m = ComputeMetrics(r);
+  ASSERT_TRUE(m.first_impact_peak_force_n);
+  EXPECT_DOUBLE_EQ(*m.first_impact_peak_force_n, 420);
 }
 
 TEST(MetricsTest, FirstImpactPeriodInferredFromSamples) {
   Recording r = MakeRecording(101, 0.01);
-  r.first_contacts = {{"A", "ground", 0.30, false}, {"B", "ground", 0.305, false},
-                      {"C", "ground", 0.32, false}};
+  r.first_contacts = {
+      {"A", "ground", 0.30, false}, {"B", "ground", 0.305, false}, {"C", "ground", 0.32, false}};
   EXPECT_EQ(ComputeMetrics(r).first_impact_bodies, (std::vector<std::string>{"A", "B"}));
 }
 
