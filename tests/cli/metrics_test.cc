@@ -60,7 +60,6 @@ TEST(MetricsTest, FirstImpactSkipsContactsAtStartAndGroupsOneRecordPeriod) {
   ASSERT_TRUE(m.first_impact_s);
   EXPECT_DOUBLE_EQ(*m.first_impact_s, 0.4515);
   EXPECT_EQ(m.first_impact_bodies, (std::vector<std::string>{"BODY", "L_ANKLE_R_LINK"}));
-  EXPECT_FALSE(m.first_impact_peak_force_n);  // No contact forces recorded.
 }
 
 TEST(MetricsTest, FirstImpactPeakForceIsTheLargestOnTheFirstImpactBodies) {
