@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "controller/fall/fall_controller.h"
+#include "controller/qp/qp_io.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
@@ -125,6 +127,14 @@ void FallController::SolveAdaptive(const SensorReadings& s, const RobotModel& mo
     ++log_.qp_failures;
     log_.events.push_back({s.t, std::string("adaptive qp not built: ") + e.what()});
     return;
+  }
+  if (!config_.qp_dump_dir.empty() && tick_ % 10 == 0) {
+    std::error_code ec;
+    std::filesystem::create_directories(config_.qp_dump_dir, ec);
+    char name[64];
+    std::snprintf(name, sizeof name, "/adaptive_%07.3f.qp", s.t);
+    std::string error;
+    qp::WriteQpProblem(p.qp, config_.qp_dump_dir + name, &error);
   }
   const qp::QpResult r = adaptive_solver_->Solve(p.qp);
   ++log_.qp_solves;

@@ -88,8 +88,10 @@ QpResult AlglibQpSolver::Solve(const QpProblem& p) {
       a_up.setcontent(m_eq + m_in, up.data());
       alglib::minqpsetlc2dense(state, a_a, a_lo, a_up);
     }
-    // Scales: ALGLIB's stopping test is scale dependent; the diagonal of H is the natural one.
-    alglib::minqpsetscaleautodiag(state);
+    // Scales: ALGLIB's stopping test is scale dependent. Unit scales (its default): scaling by
+    // H's diagonal (minqpsetscaleautodiag) made the IPM stop early (termination 7, constraint
+    // violation 1.9e-5) on the adaptive-gain QPs, whose diagonal (1e-6 regularization on q̈,
+    // 2e-5 on K, B) says nothing of the variables' ranges (tests/controller/qp/data).
     alglib::minqpsetalgodenseipm(state, tolerance_);
     alglib::minqpoptimize(state);
     alglib::real_1d_array a_x;
