@@ -192,6 +192,19 @@ std::vector<std::string> WriteRunPlots(const std::string& dir, const Recording& 
   }
   Write(folder, "plot_K.png", k, written);
   Write(folder, "plot_B.png", b, written);
+
+  // The gains' path in the K–B plane (thesis Fig. 3.12), one series per joint.
+  plot::Plot kb;
+  kb.title = "K-B trajectory";
+  kb.x.label = "K [N*m/rad]";
+  kb.y.label = "B [N*m*s/rad]";
+  for (size_t i = 0; i < joints.size(); ++i) {
+    plot::Series s =
+        JointSeries(rec, rec.B, joints[i], rec.joint_names[joints[i]], PaletteColor(i));
+    s.x = JointSeries(rec, rec.K, joints[i], "", PaletteColor(i)).y;
+    kb.series.push_back(std::move(s));
+  }
+  Write(folder, "plot_KB.png", kb, written);
   return written;
 }
 

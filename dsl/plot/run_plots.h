@@ -32,7 +32,8 @@ std::optional<size_t> KneeJoint(const Recording& recording);
 std::string FileNamePart(const std::string& name);
 
 /// Writes the standard set of one run into `dir`: plot_imu.png, plot_com_speed.png,
-/// plot_q_<JOINT>.png and plot_tau_<JOINT>.png per PlottedJoints(), plot_K.png, plot_B.png.
+/// plot_q_<JOINT>.png and plot_tau_<JOINT>.png per PlottedJoints(), plot_K.png, plot_B.png,
+/// plot_KB.png (the K–B plane).
 /// Returns the file names written, in that order. Throws std::runtime_error (a file cannot be
 /// written); the files written before stay.
 std::vector<std::string> WriteRunPlots(const std::string& dir, const Recording& recording,

@@ -99,7 +99,7 @@ TEST_F(PlotsCliTest, RunPlotsWritesTheStandardSet) {
       {"run", DropScene(), "--set", "duration=0.3s", "--quiet", "--plots", "--out", out.string()});
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.code << r.out << r.err;
   std::set<std::string> expected = {"plot_imu.png", "plot_com_speed.png", "plot_K.png",
-                                    "plot_B.png"};
+                                    "plot_B.png", "plot_KB.png"};
   for (const std::string& j : kPitchJoints) {
     expected.insert("plot_q_" + j + ".png");
     expected.insert("plot_tau_" + j + ".png");
@@ -211,7 +211,8 @@ TEST_F(PlotsCliTest, RobotWithoutKneeOrPitchNamesStillGetsPlots) {
   EXPECT_EQ(run,
             (std::vector<std::string>{"plot_imu.png", "plot_com_speed.png", "plot_q_joint1.png",
                                       "plot_tau_joint1.png", "plot_q_joint2.png",
-                                      "plot_tau_joint2.png", "plot_K.png", "plot_B.png"}));
+                                      "plot_tau_joint2.png", "plot_K.png", "plot_B.png",
+                                      "plot_KB.png"}));
   EXPECT_EQ(WriteComparePlots(dir_.string(), {{"zero", &rec, &robot}}),
             (std::vector<std::string>{"plot_imu_z.png"}));
   EXPECT_EQ(KneeStopOf(rec).knee, false);
