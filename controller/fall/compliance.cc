@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
+#include "controller/fall/adaptive_step.h"
 #include "controller/fall/fall_controller.h"
 #include "controller/qp/qp_io.h"
 #include "engine/model/robot_model.h"
@@ -118,40 +118,8 @@ void FallController::SolveAdaptive(const SensorReadings& s, const RobotModel& mo
     hold_->stiffness = config_.hold_stiffness;
   }
   hold_->set_target(q_ref_);
-  const std::vector<const tasks::Task*> active = {hold_.get()};
-  const Eigen::VectorXd qd_ref = Eigen::VectorXd::Zero(q_ref_.size());
-  gains::AdaptiveProblem p;
-  try {
-    p = adaptive_->Build(model, active, SupportContacts(s, model), selected, q_ref_, qd_ref);
-  } catch (const std::exception& e) {
-    ++log_.qp_failures;
-    log_.events.push_back({s.t, std::string("adaptive qp not built: ") + e.what()});
-    return;
-  }
-  if (!config_.qp_dump_dir.empty() && tick_ % 10 == 0) {
-    std::error_code ec;
-    std::filesystem::create_directories(config_.qp_dump_dir, ec);
-    char name[64];
-    std::snprintf(name, sizeof name, "/adaptive_%07.3f.qp", s.t);
-    std::string error;
-    qp::WriteQpProblem(p.qp, config_.qp_dump_dir + name, &error);
-  }
-  const qp::QpResult r = adaptive_solver_->Solve(p.qp);
-  ++log_.qp_solves;
-  log_.qp_solve_ms.push_back(r.solve_time_ms);
-  if (!r.ok() || !r.x.allFinite()) {
-    // The previous gains stay (§3.3.2); counted and logged.
-    ++log_.qp_failures;
-    if (log_.qp_failures <= 20)
-      log_.events.push_back(
-          {s.t, std::string("adaptive qp ") + qp::ToString(r.status) + ": previous gains kept"});
-    return;
-  }
-  const gains::AdaptiveGains g = gains::AdaptiveQp::Decode(model, p, r.x);
-  for (size_t i = 0; i < p.selected.size(); ++i) {
-    cmd.K(p.selected[i]) = g.K(static_cast<Eigen::Index>(i));
-    cmd.B(p.selected[i]) = g.B(static_cast<Eigen::Index>(i));
-  }
+  AdaptiveGainStep(*adaptive_, *adaptive_solver_, model, {hold_.get()}, SupportContacts(s, model),
+                   selected, q_ref_, s.t, tick_ % 10 == 0 ? config_.qp_dump_dir : "", cmd, log_);
 }
 
 void FallController::RampBack(double t, const RobotModel& model, ServoCommand& cmd) {
@@ -169,6 +137,39 @@ void FallController::RampBack(double t, const RobotModel& model, ServoCommand& c
   const double a = std::clamp((t - rest_time_) / config_.ramp_s, 0.0, 1.0);
   cmd.K = (1 - a) * K_rest_ + a * K0_;
   cmd.B = (1 - a) * B_rest_ + a * B0_;
+}
+
+bool AdaptiveGainStep(const gains::AdaptiveQp& adaptive, qp::QpSolver& solver,
+                      const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
+                      const std::vector<wbc::SupportContact>& contacts,
+                      const std::vector<int>& selected, const Eigen::VectorXd& q_ref, double t,
+                      const std::string& dump_dir, ServoCommand& cmd, ControllerLog& log) {
+  gains::AdaptiveProblem p;
+  try {
+    p = adaptive.Build(model, tasks, contacts, selected, q_ref,
+                       Eigen::VectorXd::Zero(q_ref.size()));
+  } catch (const std::exception& e) {
+    ++log.qp_failures;
+    log.events.push_back({t, std::string("adaptive qp not built: ") + e.what()});
+    return false;
+  }
+  if (!dump_dir.empty()) qp::DumpQpProblem(p.qp, dump_dir, "adaptive", t);
+  const qp::QpResult r = solver.Solve(p.qp);
+  ++log.qp_solves;
+  log.qp_solve_ms.push_back(r.solve_time_ms);
+  if (!r.ok() || r.x.size() != p.qp.num_variables() || !r.x.allFinite()) {
+    ++log.qp_failures;  // The previous gains stay (§3.3.2).
+    if (log.qp_failures <= 20)
+      log.events.push_back(
+          {t, std::string("adaptive qp ") + qp::ToString(r.status) + ": previous gains kept"});
+    return false;
+  }
+  const gains::AdaptiveGains g = gains::AdaptiveQp::Decode(model, p, r.x);
+  for (size_t i = 0; i < p.selected.size(); ++i) {
+    cmd.K(p.selected[i]) = g.K(static_cast<Eigen::Index>(i));
+    cmd.B(p.selected[i]) = g.B(static_cast<Eigen::Index>(i));
+  }
+  return true;
 }
 
 }  // namespace ukemi::fall

@@ -91,4 +91,10 @@ int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vect
   return best;
 }
 
+Eigen::MatrixXd InPlaneAxes(const PlanarSurface& s) {
+  Eigen::MatrixXd axes(2, 3);
+  axes << s.u.transpose(), s.v.transpose();
+  return axes;
+}
+
 }  // namespace ukemi::fall

@@ -16,4 +16,8 @@ std::vector<PlanarSurface> PlanarSurfaces(const std::vector<SurfaceSpec>& surfac
 /// 30° of up (the ground when nothing else). Index into `surfaces`, −1 if none.
 int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vector3d& p_W);
 
+/// The surface's in-plane axes u, v as the rows of a 2 × 3 matrix (a task "in the surface
+/// frame", x/y only, §3.2.2).
+Eigen::MatrixXd InPlaneAxes(const PlanarSurface& s);
+
 }  // namespace ukemi::fall

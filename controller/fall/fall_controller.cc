@@ -4,27 +4,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <stdexcept>
 
 #include "controller/fall/environment.h"
 #include "controller/qp/qp_io.h"
-#include "controller/reshaping/arm_reshaping.h"
-#include "controller/singularity/singularity.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
 namespace {
 
-constexpr double kContactForce = 1.0;  // [N]: a contact that carries less is not counted.
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-Eigen::MatrixXd PlaneAxes(const PlanarSurface& s) {
-  Eigen::MatrixXd axes(2, 3);
-  axes << s.u.transpose(), s.v.transpose();
-  return axes;
-}
 
 /// Up to three of `points` spanning the largest triangle (a rigid body's contact patch: three
 /// non-collinear points fix it; more would make the QP's contact rows dependent).
@@ -199,220 +189,6 @@ std::vector<wbc::SupportContact> FallController::SupportContacts(const SensorRea
   return out;
 }
 
-void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
-                               const ServoCommand& cmd) {
-  SetPhase(Phase::kFalling);
-  detection_time_ = s.t;
-  q_ref_ = cmd.q_ref;
-  qd_ref_ = Eigen::VectorXd::Zero(cmd.q_ref.size());
-  K0_ = cmd.K;
-  B0_ = cmd.B;
-  support_at_detection_.assign(s.contact_bodies ? s.contact_bodies->size() : 0, false);
-  for (const ContactSample& c : s.contacts)
-    if (Loaded(c) && c.contact_body >= 0)
-      support_at_detection_[static_cast<size_t>(c.contact_body)] = true;
-  direction_.Start(Signals(s));
-  log_.events.push_back({s.t, "fall detected: " + detector_->reason()});
-
-  // The posture at detection; the reshaping's offsets and the CoM lowering join once the fall
-  // has a direction (Reshape): a vertical drop keeps its posture.
-  const FallWeights& w = config_.weights;
-  posture_ = std::make_unique<tasks::PostureTask>(model, cmd.q_ref);
-  posture_->weight = w.posture;
-  posture_->stiffness = w.posture_stiffness;
-  const Eigen::Vector3d up = -config_.gravity.normalized();
-  com_ = std::make_unique<tasks::ComTask>(s.com - config_.com_lowering * up);
-  com_->weight = 0;
-  com_->stiffness = w.com_stiffness;
-  com_->dim_weight = Eigen::Vector3d(0, 0, 1);  // Height only: the fall itself is not resisted.
-  const Eigen::Vector3d lateral = robot_.torso_up.cross(robot_.torso_forward);
-  torso_ = std::make_unique<tasks::VectorOrientationTask>(
-      robot_.torso, lateral, model.FrameRotation(robot_.torso) * lateral);
-  torso_->weight = 0;  // Until d^f is known.
-  torso_->stiffness = w.torso_stiffness;
-  const char* hands[2] = {"left_hand", "right_hand"};
-  for (int k = 0; k < 2; ++k) {
-    const Limb& l = robot_.limb(hands[k]);
-    hand_[k] = std::make_unique<tasks::PositionTask>(l.frame, l.point, PlaneAxes(PlanarSurface{}),
-                                                     model.PointPosition(l.frame, l.point));
-    hand_[k]->weight = 0;
-    hand_[k]->stiffness = w.hand_stiffness;
-  }
-  for (int k = 0; k < 2; ++k) {
-    const Limb& l = robot_.limb(hands[k]);
-    arm_[k] = std::make_unique<tasks::DirectionTask>(robot_.shoulder[k], Eigen::Vector3d::Zero(),
-                                                     l.frame, l.point, -up);
-    arm_[k]->weight = 0;
-    arm_[k]->stiffness = w.arm_stiffness;
-  }
-  const Limb &lh = robot_.limb("left_hand"), &rh = robot_.limb("right_hand");
-  hands_distance_ = std::make_unique<tasks::RelativeDistanceTask>(
-      tasks::RelativeDistanceTask::Side{lh.frame, lh.point, {}, Eigen::Vector3d::UnitZ()},
-      tasks::RelativeDistanceTask::Side{rh.frame, rh.point, {}, Eigen::Vector3d::UnitZ()});
-  hands_distance_->weight = 0;
-  hands_distance_->stiffness = w.distance_stiffness;
-  const Limb &lk = robot_.limb("left_knee"), &rk = robot_.limb("right_knee");
-  const int ground = SupportSurface(surfaces_, s.com);
-  const Eigen::Vector3d g0 =
-      ground >= 0 ? surfaces_[static_cast<size_t>(ground)].origin : Eigen::Vector3d::Zero();
-  knees_distance_ = std::make_unique<tasks::RelativeDistanceTask>(
-      tasks::RelativeDistanceTask::Side{lk.frame, lk.point, g0, Eigen::Vector3d::UnitZ()},
-      tasks::RelativeDistanceTask::Side{rk.frame, rk.point, g0, Eigen::Vector3d::UnitZ()});
-  knees_distance_->weight = 0;
-  knees_distance_->stiffness = w.distance_stiffness;
-}
-
-void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
-                             const detection::FallDirection& dir) {
-  if (dir.source == detection::FallDirectionSource::kNone) return;
-  const FallWeights& w = config_.weights;
-  const Eigen::Vector3d up = -config_.gravity.normalized();
-  const Eigen::Vector3d df = dir.d_f_W;
-  last_df_ = df;
-  if (log_.fall_type.empty()) {
-    // Front or back, chosen once (§2.3: side falls are turned toward the nearer of the two).
-    front_ = !std::isfinite(dir.theta) || std::abs(dir.theta) <= M_PI / 2;
-    const bool side = std::isfinite(dir.theta) && std::abs(dir.theta) > M_PI / 4 &&
-                      std::abs(dir.theta) < 3 * M_PI / 4;
-    log_.fall_type = side ? (front_ ? "side (turned front)" : "side (turned back)")
-                          : (front_ ? "front" : "back");
-    // The pre-impact posture: the posture at detection plus the robot file's offsets (knees
-    // bent to lower the CoM, §2.3), inside the joint limits; the CoM height task with it.
-    const std::vector<std::string>& names = model.joint_names();
-    Eigen::VectorXd target = posture_->target();
-    for (const auto& [joint, offset] : robot_.fall_posture) {
-      const int j = static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
-      target(j) = std::clamp(target(j) + offset, model.joint_lower()(j) + 0.05,
-                             model.joint_upper()(j) - 0.05);
-    }
-    posture_->set_target(target);
-    com_->weight = w.com;
-  }
-  // §3.2.2 vector orientation: the torso's lateral axis horizontal and orthogonal to d^f
-  // (u* ∈ D_0, u*·d^f = 0), its sign facing the fall (front) or opposing it (back).
-  const Eigen::Vector3d target = (front_ ? 1.0 : -1.0) * up.cross(df).normalized();
-  torso_->set_target(target);
-  torso_->weight = w.torso_orientation;
-  knees_distance_->weight = front_ ? w.knees_distance : 0;
-  ReshapeArms(model, df);
-
-  if (!config_.landing_search) return;
-  // §3.2.1 landing search with the current points.
-  std::vector<Eigen::Vector3d> contact_points;
-  for (const ContactSample& c : s.contacts)
-    if (Loaded(c)) contact_points.push_back(c.point_W);
-  landing::LandingInput in;
-  in.surfaces = surfaces_;
-  in.safe_polygons = safe_polygons_;
-  in.gravity = config_.gravity;
-  if (!contact_points.empty()) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (const auto& c : contact_points) p += c;
-    in.pivot = p / static_cast<double>(contact_points.size());
-  } else {
-    const Limb &lf = robot_.limb("left_foot"), &rf = robot_.limb("right_foot");
-    const int ground = SupportSurface(surfaces_, s.com);
-    PlanarSurface plane = ground >= 0 ? surfaces_[static_cast<size_t>(ground)] : PlanarSurface{};
-    in.pivot = landing::FeetPivot(model.PointPosition(lf.frame, lf.point),
-                                  model.PointPosition(rf.frame, rf.point), plane);
-  }
-  in.left_shoulder = model.PointPosition(robot_.shoulder[0], Eigen::Vector3d::Zero());
-  in.right_shoulder = model.PointPosition(robot_.shoulder[1], Eigen::Vector3d::Zero());
-  in.fall_direction = df;
-  in.R_W_torso = model.FrameRotation(robot_.torso);
-  in.side = front_ ? landing::FallSide::kFront : landing::FallSide::kBack;
-  in.workspace = &workspace_[0];
-  in.right_workspace = &workspace_[1];
-  landing_ = landing::SearchLanding(in);
-  landing_valid_ = true;
-  landing_time_ = s.t;
-  const landing::HandLanding* hl[2] = {&landing_.left, &landing_.right};
-  for (int k = 0; k < 2; ++k) {
-    if (!hl[k]->found) {
-      hand_[k]->weight = 0;
-      continue;
-    }
-    const PlanarSurface& surf = surfaces_[static_cast<size_t>(hl[k]->surface)];
-    hand_[k]->set_axes(PlaneAxes(surf));  // x/y in the surface frame only (§3.2.2).
-    hand_[k]->set_target(hl[k]->bip);
-    hand_[k]->weight = w.hand_position;
-  }
-  if (hl[0]->found && hl[1]->found) {
-    // §3.2.2 relative distance: both wrists reach their surfaces together (Eq. 3.5–3.8).
-    auto& a = hands_distance_->first();
-    auto& b = hands_distance_->second();
-    a.surface_point = hl[0]->bip;
-    a.surface_normal = surfaces_[static_cast<size_t>(hl[0]->surface)].normal;
-    b.surface_point = hl[1]->bip;
-    b.surface_normal = surfaces_[static_cast<size_t>(hl[1]->surface)].normal;
-    hands_distance_->weight = w.hands_distance;
-  } else {
-    hands_distance_->weight = 0;
-  }
-}
-
-void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df_in) {
-  // §2.3 arm reshaping, in the sagittal plane of the fall (controller/reshaping): the
-  // shoulder-to-wrist direction at the shoulder angle δ (Fig. 2.4 front, Fig. 2.6 / Eq. 2.3
-  // back) and the elbows' flexion (Yoshikawa, bounded in a back fall).
-  const FallWeights& w = config_.weights;
-  const Eigen::Vector3d up = -config_.gravity.normalized();
-  Eigen::Vector3d df = df_in;
-  if (log_.fall_type.rfind("side", 0) == 0) {
-    // A side fall is being turned into a front or back one: the arms reason in the torso's
-    // sagittal plane (its forward axis, or backward), where their pitch joints can comply.
-    const Eigen::Vector3d f = model.FrameRotation(robot_.torso) * robot_.torso_forward;
-    const Eigen::Vector3d fh = f - f.dot(up) * up;
-    if (fh.norm() > 1e-6) df = (front_ ? 1.0 : -1.0) * fh.normalized();
-  }
-  const char* hands[2] = {"left_hand", "right_hand"};
-  const std::vector<std::string>& names = model.joint_names();
-  for (int k = 0; k < 2; ++k) {
-    const landing::HandLanding& hl = k == 0 ? landing_.left : landing_.right;
-    const Eigen::Vector3d n =
-        landing_valid_ && hl.found ? surfaces_[static_cast<size_t>(hl.surface)].normal : up;
-    const Limb& hand = robot_.limb(hands[k]);
-    const Eigen::Vector3d O = model.PointPosition(robot_.shoulder[k], Eigen::Vector3d::Zero());
-    const double R = (model.PointPosition(hand.frame, hand.point) - O).norm();
-    double delta = config_.front_shoulder_angle;
-    if (!front_) {
-      delta = config_.back_shoulder_min;
-      if (!robot_.buttock_frame.empty()) {
-        const reshaping::BackFallShoulder b = reshaping::SolveBackFallShoulder(
-            O, R, model.PointPosition(robot_.buttock_frame, robot_.buttock_point), n, df,
-            config_.buttock_offset);
-        // δ⁺: the hands lead the fall, beyond the shoulders (Fig. 2.6), within the shoulder's
-        // backward range (the ad hoc bound back_shoulder_max).
-        if (b.reachable) delta = b.delta_plus;
-      }
-      delta = std::clamp(delta, config_.back_shoulder_min, config_.back_shoulder_max);
-    }
-    arm_[k]->set_target(reshaping::ArmDirection(n, df, delta, config_.gravity));
-    arm_[k]->weight = w.arm_direction;
-    if (robot_.elbow[k].empty()) continue;
-    const int j =
-        static_cast<int>(std::find(names.begin(), names.end(), robot_.elbow[k]) - names.begin());
-    const double lo = model.joint_lower()(j), hi = model.joint_upper()(j);
-    // Flexion is toward the limit farther from 0 (the elbow's range is one-sided).
-    const double sign = std::abs(lo) > std::abs(hi) ? -1.0 : 1.0;
-    const double range = std::max(std::abs(lo), std::abs(hi)) - 0.05;
-    const double flexion = reshaping::ElbowFlexion(!front_, delta, config_.line_clearance,
-                                                   config_.min_elbow_flexion, range);
-    posture_->set_target(j, sign * flexion);
-  }
-}
-
-bool FallController::HandsInTheAir(double t) const {
-  // Only hands with a landing to reach (a drop has none).
-  if (t - impact_time_ > config_.reshape_after_impact_s || !landing_valid_) return false;
-  return HandAirborne(0) || HandAirborne(1);
-}
-
-bool FallController::HandAirborne(int side) const {
-  const landing::HandLanding& hl = side == 0 ? landing_.left : landing_.right;
-  return landing_valid_ && hl.found && !measured_.count(side == 0 ? "left_hand" : "right_hand");
-}
-
 void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
                                        ServoCommand& cmd) {
   std::vector<const tasks::Task*> active = {
@@ -426,14 +202,8 @@ void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel
   ++log_.qp_solves;
   log_.qp_solve_ms.push_back(r.solve_time_ms);
   last_solve_ms_ = r.solve_time_ms;
-  if (!config_.qp_dump_dir.empty() && tick_ % 10 == 0) {
-    std::error_code ec;
-    std::filesystem::create_directories(config_.qp_dump_dir, ec);
-    char name[64];
-    std::snprintf(name, sizeof name, "/wbc_%07.3f.qp", s.t);
-    std::string error;
-    qp::WriteQpProblem(p.qp, config_.qp_dump_dir + name, &error);
-  }
+  if (!config_.qp_dump_dir.empty() && tick_ % 10 == 0)
+    qp::DumpQpProblem(p.qp, config_.qp_dump_dir, "wbc", s.t);
   const bool finite = r.x.size() == p.qp.num_variables() && r.x.allFinite();
   if (!r.ok() || !finite) {
     // Keep the previous position command, at rest (never a NaN to a servo); count and log it.
@@ -464,125 +234,6 @@ void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel
   }
   cmd.q_ref = q_ref_;
   cmd.qd_ref = qd_ref_;
-}
-
-bool FallController::ImpactDetected(const SensorReadings& s) const {
-  return std::any_of(s.contacts.begin(), s.contacts.end(),
-                     [this](const ContactSample& c) { return IsImpact(c); });
-}
-
-const Limb* FallController::NearestLimb(const RobotModel& model, const Eigen::Vector3d& p_W) const {
-  const Limb* nearest = nullptr;
-  double best = 0.15;
-  for (const auto& [name, limb] : robot_.limbs) {
-    const double d = (model.PointPosition(limb.frame, limb.point) - p_W).norm();
-    if (d < best) {
-      best = d;
-      nearest = &limb;
-    }
-  }
-  return nearest;
-}
-
-bool FallController::Loaded(const ContactSample& c) { return c.normal_force > kContactForce; }
-
-bool FallController::IsImpact(const ContactSample& c) const {
-  if (!Loaded(c) || c.contact_body < 0) return false;  // < 0: not a robot body of the model.
-  const auto b = static_cast<size_t>(c.contact_body);
-  return b >= support_at_detection_.size() || !support_at_detection_[b];
-}
-
-void FallController::MeasureSingularity(const SensorReadings& s, const RobotModel& model) {
-  // Def. 1 per impacting limb (the limb whose impact point is nearest the contact), with the
-  // surface normal as the expected impact force; Eq. 2.1 over the impacting contacts.
-  double min_angle = INFINITY;
-  bool new_limb = false;
-  std::set<std::string> loop_motors, loop_limbs;
-  std::vector<Eigen::MatrixXd> jacobians;
-  std::vector<Eigen::Vector3d> forces;
-  for (const ContactSample& c : s.contacts) {
-    if (!IsImpact(c)) continue;
-    const Limb* nearest = NearestLimb(model, c.point_W);
-    if (!nearest || nearest->chain.size() < 2) continue;
-    if (!measured_.count(nearest->name)) {
-      measured_.insert(nearest->name);
-      new_limb = true;
-      // Def. 1 compares the lines between consecutive joints (the impacting body's joint and
-      // its parent's, ...) with the force: the chain's first origin starts the polyline.
-      std::vector<Eigen::Vector3d> origins;
-      for (size_t k = 1; k < nearest->chain.size(); ++k)
-        origins.push_back(model.PointPosition(nearest->chain[k], Eigen::Vector3d::Zero()));
-      const Eigen::Vector3d first =
-          model.PointPosition(nearest->chain.front(), Eigen::Vector3d::Zero());
-      const singularity::LimbSingularity ls =
-          singularity::LimbSingularityAngle(first, c.normal_W, origins);
-      if (ls.valid) {
-        min_angle = std::min(min_angle, ls.angle_deg);
-        std::string lines;
-        for (double a : ls.line_angles_deg)
-          lines += (lines.empty() ? "" : ", ") + std::to_string(a);
-        log_.events.push_back({s.t, "impact on " + nearest->name + ": Def. 1 angle " +
-                                        std::to_string(ls.angle_deg) + " deg (lines " + lines +
-                                        ")"});
-      }
-    }
-    const Eigen::Vector3d p_F = wbc::PointInFrame(model, nearest->frame, c.point_W);
-    jacobians.push_back(model.PointJacobian(nearest->frame, p_F));
-    forces.push_back(c.normal_force * c.normal_W);
-    for (const auto& j : nearest->comply) loop_motors.insert(j);
-    loop_limbs.insert(nearest->name);
-  }
-  // Eq. 2.1 is the closed kinematic loop of several impacting limbs (one limb's several contact
-  // points are Def. 1's business).
-  if (new_limb && loop_limbs.size() >= 2 && !loop_motors.empty()) {
-    std::vector<int> motors;
-    const auto& names = model.joint_names();
-    for (const auto& j : loop_motors)
-      motors.push_back(model.joint_velocity_offset() +
-                       static_cast<int>(std::find(names.begin(), names.end(), j) - names.begin()));
-    const singularity::LoopSingularity loop =
-        singularity::ClosedLoopSingularityAngle(jacobians, forces, motors);
-    if (loop.valid) {
-      min_angle = std::min(min_angle, loop.angle_deg);
-      const int off = model.joint_velocity_offset();
-      const std::string motor =
-          loop.argmin >= off ? names[static_cast<size_t>(loop.argmin - off)] : "?";
-      log_.events.push_back({s.t, "impact: Eq. 2.1 loop angle " + std::to_string(loop.angle_deg) +
-                                      " deg (" + motor + ")"});
-    }
-  }
-  if (std::isfinite(min_angle))
-    log_.min_singularity_angle_deg =
-        std::min(log_.min_singularity_angle_deg.value_or(INFINITY), min_angle);
-}
-
-double FallController::PredictImpact(const SensorReadings& s, const RobotModel& model) {
-  // §3.5.1: time to the first contact of each landing limb; limbs already touching (the
-  // supporting feet) are not impacts.
-  // Standing, the limbs' velocities are finite differences of their positions (cheap, and enough
-  // to keep the predictor's history warm); falling, their Jacobians give them exactly.
-  const bool exact = phase_enum_ != Phase::kStanding;
-  std::vector<detection::LimbState> limbs;
-  const Eigen::VectorXd v = exact ? model.generalized_velocity() : Eigen::VectorXd();
-  for (const auto& [name, limb] : robot_.limbs) {
-    detection::LimbState ls;
-    ls.name = name;
-    ls.p_W = model.PointPosition(limb.frame, limb.point);
-    auto& [t_prev, p_prev] = limb_history_[name];
-    if (exact)
-      ls.v_W = model.PointJacobian(limb.frame, limb.point) * v;
-    else if (s.t > t_prev)
-      ls.v_W = (ls.p_W - p_prev) / (s.t - t_prev);
-    t_prev = s.t;
-    p_prev = ls.p_W;
-    for (const ContactSample& c : s.contacts)
-      if (Loaded(c) && (c.point_W - ls.p_W).norm() < 0.1) ls.in_contact = true;
-    limbs.push_back(ls);
-  }
-  prediction_names_.clear();
-  for (const auto& l : limbs) prediction_names_.push_back(l.name);
-  prediction_ = predictor_.Update(s.t, config_.gravity, limbs);
-  return prediction_.time_to_impact();
 }
 
 void FallController::Log(const SensorReadings& s) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "controller/fall/adaptive_step.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
@@ -38,24 +39,8 @@ void PostImpactHook::Comply(const SensorReadings& s, const RobotModel& model, Se
     hold_->weight = config_.hold_weight;
     hold_->stiffness = config_.hold_stiffness;
   }
-  const Eigen::VectorXd qd_ref = Eigen::VectorXd::Zero(q_ref_.size());
-  const gains::AdaptiveProblem p =
-      adaptive_->Build(model, {hold_.get()}, {}, selected, q_ref_, qd_ref);
-  const qp::QpResult r = solver_->Solve(p.qp);
-  ++log_.qp_solves;
-  log_.qp_solve_ms.push_back(r.solve_time_ms);
-  if (!r.ok() || !r.x.allFinite()) {
-    ++log_.qp_failures;  // The previous gains stay (§3.3.2).
-    if (log_.qp_failures <= 20)
-      log_.events.push_back(
-          {s.t, std::string("adaptive qp ") + qp::ToString(r.status) + ": previous gains kept"});
-    return;
-  }
-  const gains::AdaptiveGains g = gains::AdaptiveQp::Decode(model, p, r.x);
-  for (size_t i = 0; i < p.selected.size(); ++i) {
-    cmd.K(p.selected[i]) = g.K(static_cast<Eigen::Index>(i));
-    cmd.B(p.selected[i]) = g.B(static_cast<Eigen::Index>(i));
-  }
+  AdaptiveGainStep(*adaptive_, *solver_, model, {hold_.get()}, {}, selected, q_ref_, s.t, "", cmd,
+                   log_);
 }
 
 void PostImpactHook::Tick(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {

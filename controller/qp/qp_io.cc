@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -244,6 +246,15 @@ std::optional<QpProblem> ReadQpProblem(const std::string& path, std::string* err
   auto p = ParseQpProblem(text.str(), &parse_error);
   if (!p && error) *error = path + ":" + parse_error.substr(5);  // "path:LINE: message".
   return p;
+}
+
+bool DumpQpProblem(const QpProblem& p, const std::string& dir, const std::string& prefix, double t,
+                   std::string* error) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  char name[32];
+  std::snprintf(name, sizeof name, "_%07.3f.qp", t);
+  return WriteQpProblem(p, dir + "/" + prefix + name, error);
 }
 
 }  // namespace ukemi::qp

@@ -24,6 +24,11 @@ namespace ukemi::qp {
 /// Writes `problem` to `path`; false with *error (if given) on an I/O failure.
 bool WriteQpProblem(const QpProblem& problem, const std::string& path, std::string* error);
 
+/// Writes `p` to `dir`/`prefix`_TTT.ttt.qp (t in seconds, %07.3f), creating `dir`: the
+/// controllers' fixture dumps (UKEMI_QP_DUMP_DIR). False (and `error`) if it cannot.
+bool DumpQpProblem(const QpProblem& p, const std::string& dir, const std::string& prefix, double t,
+                   std::string* error = nullptr);
+
 /// The problem of a file written by WriteQpProblem; nullopt with *error (if given) "path:line:
 /// message" on a malformed file. Sizes are checked against the file's own headers, not for a
 /// well-posed problem (a dumped invalid problem reads back as such).
