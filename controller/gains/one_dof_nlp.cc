@@ -22,16 +22,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 using Vec2 = std::array<double, 2>;  // (K, B)
 
-OneDofSystem SystemOf(const GainProblem& p, double stiffness, double damping) {
-  OneDofSystem s;
-  s.mass = p.mass;
-  s.stiffness = stiffness;
-  s.damping = damping;
-  s.v0 = p.v0;
-  s.gravity = p.gravity;
-  return s;
-}
-
 bool HasUpperJointLimit(const GainProblem& p) { return p.z_max < 1e299; }
 
 std::string Number(double v) {
@@ -372,6 +362,16 @@ ConstraintMargins EvaluateConstraints(const GainProblem& p, double stiffness, do
 bool IsFeasible(const GainProblem& p, double stiffness, double damping) {
   if (!(stiffness >= 0.0) || !(damping >= 0.0)) return false;
   return EvaluateConstraints(p, stiffness, damping).Worst() >= -kFeasibilityTolerance;
+}
+
+OneDofSystem SystemOf(const GainProblem& p, double stiffness, double damping) {
+  OneDofSystem s;
+  s.mass = p.mass;
+  s.stiffness = stiffness;
+  s.damping = damping;
+  s.v0 = p.v0;
+  s.gravity = p.gravity;
+  return s;
 }
 
 SearchBox FeasibleBox(const GainProblem& p) {

@@ -23,6 +23,8 @@
 // feasibility being re-checked here (every constraint to kFeasibilityTolerance).
 #include <string>
 
+#include "controller/gains/one_dof.h"
+
 namespace ukemi::gains {
 
 /// Eq. 3.17–3.19's data. The thesis example (Eq. 3.12, Fig. 3.7a): m = 1, v0 = −5, z_min = −0.5,
@@ -61,6 +63,9 @@ struct SearchBox {
   double k_max = 0, b_max = 0;
 };
 SearchBox FeasibleBox(const GainProblem& p);
+
+/// The mass–spring–damper of `p` with gains K = `stiffness`, B = `damping` (Eq. 3.10).
+OneDofSystem SystemOf(const GainProblem& p, double stiffness, double damping);
 
 enum class GainConstraint { kJointLimit, kForceLimit, kDamping };
 /// "joint limit (Eq. 3.17)", "force limit (Eq. 3.18)", "over-damping (Eq. 3.19)".

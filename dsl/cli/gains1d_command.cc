@@ -18,16 +18,6 @@ namespace ukemi {
 
 namespace {
 
-gains::OneDofSystem SystemOf(const gains::GainProblem& p, double k, double b) {
-  gains::OneDofSystem s;
-  s.mass = p.mass;
-  s.stiffness = k;
-  s.damping = b;
-  s.v0 = p.v0;
-  s.gravity = p.gravity;
-  return s;
-}
-
 /// Fig. 3.7: the K–B plane, shaded where each constraint is violated, the critical-damping
 /// curve B = 2√(mK) (Eq. 3.19's boundary), the joint and force limits' boundaries as the edges of
 /// their regions, and the optimum when there is one.
@@ -79,30 +69,29 @@ plot::Plot KbPlane(const gains::GainProblem& p, const gains::GainSolution& s) {
     critical.y.push_back(2.0 * std::sqrt(p.mass * k));
   }
   fig.series.push_back(critical);
+  const auto marker = [&fig](std::string name, double k, double b, Rgb color) {
+    plot::Series m;
+    m.name = std::move(name);
+    m.x = {k};
+    m.y = {b};
+    m.color = color;
+    m.style = plot::Series::Style::kMarkers;
+    m.thickness = 9;
+    fig.series.push_back(std::move(m));
+  };
   if (s.feasible) {
-    plot::Series optimum;
-    optimum.name = fmt::format("optimum K = {:.4g}, B = {:.4g}", s.stiffness, s.damping);
-    optimum.x = {s.stiffness};
-    optimum.y = {s.damping};
-    optimum.color = {220, 0, 0};
-    optimum.style = plot::Series::Style::kMarkers;
-    optimum.thickness = 9;
-    fig.series.push_back(optimum);
+    marker(fmt::format("optimum K = {:.4g}, B = {:.4g}", s.stiffness, s.damping), s.stiffness,
+           s.damping, {220, 0, 0});
   } else if (s.unmet == gains::GainConstraint::kJointLimit && s.best_stiffness > 0.0) {
-    plot::Series best;  // where the motion stays highest under Eq. 3.18-3.19
-    best.name = fmt::format("best: lowest z = {:.3g} m", s.best_min_position);
-    best.x = {s.best_stiffness};
-    best.y = {s.best_damping};
-    best.color = {90, 90, 90};
-    best.style = plot::Series::Style::kMarkers;
-    best.thickness = 9;
-    fig.series.push_back(best);
+    // Where the motion stays highest under Eq. 3.18-3.19.
+    marker(fmt::format("best: lowest z = {:.3g} m", s.best_min_position), s.best_stiffness,
+           s.best_damping, {90, 90, 90});
   }
   return fig;
 }
 
 void PrintSolution(const gains::GainProblem& p, const gains::GainSolution& s) {
-  const gains::OneDofSystem sys = SystemOf(p, s.stiffness, s.damping);
+  const gains::OneDofSystem sys = gains::SystemOf(p, s.stiffness, s.damping);
   const gains::Extrema z = gains::PositionExtrema(sys), f = gains::ForceExtrema(sys);
   auto at = [](double t) {
     return std::isinf(t) ? std::string("t -> inf") : fmt::format("t = {:.4g} s", t);
