@@ -1,5 +1,6 @@
-# Controller benchmarks (docs/benchmarks.md): QP backends, landing search, one control tick.
-foreach(part qp landing tick)
+# Controller benchmarks (docs/benchmarks.md): QP backends, landing search, one control tick,
+# the chapter-4 preview (polytopes, FDQP, LMPC).
+foreach(part qp landing tick polytopes preview)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()
