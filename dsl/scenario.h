@@ -46,6 +46,7 @@ enum class ExpectationKind {
   kNoFallDetected,       ///< expect no fall detected
   kFirstContactOn,       ///< expect first contact on {bodies}
   kAtRestBy,             ///< expect at rest by T
+  kAtRestAfterImpact,    ///< expect at rest within T of impact
   kNoFallSingularity,    ///< expect no fall singularity at impact
   kMaxContactForceBelow, ///< expect max contact force on BODY < F
   kComHeightAboveAtEnd,  ///< expect com height > H at end

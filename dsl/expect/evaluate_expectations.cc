@@ -100,6 +100,23 @@ void AtRestBy(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) 
                                m.final_com_speed_mps.value_or(0.0));
 }
 
+void AtRestAfterImpact(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  if (!m.first_impact_s) {
+    r.detail = "no impact in this run";
+    return;
+  }
+  if (!m.rest_time_s) {
+    r.detail = fmt::format("never at rest after the impact at {} (final CoM speed {:.3g} m/s)",
+                           Seconds(*m.first_impact_s), m.final_com_speed_mps.value_or(0.0));
+    return;
+  }
+  r.measured = *m.rest_time_s - *m.first_impact_s;
+  r.passed = *r.measured <= e.limit;
+  r.detail = "CoM speed below 1 cm/s " + Seconds(*r.measured) + " after the first impact (at " +
+             Seconds(*m.first_impact_s) + ")";
+}
+
 void NoFallSingularity(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
   double margin = kDefaultSingularityMarginDeg;
   if (e.limit > 0) margin = e.unit == "rad" ? e.limit * kDegPerRad : e.limit;
@@ -207,6 +224,10 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
         FirstContactOn(e, metrics, robot, r);
         break;
       case ExpectationKind::kAtRestBy: r.unit = "s"; AtRestBy(e, metrics, r); break;
+      case ExpectationKind::kAtRestAfterImpact:
+        r.unit = "s";
+        AtRestAfterImpact(e, metrics, r);
+        break;
       case ExpectationKind::kNoFallSingularity: NoFallSingularity(e, metrics, r); break;
       case ExpectationKind::kMaxContactForceBelow:
         r.unit = "N";

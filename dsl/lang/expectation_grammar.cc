@@ -52,6 +52,8 @@ std::vector<ExpectationForm> MakeForms() {
       Form(K::kFirstContactOn, "first contact on {R_foot, L_foot}", "first contact on $S", D::kNone,
            false),
       Form(K::kAtRestBy, "at rest by 3 s", "at rest by $L", D::kDuration, false),
+      Form(K::kAtRestAfterImpact, "at rest within 2 s of impact", "at rest within $L of impact",
+           D::kDuration, false),
       Form(K::kNoFallSingularity, "no fall singularity at impact", "no fall singularity at impact",
            D::kNone, true),
       Form(K::kMaxContactForceBelow, "max contact force on R_hand < 400 N",

@@ -126,6 +126,29 @@ TEST(EvaluateExpectationsTest, AtRestBy) {
   EXPECT_FALSE(r.measured);
 }
 
+TEST(EvaluateExpectationsTest, AtRestAfterImpactCountsFromTheFirstImpact) {
+  Recording rec = MakeRecording();
+  for (size_t s = 0; s < rec.num_samples(); ++s)
+    rec.com_velocity[s] = Eigen::Vector3d(0, 0, std::max(0.0, 1.0 - rec.t[s]));
+  const Scenario within = MakeScenario(ExpectationKind::kAtRestAfterImpact, 0.6, 0, "s");
+  ExpectationResult r = EvaluateOne(within, rec);
+  EXPECT_FALSE(r.passed);  // no impact: nothing to come to rest from
+  EXPECT_FALSE(r.measured);
+  EXPECT_NE(r.detail.find("no impact"), std::string::npos);
+  rec.first_contacts = {{"R_ANKLE_R_LINK", "ground", 0.452, false}};
+  r = EvaluateOne(within, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_NEAR(*r.measured, 0.991 - 0.452, 1e-9);
+  EXPECT_DOUBLE_EQ(*r.limit, 0.6);
+  EXPECT_EQ(r.unit, "s");
+  EXPECT_FALSE(
+      EvaluateOne(MakeScenario(ExpectationKind::kAtRestAfterImpact, 0.5, 0, "s"), rec).passed);
+  rec.com_velocity.back() = Eigen::Vector3d(1, 0, 0);  // moving at the end: never at rest
+  r = EvaluateOne(within, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("never at rest"), std::string::npos);
+}
+
 TEST(EvaluateExpectationsTest, NoFallSingularityUsesTheMetricWhenPresent) {
   const Scenario s = MakeScenario(ExpectationKind::kNoFallSingularity);
   const Recording rec = MakeRecording();

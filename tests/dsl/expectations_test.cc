@@ -87,6 +87,15 @@ TEST(Expect, AtRestBy) {
   EXPECT_EQ(e.unit, "s");
 }
 
+TEST(Expect, AtRestWithinOfImpact) {
+  const ExpectationSpec e = One("at rest within 2 s of impact");
+  EXPECT_EQ(e.kind, ExpectationKind::kAtRestAfterImpact);
+  EXPECT_DOUBLE_EQ(e.limit, 2.0);
+  EXPECT_EQ(e.unit, "s");
+  EXPECT_NE(dsl_test::Errors(dsl_test::kRobotLine + "expect at rest within 2 s\n").find("error"),
+            std::string::npos);
+}
+
 TEST(Expect, MaxContactForce) {
   const ExpectationSpec e = One("max contact force on R_hand < 400 N");
   EXPECT_EQ(e.kind, ExpectationKind::kMaxContactForceBelow);
