@@ -28,6 +28,8 @@ struct ControllerSpec {
   std::map<std::string, double> task_weights;  ///< Task name → weight.
   int mpc_horizon = 15;
   double mpc_step_s = 0.015;
+  int mpc_replan_ticks = 1;  ///< The preview is planned again every that many control ticks.
+  int mpc_threads = 4;       ///< Threads of the per-contact preview work (1: serial).
   bool impact_anticipation = true;
   SourceLocation where;
   /// `controller external NAME`: a controller the embedding program registered

@@ -10,6 +10,14 @@ namespace ukemi::tasks {
 
 double Task::kv() const { return damping >= 0 ? damping : 2 * std::sqrt(stiffness); }
 
+Eigen::VectorXd Task::DesiredAcceleration(const TaskTerms& t, const Eigen::VectorXd& v) const {
+  // Eq. 3.1: J q̈ + J̇ q̇ = k_p ϑ + k_v (ẋ* − J q̇) + ẍ*.
+  Eigen::VectorXd a = stiffness * t.error - kv() * (t.J * v) - t.JdotV;
+  if (t.target_velocity.size() == a.size()) a += kv() * t.target_velocity;
+  if (t.target_acceleration.size() == a.size()) a += t.target_acceleration;
+  return a;
+}
+
 PostureTask::PostureTask(const RobotModel& model, Eigen::VectorXd target)
     : target_(std::move(target)) {
   if (target_.size() != model.num_joints())
@@ -27,7 +35,12 @@ TaskTerms PostureTask::Evaluate(const RobotModel& model) const {
 }
 
 TaskTerms ComTask::Evaluate(const RobotModel& model) const {
-  return {target_ - model.Com(), model.ComJacobian(), model.ComJdotV()};
+  TaskTerms t{target_ - model.Com(), model.ComJacobian(), model.ComJdotV(), {}, {}};
+  if (!velocity_.isZero() || !acceleration_.isZero()) {
+    t.target_velocity = velocity_;
+    t.target_acceleration = acceleration_;
+  }
+  return t;
 }
 
 PositionTask::PositionTask(std::string frame, Eigen::Vector3d point, Eigen::MatrixXd axes,

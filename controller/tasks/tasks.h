@@ -23,6 +23,9 @@ struct TaskTerms {
   Eigen::VectorXd error;  ///< ϑ = target − current (m).
   Eigen::MatrixXd J;      ///< m × nv.
   Eigen::VectorXd JdotV;  ///< J̇ q̇ (m).
+  /// A trajectory task's reference velocity ẋ* and acceleration ẍ* (m each); empty: a set point
+  /// (ẋ* = ẍ* = 0).
+  Eigen::VectorXd target_velocity, target_acceleration;
 };
 
 class Task {
@@ -39,6 +42,9 @@ class Task {
   /// Per-row weights (the selection matrix S of Eq. 3.1 when 0/1); empty: all 1.
   Eigen::VectorXd dim_weight;
   double kv() const;
+  /// The acceleration the task asks of J q̈ at generalized velocity v (Eq. 3.1, with the
+  /// trajectory's feed-forward when it has one): ẍ* + k_p ϑ + k_v (ẋ* − J v) − J̇ q̇.
+  Eigen::VectorXd DesiredAcceleration(const TaskTerms& t, const Eigen::VectorXd& v) const;
 };
 
 /// Joint posture: ϑ = q* − q over the joints (J selects the joint columns; J̇q̇ = 0).
@@ -56,18 +62,31 @@ class PostureTask final : public Task {
   Eigen::VectorXd target_;
 };
 
-/// Center of mass: ϑ = c* − c (world).
+/// Center of mass: ϑ = c* − c (world); a set point, or a trajectory (c*, ċ*, c̈*) such as the
+/// preview's (Eq. 4.31, chapter 4).
 class ComTask final : public Task {
  public:
   explicit ComTask(Eigen::Vector3d target) : target_(target) {}
   std::string name() const override { return "com"; }
   int dim() const override { return 3; }
   TaskTerms Evaluate(const RobotModel& model) const override;
-  void set_target(const Eigen::Vector3d& c) { target_ = c; }
+  /// A set point (clears the trajectory's velocity and acceleration).
+  void set_target(const Eigen::Vector3d& c) {
+    target_ = c;
+    velocity_.setZero();
+    acceleration_.setZero();
+  }
+  void set_trajectory(const Eigen::Vector3d& c, const Eigen::Vector3d& cd,
+                      const Eigen::Vector3d& cdd) {
+    target_ = c;
+    velocity_ = cd;
+    acceleration_ = cdd;
+  }
   const Eigen::Vector3d& target() const { return target_; }
 
  private:
   Eigen::Vector3d target_;
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero(), acceleration_ = Eigen::Vector3d::Zero();
 };
 
 /// End-effector position of a point of a frame along chosen world axes (the rows of `axes`, e.g.

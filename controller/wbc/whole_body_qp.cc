@@ -131,7 +131,7 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
   for (const tasks::Task* task : tasks) {
     if (task->weight <= 0) continue;
     const tasks::TaskTerms t = task->Evaluate(model);
-    const Eigen::VectorXd a = task->stiffness * t.error - task->kv() * (t.J * v) - t.JdotV;
+    const Eigen::VectorXd a = task->DesiredAcceleration(t, v);
     Eigen::VectorXd w = Eigen::VectorXd::Constant(t.error.size(), task->weight);
     if (task->dim_weight.size() == t.error.size()) w = w.cwiseProduct(task->dim_weight);
     const Eigen::MatrixXd WJ = w.asDiagonal() * t.J;

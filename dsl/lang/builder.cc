@@ -394,6 +394,8 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
       c.task_weights[w->task] = w->weight;
   if (const double* n = s.Get<double>("mpc_horizon")) c.mpc_horizon = static_cast<int>(*n);
   c.mpc_step_s = Si(s, "mpc_step", c.mpc_step_s);
+  if (const double* n = s.Get<double>("mpc_replan")) c.mpc_replan_ticks = static_cast<int>(*n);
+  if (const double* n = s.Get<double>("mpc_threads")) c.mpc_threads = static_cast<int>(*n);
 }
 
 void ScenarioBuilder::ApplySimulate(const Statement& s) {

@@ -314,7 +314,7 @@ std::vector<StatementSpec> MakeGrammar() {
       "controller STRATEGY|external NAME [period 5 ms] "
       "[detect tilt > 15 deg | com > 0.05 m | capture > 0.02 m | freefall [< 0.3 g]] "
       "[landing on|off] [weight TASK W] [qp goldfarb_idnani|alglib] "
-      "[mpc horizon 15 step 15 ms] [anticipation on|off]");
+      "[mpc horizon 15 step 15 ms] [mpc replan 1] [mpc threads 4] [anticipation on|off]");
   SetPositional(controller,
                 Positional("strategy", Of(ValueType::kName, "the strategy"), "STRATEGY"), false);
   ClauseSpec weight =
@@ -340,6 +340,11 @@ std::vector<StatementSpec> MakeGrammar() {
              "mpc step 15 ms"),
       Clause("step", "mpc_step", Quantity(kDuration, Range::kPositive, "the MPC step"),
              "step 15 ms"),
+      Clause("mpc replan", "mpc_replan",
+             Of(ValueType::kInteger, "the ticks between two previews", Range::kPositive),
+             "mpc replan 1"),
+      Clause("mpc threads", "mpc_threads",
+             Of(ValueType::kInteger, "the preview's threads", Range::kPositive), "mpc threads 4"),
       Clause("anticipation", "anticipation", Of(ValueType::kSwitch, "anticipation"),
              "anticipation on|off"),
   };

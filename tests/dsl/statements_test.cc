@@ -351,13 +351,16 @@ TEST(Controller, LandingWeightsMpcAnticipation) {
   const ControllerSpec c =
       MustParse(
           "controller landing off weight posture 0.1 weight com 10 mpc horizon 20 step 10 ms "
-          "anticipation off\n")
+          "mpc replan 3 mpc threads 1 anticipation off\n")
           .controller;
   EXPECT_FALSE(c.landing_search);
   EXPECT_EQ(c.task_weights.at("posture"), 0.1);
   EXPECT_EQ(c.task_weights.at("com"), 10);
   EXPECT_EQ(c.mpc_horizon, 20);
   EXPECT_DOUBLE_EQ(c.mpc_step_s, 0.01);
+  EXPECT_EQ(c.mpc_replan_ticks, 3);
+  EXPECT_EQ(c.mpc_threads, 1);
+  EXPECT_EQ(MustParse("controller stiff\n").controller.mpc_threads, 4);
   EXPECT_FALSE(c.impact_anticipation);
   EXPECT_DOUBLE_EQ(MustParse("controller mpc step 20 ms\n").controller.mpc_step_s, 0.02);
 }

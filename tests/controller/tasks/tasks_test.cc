@@ -176,5 +176,40 @@ TEST(VectorOrientationTask, ErrorIsZeroWhenAligned) {
   EXPECT_NEAR(turned.Evaluate(world.model()).error.norm(), std::sqrt(2.0), 1e-9);
 }
 
+TEST(Task, DesiredAccelerationOfASetPointAndOfATrajectory) {
+  // Eq. 3.1 on hand-built terms: k_p ϑ − k_v J v − J̇q̇, plus k_v ẋ* + ẍ* for a trajectory.
+  tasks::ComTask task(Eigen::Vector3d::Zero());
+  task.stiffness = 4;  // k_v = 2√k_p = 4
+  tasks::TaskTerms t;
+  t.error = Eigen::Vector3d(1, 0, -1);
+  t.J = Eigen::Matrix3d::Identity();
+  t.JdotV = Eigen::Vector3d(0.5, 0, 0);
+  const Eigen::Vector3d v(0, 2, 0);
+  EXPECT_TRUE(task.DesiredAcceleration(t, v).isApprox(Eigen::Vector3d(3.5, -8, -4)));
+  t.target_velocity = Eigen::Vector3d(0, 2, 1);  // tracking the velocity cancels the damping
+  t.target_acceleration = Eigen::Vector3d(0, 0, -9.81);
+  EXPECT_TRUE(task.DesiredAcceleration(t, v).isApprox(Eigen::Vector3d(3.5, 0, -9.81)));
+}
+
+TEST(ComTask, TrajectoryReachesTheTermsAndASetPointClearsIt) {
+  const RobotDescription robot = LoadUrdf(test::Hrp4likeUrdf());
+  WorldSpec spec;
+  spec.robot.ground_clearance.reset();
+  spec.robot.base_position = Eigen::Vector3d(0, 0, 1);
+  World world(robot, spec);
+  tasks::ComTask task(Eigen::Vector3d::Zero());
+  task.set_trajectory(Eigen::Vector3d(0.1, 0, 0.7), Eigen::Vector3d(0.2, 0, 0),
+                      Eigen::Vector3d(0, 0, -1));
+  tasks::TaskTerms t = task.Evaluate(world.model());
+  EXPECT_TRUE(t.error.isApprox(Eigen::Vector3d(0.1, 0, 0.7) - world.model().Com()));
+  ASSERT_EQ(t.target_velocity.size(), 3);
+  EXPECT_TRUE(t.target_velocity.isApprox(Eigen::Vector3d(0.2, 0, 0)));
+  EXPECT_TRUE(t.target_acceleration.isApprox(Eigen::Vector3d(0, 0, -1)));
+  task.set_target(Eigen::Vector3d(0.1, 0, 0.7));
+  t = task.Evaluate(world.model());
+  EXPECT_EQ(t.target_velocity.size(), 0);
+  EXPECT_EQ(t.target_acceleration.size(), 0);
+}
+
 }  // namespace
 }  // namespace ukemi
