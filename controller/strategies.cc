@@ -5,15 +5,15 @@
 namespace ukemi {
 
 const std::vector<std::string>& KnownStrategies() {
-  // Gain strategies of thesis §3.4 and the preview controller of chapter 4 join this list as
-  // they are built (controller issues).
-  static const std::vector<std::string> kNames = {"none", "stiff", "oneshot", "zero", "adaptive"};
+  // The gain strategies of thesis §3.4 and the preview controller of chapter 4.
+  static const std::vector<std::string> kNames = {"none", "stiff",    "oneshot",
+                                                  "zero", "adaptive", "adaptive_mpc"};
   return kNames;
 }
 
 bool StrategyDetectsFalls(const std::string& strategy) {
   return strategy == "stiff" || strategy == "oneshot" || strategy == "zero" ||
-         strategy == "adaptive";
+         strategy == "adaptive" || strategy == "adaptive_mpc";
 }
 
 std::string DescribeStrategy(const std::string& strategy) {
@@ -35,6 +35,11 @@ std::string DescribeStrategy(const std::string& strategy) {
   if (strategy == "adaptive")
     return "adaptive: zero gains just before each landing limb's impact, then the adaptive-gain QP "
            "(Eq. 3.22-3.26) chooses its joints' K and B; gains ramp back at rest (§3.3, §3.5)";
+  if (strategy == "adaptive_mpc")
+    return "adaptive_mpc: adaptive, and after the impact a preview (torque-limited force "
+           "polytopes per limb, a force-distribution QP, one LMPC per contact; thesis chapter 4) "
+           "gives the CoM trajectory the adaptive-gain QP tracks until the CoM is slower than "
+           "1 cm/s";
   return strategy + ": unknown";
 }
 

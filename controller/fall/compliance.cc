@@ -18,6 +18,7 @@ std::optional<GainStrategy> ParseGainStrategy(const std::string& name) {
   if (name == "oneshot") return GainStrategy::kOneShot;
   if (name == "zero") return GainStrategy::kZero;
   if (name == "adaptive") return GainStrategy::kAdaptive;
+  if (name == "adaptive_mpc") return GainStrategy::kAdaptiveMpc;
   return std::nullopt;
 }
 
@@ -31,6 +32,8 @@ const char* ToString(GainStrategy g) {
       return "zero";
     case GainStrategy::kAdaptive:
       return "adaptive";
+    case GainStrategy::kAdaptiveMpc:
+      return "adaptive_mpc";
   }
   return "?";
 }
@@ -45,7 +48,8 @@ void FallController::InitCompliance(const RobotModel& model) {
       if (!std::binary_search(torso.begin(), torso.end(), j)) own.push_back(j);
     limb_joints_[name] = std::move(own);
   }
-  if (config_.gains != GainStrategy::kAdaptive) return;
+  if (!UsesAdaptiveQp(config_.gains)) return;
+  InitPreview();
   gains::AdaptiveQpSettings a;
   a.dt = config_.period_s;
   adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
@@ -99,7 +103,9 @@ void FallController::ComplyLanded(const SensorReadings& s, const RobotModel& mod
       if (q_impact_.size() == q.size()) q_impact_(j) = q(j);
     }
   }
-  if (config_.gains == GainStrategy::kAdaptive && !landed_.empty()) SolveAdaptive(s, model, cmd);
+  if (!UsesAdaptiveQp(config_.gains) || landed_.empty()) return;
+  if (phase_enum_ == Phase::kImpact) PlanPreview(s, model);  // adaptive_mpc only.
+  SolveAdaptive(s, model, cmd);
 }
 
 void FallController::SolveAdaptive(const SensorReadings& s, const RobotModel& model,
@@ -109,6 +115,7 @@ void FallController::SolveAdaptive(const SensorReadings& s, const RobotModel& mo
   std::vector<int> selected;
   for (const auto& name : landed_)
     for (int j : limb_joints_.at(name)) selected.push_back(j);
+  for (int j : PreviewJoints()) selected.push_back(j);  // The planned feet comply too (§4.4).
   std::sort(selected.begin(), selected.end());
   selected.erase(std::unique(selected.begin(), selected.end()), selected.end());
   if (selected.empty()) return;
@@ -118,8 +125,13 @@ void FallController::SolveAdaptive(const SensorReadings& s, const RobotModel& mo
     hold_->stiffness = config_.hold_stiffness;
   }
   hold_->set_target(q_ref_);
-  AdaptiveGainStep(*adaptive_, *adaptive_solver_, model, {hold_.get()}, SupportContacts(s, model),
-                   selected, q_ref_, s.t, tick_ % 10 == 0 ? config_.qp_dump_dir : "", cmd, log_);
+  std::vector<const tasks::Task*> tasks = {hold_.get()};
+  if (const tasks::Task* com = TrackPreview(s.t)) {  // §4.4: CoM trajectory, low posture weight.
+    tasks.push_back(com);
+    hold_->weight = config_.preview_posture_weight;
+  }
+  AdaptiveGainStep(*adaptive_, *adaptive_solver_, model, tasks, SupportContacts(s, model), selected,
+                   q_ref_, s.t, tick_ % 10 == 0 ? config_.qp_dump_dir : "", cmd, log_);
 }
 
 void FallController::RampBack(double t, const RobotModel& model, ServoCommand& cmd) {

@@ -92,7 +92,9 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
   if (!solver_)
     throw std::invalid_argument("FallController: unknown QP backend '" + config_.qp_backend + "'");
   collisions_ = robot_.CollisionPairs();
-  InitCompliance(model);
+  log_.series_names = {"time_to_impact_s", "fall_direction_x", "fall_direction_y", "qp_solve_ms",
+                       "qp_ok"};
+  InitCompliance(model);  // adaptive_mpc adds its series.
   airborne_arm_joint_.assign(model.joint_names().size(), 0);
   for (int side = 0; side < 2; ++side)
     for (const auto& j : robot_.arm_joints[side]) {
@@ -102,8 +104,6 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
     }
   safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
   log_.qp_backend = solver_->name();
-  log_.series_names = {"time_to_impact_s", "fall_direction_x", "fall_direction_y", "qp_solve_ms",
-                       "qp_ok"};
 
   // Arm workspaces (§3.2.1): wrist points over the arm joints' ranges, in the torso frame,
   // sampled once from the initial configuration (deterministic seed).
@@ -244,6 +244,7 @@ void FallController::Log(const SensorReadings& s) {
   log_.values.push_back(falling ? last_df_.y() : kNaN);
   log_.values.push_back(falling ? last_solve_ms_ : kNaN);
   log_.values.push_back(falling ? last_status_ : kNaN);
+  LogPreview(s, log_.values);
 }
 
 void FallController::Tick(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {

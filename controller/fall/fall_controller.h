@@ -26,6 +26,7 @@
 #include "controller/gains/adaptive_qp.h"
 #include "controller/landing/search.h"
 #include "controller/landing/workspace.h"
+#include "controller/preview/preview.h"
 #include "controller/qp/qp.h"
 #include "controller/robot/fall_robot.h"
 #include "controller/tasks/tasks.h"
@@ -48,10 +49,16 @@ enum class GainStrategy {
   kOneShot,   ///< P ÷ 1000, D ÷ 100 from 2–3 ticks before the predicted impact (§2.4).
   kZero,      ///< K = B = 0 from 2–3 ticks before the predicted impact.
   kAdaptive,  ///< Zero before the impact, then the adaptive-gain QP (Eq. 3.22–3.26).
+  /// kAdaptive whose QP tracks the preview's CoM trajectory (chapter 4, controller/preview).
+  kAdaptiveMpc,
 };
-/// "stiff", "oneshot", "zero", "adaptive"; nullopt for another name.
+/// "stiff", "oneshot", "zero", "adaptive", "adaptive_mpc"; nullopt for another name.
 std::optional<GainStrategy> ParseGainStrategy(const std::string& name);
 const char* ToString(GainStrategy g);
+/// adaptive and adaptive_mpc: the adaptive-gain QP runs after the impact.
+inline bool UsesAdaptiveQp(GainStrategy g) {
+  return g == GainStrategy::kAdaptive || g == GainStrategy::kAdaptiveMpc;
+}
 
 struct FallControllerConfig {
   GainStrategy gains = GainStrategy::kStiff;
@@ -79,6 +86,15 @@ struct FallControllerConfig {
   double line_clearance = 0.4, min_elbow_flexion = 0.3, buttock_offset = 0.05;
   /// After the first impact, the hands still in the air keep reshaping this long [s].
   double reshape_after_impact_s = 0.3;
+  /// adaptive_mpc's preview (chapter 4): LMPC steps N and step T (§4.4: 15 and 15 ms), the
+  /// ticks between two plans, the threads of the per-contact work (1: serial; Fig. 4.3).
+  int preview_horizon = 15;
+  double preview_step_s = 0.015;
+  int preview_replan_ticks = 1;
+  int preview_threads = 4;
+  /// The adaptive QP's CoM trajectory task (weight, k_p) and, once a plan exists, the weight of
+  /// its posture task ("relatively low", §4.4).
+  double preview_com_weight = 100, preview_com_stiffness = 50, preview_posture_weight = 1;
   double rest_speed = 0.01;  ///< [m/s] (§3.5.2).
   double rest_hold_s = 0.1;
   std::string qp_dump_dir;  ///< Dump every 10th QP here (fixtures); empty: none.
@@ -118,6 +134,14 @@ class FallController final : public ControlHook {
   void ComplyLanded(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   void SolveAdaptive(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   void RampBack(double t, const RobotModel& model, ServoCommand& cmd);
+  // adaptive_mpc's preview (preview_step.cc).
+  void InitPreview();
+  std::vector<preview::PreviewContact> PreviewContacts(const SensorReadings& s,
+                                                       const RobotModel& model) const;
+  void PlanPreview(const SensorReadings& s, const RobotModel& model);
+  std::vector<int> PreviewJoints() const;     ///< The planned limbs' joints.
+  const tasks::Task* TrackPreview(double t);  ///< The CoM trajectory task at t; null: no plan.
+  void LogPreview(const SensorReadings& s, std::vector<double>& values) const;
   bool HandsInTheAir(double t) const;
   bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
@@ -167,10 +191,8 @@ class FallController final : public ControlHook {
   bool landing_valid_ = false;
   double landing_time_ = 0;
   int tick_ = 0;
-  std::set<std::string> measured_;
-  std::map<std::string, std::pair<double, Eigen::Vector3d>>
-      limb_history_;  ///< Last (t, p) per limb.  ///< Limbs whose impact singularity angle is
-                      ///< measured.
+  std::set<std::string> measured_;  ///< Limbs whose impact singularity angle is measured.
+  std::map<std::string, std::pair<double, Eigen::Vector3d>> limb_history_;  ///< Last (t, p).
 
   // Compliance.
   std::map<std::string, std::vector<int>> limb_joints_;  ///< The limb's own joints (indices).
@@ -183,6 +205,15 @@ class FallController final : public ControlHook {
   Eigen::VectorXd K_rest_, B_rest_;
   detection::ImpactPrediction prediction_;
   std::vector<std::string> prediction_names_;
+
+  // Preview (adaptive_mpc).
+  std::unique_ptr<preview::Preview> preview_;
+  std::unique_ptr<tasks::ComTask> com_track_;
+  std::unique_ptr<preview::PreviewPlan> plan_;        ///< The plan tracked (last successful).
+  std::optional<preview::PreviewPlan> last_preview_;  ///< The last attempt (logged).
+  double plan_time_ = 0;
+  int plan_tick_ = 0, preview_failures_ = 0;
+  std::vector<double> preview_ms_;
 
   // Log.
   ControllerLog log_;

@@ -29,7 +29,7 @@ bool PostImpactHook::ImpactDetected(const SensorReadings& s) const {
 }
 
 void PostImpactHook::Comply(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {
-  if (config_.gains != GainStrategy::kAdaptive) return;  // oneshot, zero: set at the impact.
+  if (!UsesAdaptiveQp(config_.gains)) return;  // oneshot, zero: set at the impact.
   // Eq. 3.22–3.26 over every joint, no contact; the hold posture task keeps the joints near
   // q_ref (the thesis's high-weight posture task in place of joint-limit rows).
   std::vector<int> selected(static_cast<size_t>(model.num_joints()));

@@ -91,6 +91,10 @@ void GoldfarbIdnaniSolver::Reset() {
 
 double GoldfarbIdnaniSolver::Tolerance(int row) const { return tolerance_[row]; }
 
+double GoldfarbIdnaniSolver::DegenerateTolerance(int row) const {
+  return tolerance_[row] * (options_.degenerate_tolerance / options_.feasibility_tolerance);
+}
+
 double GoldfarbIdnaniSolver::Slack(const QpProblem& p, int row, int8_t side) const {
   double ax;
   if (row < m_eq_) {
@@ -386,6 +390,15 @@ QpStatus GoldfarbIdnaniSolver::Iterate(const QpProblem& p) {
       if (iterations_ >= max_iterations_) return QpStatus::kMaxIterations;
       ComputeD(p, best_row, best_side);
       const bool independent = StepDirections(/*need_r=*/true);
+      if (!independent && multiplier == 0 &&
+          best_violation * row_norm_[best_row] <= DegenerateTolerance(best_row)) {
+        // A combination of the active constraints, violated by round-off only: on a degenerate
+        // problem (the FDQP: many α ≥ 0 active at a vertex of its feasible set) the dual step
+        // would release active constraints to add it, or find none and call the problem
+        // infeasible. Nothing has moved yet (multiplier 0): it is left out of this solve.
+        state_[best_row] = kRedundant;
+        break;
+      }
       // Dual step length t1: the first active inequality whose multiplier would go negative.
       double t1 = kInf;
       int drop = -1;
@@ -544,6 +557,13 @@ QpResult GoldfarbIdnaniSolver::SolveOrThrow(const QpProblem& p) {
       last_warm_started_ = true;
     }
     status = Iterate(p);
+    if (attempt == 0 && status != QpStatus::kOptimal) {
+      // A warm start that ends anywhere but at the optimum (round-off accumulated along a
+      // degenerate path) gets one cold retry before the failure is reported.
+      last_warm_started_ = false;
+      iterations_ = 0;
+      continue;
+    }
     break;
   }
   if (status == QpStatus::kOptimal) {

@@ -32,6 +32,10 @@ class GoldfarbIdnaniSolver final : public QpSolver {
     /// A new constraint is linearly dependent on the active set when the part of Jᵀa outside
     /// the active span is smaller than this × |Jᵀa|.
     double dependence_tolerance = 1e-10;
+    /// A violated constraint that depends on the active set and is violated by at most this ×
+    /// max(1, |side|) is round-off on a degenerate problem: it is left out of that solve
+    /// instead of releasing active constraints for it (or calling the problem infeasible).
+    double degenerate_tolerance = 1e-7;
     /// Start from the previous solve's active set when the shape (n and row counts) is the same.
     bool warm_start = true;
     /// Add a constraint with one Householder reflection of J's free columns instead of a
@@ -78,7 +82,8 @@ class GoldfarbIdnaniSolver final : public QpSolver {
   void ComputeD(const QpProblem& p, int row, int8_t side);       // d = Jᵀa (sign of the side).
   double Slack(const QpProblem& p, int row, int8_t side) const;  // aᵀx − b (< 0: violated).
   double Tolerance(int row) const;
-  bool StepDirections(bool need_r);  // z, r from d; false when a is dependent (z = 0).
+  double DegenerateTolerance(int row) const;  ///< degenerate_tolerance × max(1, |side|).
+  bool StepDirections(bool need_r);           // z, r from d; false when a is dependent (z = 0).
   void AddToActiveSet(int row, int8_t side, double multiplier);
   void DropFromActiveSet(int position);
   void UpdateMultipliers(double t);

@@ -17,9 +17,12 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   const std::optional<fall::GainStrategy> gains = fall::ParseGainStrategy(spec.strategy);
   if (!gains)
     throw InputError(spec.where, "strategy '" + spec.strategy + "' cannot be run by this build",
-                     "use none, stiff, oneshot, zero or adaptive");
+                     "use none, stiff, oneshot, zero, adaptive or adaptive_mpc");
   const std::string file = fall::FindFallRobotFile(scenario.world.robot.urdf_path, robot_dirs);
-  if (file.empty() && *gains != fall::GainStrategy::kStiff) {
+  // adaptive_mpc's preview needs the limbs (hands, feet) the robot-side file names.
+  const bool needs_limbs =
+      *gains == fall::GainStrategy::kStiff || *gains == fall::GainStrategy::kAdaptiveMpc;
+  if (file.empty() && !needs_limbs) {
     // No landing limbs to reshape: the post-impact part alone (thesis §3.4's pendulum).
     fall::PostImpactConfig post;
     post.gains = *gains;
@@ -44,6 +47,10 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.gravity = Eigen::Vector3d(0, 0, -scenario.world.sim.gravity);
   config.period_s = spec.period_s;
   config.landing_search = spec.landing_search;
+  config.preview_horizon = spec.mpc_horizon;
+  config.preview_step_s = spec.mpc_step_s;
+  config.preview_replan_ticks = spec.mpc_replan_ticks;
+  config.preview_threads = spec.mpc_threads;
   for (const auto& [task, weight] : spec.task_weights) {
     if (fall::SetFallWeight(config.weights, task, weight)) continue;
     std::string names;

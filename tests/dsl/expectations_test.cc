@@ -40,7 +40,7 @@ TEST(Expect, ForUnknownStrategyIsAnError) {
             R"(t.fall:2:27: error: unknown strategy 'stif'
   expect at rest by 1 s for stif
                             ^~~~
-  hint: did you mean 'stiff'? strategies: none, stiff, oneshot, zero, adaptive
+  hint: did you mean 'stiff'? strategies: none, stiff, oneshot, zero, adaptive, adaptive_mpc
 )");
   EXPECT_NE(dsl_test::Errors(dsl_test::kRobotLine + "expect at rest by 1 s for\n").find("expected a strategy name after 'for'"),
             std::string::npos);

@@ -1,0 +1,172 @@
+#include "controller/preview/force_distribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ukemi::preview {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+int Find(const FdqpInput& input, const std::string& name) {
+  for (size_t c = 0; c < input.contacts.size(); ++c) {
+    if (input.contacts[c].name == name) return static_cast<int>(c);
+  }
+  return -1;
+}
+
+bool InputValid(const FdqpInput& in, const FdqpSettings& s) {
+  if (in.contacts.empty() || !(in.mass > 0) || !std::isfinite(in.mass) || !in.gravity.allFinite() ||
+      !in.velocity.allFinite()) {
+    return false;
+  }
+  for (const ContactPolytope& c : in.contacts) {
+    if (c.vertices.cols() == 0 || !c.vertices.allFinite()) return false;
+  }
+  const double w[] = {s.k_weight, s.gravity_balance_weight, s.momentum_balance_weight,
+                      s.regularization, s.k_regularization};
+  for (double x : w) {
+    if (!(x >= 0) || !std::isfinite(x)) return false;
+  }
+  return s.regularization > 0 && s.k_regularization > 0;
+}
+
+// H += 2w DᵀD, D = [.. +v_a .. −v_b ..] on the columns of the block starting at `block`
+// (‖f_a − f_b‖², Eq. 4.23).
+void AddBalance(const FdqpInput& in, const FdqpLayout& layout, int block, double w, int a, int b,
+                Eigen::MatrixXd& H) {
+  if (a < 0 || b < 0 || a == b || w == 0) return;
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(3, layout.size());
+  const auto& va = in.contacts[a].vertices;
+  const auto& vb = in.contacts[b].vertices;
+  D.middleCols(block + layout.offset[a], va.cols()) = va;
+  D.middleCols(block + layout.offset[b], vb.cols()) -= vb;
+  H.noalias() += 2 * w * D.transpose() * D;
+}
+
+}  // namespace
+
+qp::QpProblem BuildFdqp(const FdqpInput& in, const FdqpSettings& s, FdqpLayout* layout_out,
+                        bool* valid) {
+  if (valid) *valid = false;
+  if (!InputValid(in, s)) return {};
+  FdqpLayout layout;
+  for (const ContactPolytope& c : in.contacts) {
+    layout.offset.push_back(layout.vertices);
+    layout.vertices += static_cast<int>(c.vertices.cols());
+  }
+  layout.with_momentum = in.velocity.norm() >= s.min_velocity;
+  const int n = layout.size(), V = layout.vertices, nc = static_cast<int>(in.contacts.size());
+
+  qp::QpProblem p;
+  p.H = Eigen::MatrixXd::Zero(n, n);
+  p.g = Eigen::VectorXd::Zero(n);
+  p.H.diagonal().head(layout.with_momentum ? 2 * V : V).setConstant(s.regularization);
+  for (const auto& [a, b] : s.gravity_pairs) {
+    AddBalance(in, layout, 0, s.gravity_balance_weight, Find(in, a), Find(in, b), p.H);
+  }
+  if (layout.with_momentum) {
+    for (const auto& [a, b] : s.momentum_pairs) {
+      AddBalance(in, layout, V, s.momentum_balance_weight, Find(in, a), Find(in, b), p.H);
+    }
+    p.H(layout.k(), layout.k()) = s.k_regularization;
+    p.g[layout.k()] = -s.k_weight;  // Maximize k (Eq. 4.23, third term).
+  }
+
+  // Eq. 4.17 (rows 0..2) and 4.18 (rows 3..5).
+  p.A_eq = Eigen::MatrixXd::Zero(layout.with_momentum ? 6 : 3, n);
+  p.b_eq = Eigen::VectorXd::Zero(p.A_eq.rows());
+  for (int c = 0; c < nc; ++c) {
+    const auto& v = in.contacts[c].vertices;
+    p.A_eq.block(0, layout.alpha_g(c), 3, v.cols()) = v;
+    if (layout.with_momentum) p.A_eq.block(3, layout.alpha_a(c), 3, v.cols()) = v;
+  }
+  p.b_eq.head(3) = -in.mass * in.gravity;
+  if (layout.with_momentum) p.A_eq.block(3, layout.k(), 3, 1) = in.mass * in.velocity;
+
+  // Eq. 4.19, one row per contact.
+  p.C = Eigen::MatrixXd::Zero(nc, n);
+  for (int c = 0; c < nc; ++c) {
+    const int nv = static_cast<int>(in.contacts[c].vertices.cols());
+    p.C.block(c, layout.alpha_g(c), 1, nv).setOnes();
+    if (layout.with_momentum) p.C.block(c, layout.alpha_a(c), 1, nv).setOnes();
+  }
+  p.c_lower = Eigen::VectorXd::Constant(nc, -kInf);
+  p.c_upper = Eigen::VectorXd::Ones(nc);
+
+  // Eq. 4.20–4.22 (α ≤ 1 is implied by 4.19: no upper bounds).
+  p.x_lower = Eigen::VectorXd::Zero(n);
+  p.x_upper = Eigen::VectorXd::Constant(n, kInf);
+
+  if (layout_out) *layout_out = layout;
+  if (valid) *valid = true;
+  return p;
+}
+
+FdqpResult ReadFdqpSolution(const FdqpInput& in, const FdqpSettings& s, const FdqpLayout& layout,
+                            const Eigen::VectorXd& z) {
+  FdqpResult out;
+  out.status = qp::QpStatus::kOptimal;
+  const int nc = static_cast<int>(in.contacts.size());
+  const double share = 1.0 / nc;
+  out.k = layout.with_momentum ? std::max(z[layout.k()], 0.0) : 0.0;
+  out.momentum_split = layout.with_momentum && out.k > s.min_k;
+  for (int c = 0; c < nc; ++c) {
+    const ContactPolytope& contact = in.contacts[c];
+    const int nv = static_cast<int>(contact.vertices.cols());
+    ContactShare cs;
+    cs.name = contact.name;
+    cs.alpha_g = z.segment(layout.alpha_g(c), nv);
+    cs.alpha_a = layout.with_momentum ? z.segment(layout.alpha_a(c), nv).eval()
+                                      : Eigen::VectorXd::Zero(nv).eval();
+    cs.gravity_force = contact.vertices * cs.alpha_g;
+    cs.momentum_force = contact.vertices * cs.alpha_a;
+    cs.gravity = -cs.gravity_force / in.mass;                                           // Eq. 4.24.
+    cs.velocity = out.momentum_split ? (-cs.momentum_force / (out.k * in.mass)).eval()  // Eq. 4.25.
+                                     : (share * in.velocity).eval();
+    out.contacts.push_back(std::move(cs));
+  }
+  return out;
+}
+
+FdqpResult SolveFdqp(const FdqpInput& in, const FdqpSettings& s, qp::QpSolver& solver) {
+  FdqpLayout layout;
+  bool valid = false;
+  const qp::QpProblem p = BuildFdqp(in, s, &layout, &valid);
+  FdqpResult out;
+  qp::QpResult r;
+  if (!valid) {
+    out.status = qp::QpStatus::kInvalidProblem;
+  } else {
+    r = solver.Solve(p);
+    if (r.ok() && r.x.size() == layout.size() && r.x.allFinite()) {
+      out = ReadFdqpSolution(in, s, layout, r.x);
+      out.objective = r.objective;
+    } else {
+      out.status = r.ok() ? qp::QpStatus::kNumericalError : r.status;
+    }
+    out.iterations = r.iterations;
+    out.solve_time_ms = r.solve_time_ms;
+  }
+  if (!out.ok()) {
+    // Finite placeholders (see the header).
+    out.k = 0;
+    out.momentum_split = false;
+    out.contacts.clear();
+    const double share = in.contacts.empty() ? 0.0 : 1.0 / in.contacts.size();
+    for (const ContactPolytope& contact : in.contacts) {
+      ContactShare cs;
+      cs.name = contact.name;
+      const Eigen::Index nv = contact.vertices.cols();
+      cs.alpha_g = Eigen::VectorXd::Zero(nv);
+      cs.alpha_a = Eigen::VectorXd::Zero(nv);
+      if (in.gravity.allFinite()) cs.gravity = share * in.gravity;
+      if (in.velocity.allFinite()) cs.velocity = share * in.velocity;
+      out.contacts.push_back(std::move(cs));
+    }
+  }
+  return out;
+}
+
+}  // namespace ukemi::preview

@@ -1,0 +1,456 @@
+// The pure geometry of controller/polytopes (thesis Eq. 4.6–4.8, Appendix A):
+//   - a full-rank 3-joint box image is a parallelepiped with known vertices and facet planes;
+//   - a planar 2-link arm's image in 3-D is a flat parallelogram (dimension 2, slab rows);
+//   - random boxes: H and V agree, the hull holds every corner, and the counts are those of a
+//     generic 3-D zonotope (n² − n + 2 vertices, n(n − 1) facets);
+//   - rank 2, 1, 0 maps: dimension, vertices and H-rep right, no throw;
+//   - the friction pyramid, and its intersection with box images (straddling, outside: empty,
+//     touching at the apex: a point) against a closed form and a brute-force vertex enumeration.
+#include "controller/polytopes/polytope.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace ukemi::polytopes {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double Scale(const Eigen::Matrix3Xd& v) { return std::max(1.0, v.colwise().norm().maxCoeff()); }
+
+// Every expected point is a column of `actual` (to tol) and the counts match.
+void ExpectSameVertices(const Eigen::Matrix3Xd& actual,
+                        const std::vector<Eigen::Vector3d>& expected, double tol) {
+  ASSERT_EQ(actual.cols(), static_cast<Eigen::Index>(expected.size()));
+  for (const auto& e : expected) {
+    double best = kInf;
+    for (Eigen::Index i = 0; i < actual.cols(); ++i)
+      best = std::min(best, (actual.col(i) - e).norm());
+    EXPECT_LT(best, tol) << "missing vertex " << e.transpose();
+  }
+}
+
+// Every expected row (g, h) is a row of H.
+void ExpectHasRow(const HRep& H, const Eigen::Vector3d& g, double h, double tol) {
+  bool found = false;
+  for (int k = 0; k < H.rows(); ++k)
+    found = found || ((H.G.row(k).transpose() - g).norm() < tol && std::abs(H.h(k) - h) < tol);
+  EXPECT_TRUE(found) << "missing row " << g.transpose() << " <= " << h;
+}
+
+// H and V agree: unit rows, every vertex inside every row, every row tight on `min_tight`
+// vertices; for a solid, each face loop is tight on its row.
+void ExpectConsistent(const Polytope& p, int min_tight = 3) {
+  ASSERT_TRUE(p.ok());
+  const double tol = 1e-9 * Scale(p.vertices);
+  for (int k = 0; k < p.H.rows(); ++k) {
+    EXPECT_NEAR(p.H.G.row(k).norm(), 1.0, 1e-12);
+    const Eigen::VectorXd s = p.vertices.transpose() * p.H.G.row(k).transpose();
+    EXPECT_LE(s.maxCoeff() - p.H.h(k), tol) << "row " << k;
+    int tight = 0;
+    for (Eigen::Index i = 0; i < s.size(); ++i)
+      if (std::abs(s(i) - p.H.h(k)) <= tol) ++tight;
+    EXPECT_GE(tight, std::min(min_tight, p.num_vertices())) << "row " << k;
+  }
+  if (p.dimension == 3) {
+    ASSERT_EQ(p.faces.size(), static_cast<std::size_t>(p.H.rows()));
+    for (std::size_t f = 0; f < p.faces.size(); ++f) {
+      EXPECT_GE(p.faces[f].size(), 3u);
+      for (int i : p.faces[f])
+        EXPECT_NEAR(p.H.G.row(static_cast<Eigen::Index>(f)).dot(p.vertices.col(i)),
+                    p.H.h(static_cast<Eigen::Index>(f)), tol);
+    }
+  }
+}
+
+std::vector<Eigen::Vector3d> Corners(const Eigen::Matrix3Xd& C, const Eigen::Vector3d& d,
+                                     const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  const Eigen::Matrix3Xd m = BoxImageCorners(C, d, lo, hi);
+  std::vector<Eigen::Vector3d> out;
+  for (Eigen::Index i = 0; i < m.cols(); ++i) out.push_back(m.col(i));
+  return out;
+}
+
+// Brute-force vertex enumeration of {G f ≤ h}: every feasible intersection of three
+// independent planes, deduplicated.
+std::vector<Eigen::Vector3d> BruteForceVertices(const HRep& H, double tol) {
+  std::vector<Eigen::Vector3d> out;
+  for (int a = 0; a < H.rows(); ++a)
+    for (int b = a + 1; b < H.rows(); ++b)
+      for (int c = b + 1; c < H.rows(); ++c) {
+        Eigen::Matrix3d M;
+        M << H.G.row(a), H.G.row(b), H.G.row(c);
+        const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
+        if (std::abs(M.determinant()) < 1e-9) continue;
+        const Eigen::Vector3d x = lu.solve(Eigen::Vector3d(H.h(a), H.h(b), H.h(c)));
+        if (H.MaxViolation(x) > tol) continue;
+        bool seen = false;
+        for (const auto& y : out) seen = seen || (x - y).norm() < 1e3 * tol;
+        if (!seen) out.push_back(x);
+      }
+  return out;
+}
+
+TEST(BoxImage, FullRankThreeJointsIsTheParallelepiped) {
+  Eigen::Matrix3d C;
+  C << 2.0, 0.5, 0.0, 0.3, 1.0, 0.2, 0.0, -0.4, 1.5;
+  const Eigen::Vector3d d(1.0, -2.0, 3.0);
+  const Eigen::Vector3d lo(-1.0, -2.0, -0.5), hi(2.0, 1.0, 0.5);
+  const Polytope p = BoxImage(C, d, lo, hi);
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.dimension, 3);
+  ExpectSameVertices(p.vertices, Corners(C, d, lo, hi), 1e-12);
+  // τ = C⁻¹ (f − d) in the box: the facets are the rows of C⁻¹, normalized.
+  const Eigen::Matrix3d Ci = C.inverse();
+  ASSERT_EQ(p.H.rows(), 6);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d r = Ci.row(i).transpose();
+    const double len = r.norm();
+    ExpectHasRow(p.H, r / len, (hi(i) + r.dot(d)) / len, 1e-9);
+    ExpectHasRow(p.H, -r / len, (-lo(i) - r.dot(d)) / len, 1e-9);
+  }
+  for (const auto& f : p.faces) EXPECT_EQ(f.size(), 4u);
+  ExpectConsistent(p, 4);
+}
+
+TEST(BoxImage, PlanarTwoLinkArmIsAFlatParallelogram) {
+  // Statics of a planar arm (links 0.3 m, 0.25 m at q = (0.4, 1.1) rad): F = −J⁻ᵀ τ + d in the
+  // arm's plane z = 0.7, the vertices are the four images of (±τ̄₁, ±τ̄₂).
+  const double l1 = 0.3, l2 = 0.25, q1 = 0.4, q12 = 0.4 + 1.1;
+  Eigen::Matrix2d J;
+  J << -l1 * std::sin(q1) - l2 * std::sin(q12), -l2 * std::sin(q12),
+      l1 * std::cos(q1) + l2 * std::cos(q12), l2 * std::cos(q12);
+  Eigen::Matrix<double, 3, 2> C = Eigen::Matrix<double, 3, 2>::Zero();
+  C.topRows<2>() = -J.transpose().inverse();
+  const Eigen::Vector3d d(5.0, -20.0, 0.7);
+  const Eigen::Vector2d tau_max(40.0, 25.0);
+  const Polytope p = BoxImage(C, d, -tau_max, tau_max);
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.dimension, 2);
+  std::vector<Eigen::Vector3d> expected;
+  for (double s1 : {-1.0, 1.0})
+    for (double s2 : {-1.0, 1.0})
+      expected.push_back(C * Eigen::Vector2d(s1 * tau_max(0), s2 * tau_max(1)) + d);
+  ExpectSameVertices(p.vertices, expected, 1e-9);
+  // |τ_i| = |(−Jᵀ (f − d))_i| ≤ τ̄_i: rows ±J_iᵀ (columns of J) normalized, and the plane z = 0.7.
+  ASSERT_EQ(p.H.rows(), 6);
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d r(J(0, i), J(1, i), 0.0);
+    const double len = r.norm();
+    ExpectHasRow(p.H, r / len, (tau_max(i) + r.dot(d)) / len, 1e-9);
+    ExpectHasRow(p.H, -r / len, (tau_max(i) - r.dot(d)) / len, 1e-9);
+  }
+  ExpectHasRow(p.H, Eigen::Vector3d::UnitZ(), 0.7, 1e-12);
+  ExpectHasRow(p.H, -Eigen::Vector3d::UnitZ(), -0.7, 1e-12);
+  ASSERT_EQ(p.faces.size(), 1u);
+  EXPECT_EQ(p.faces[0].size(), 4u);
+  ExpectConsistent(p, 2);
+  EXPECT_GT(p.H.MaxViolation(d + Eigen::Vector3d(0, 0, 1e-6)), 0.0);
+  EXPECT_LE(p.H.MaxViolation(d), 0.0);
+}
+
+class RandomBox : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomBox, HAndVAgreeAndTheHullHoldsEveryCorner) {
+  const int n = GetParam();
+  std::mt19937 rng(100 + n);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix3Xd C(3, n);
+    for (int j = 0; j < n; ++j) C.col(j) = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 10.0;
+    const Eigen::Vector3d d(100 * u(rng), 100 * u(rng), 100 * u(rng));
+    Eigen::VectorXd lo(n), hi(n);
+    for (int j = 0; j < n; ++j) {
+      lo(j) = -1.0 - 50.0 * std::abs(u(rng));
+      hi(j) = 1.0 + 50.0 * std::abs(u(rng));
+    }
+    const Polytope p = BoxImage(C, d, lo, hi);
+    ASSERT_TRUE(p.ok());
+    ASSERT_EQ(p.dimension, 3);
+    ExpectConsistent(p);
+    // A generic zonotope of n generators in R³.
+    EXPECT_EQ(p.num_vertices(), n * n - n + 2);
+    EXPECT_EQ(p.H.rows(), n * (n - 1));
+    const double tol = 1e-9 * Scale(p.vertices);
+    const Eigen::Matrix3Xd corners = BoxImageCorners(C, d, lo, hi);
+    for (Eigen::Index i = 0; i < corners.cols(); ++i)
+      EXPECT_LE(p.H.MaxViolation(corners.col(i)), tol);
+    // The vertices are box corners (up to the rounding of their sums).
+    for (Eigen::Index i = 0; i < p.vertices.cols(); ++i) {
+      double best = kInf;
+      for (Eigen::Index k = 0; k < corners.cols(); ++k)
+        best = std::min(best, (corners.col(k) - p.vertices.col(i)).norm());
+      EXPECT_LE(best, 1e-12 * Scale(corners));
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Joints, RandomBox, ::testing::Values(3, 4, 6, 7));
+
+TEST(ConvexHull, IsTheSameBitForBitInEveryCall) {
+  // CGAL's convex_hull_3 lists the same hull in varying orders from call to call; the polytope
+  // must not (the preview's plans are compared bit for bit across thread counts).
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gauss;
+  Eigen::Matrix3Xd C(3, 7);
+  for (double& x : C.reshaped()) x = gauss(rng);
+  const Eigen::VectorXd hi = Eigen::VectorXd::Ones(7);
+  const Eigen::Matrix3Xd corners = BoxImageCorners(C, Eigen::Vector3d::Zero(), -hi, hi);
+  const Polytope first = ConvexHull(corners);
+  const HRep cone = FrictionCone(Eigen::Vector3d(0.2, 0, 1), 0.6, 4);
+  const Polytope cut = Intersect(first, cone);
+  ASSERT_TRUE(first.ok() && cut.ok());
+  for (int call = 0; call < 8; ++call) {
+    const Polytope again = ConvexHull(corners);
+    EXPECT_EQ(again.vertices, first.vertices) << call;
+    EXPECT_EQ(again.H.G, first.H.G) << call;
+    EXPECT_EQ(again.H.h, first.H.h) << call;
+    EXPECT_EQ(again.faces, first.faces) << call;
+    EXPECT_EQ(Intersect(again, cone).vertices, cut.vertices) << call;
+  }
+}
+
+TEST(BoxImage, DegenerateGeneratorsGiveTheHullOfAllCorners) {
+  // A null column, two parallel columns, three coplanar ones: the pruned candidates of BoxImage
+  // and the hull of all 2ⁿ corners give the same polytope.
+  Eigen::Matrix3Xd C(3, 8);
+  C.col(0) << 1.0, 0.2, -0.3;
+  C.col(1) = -2.5 * C.col(0);
+  C.col(2) << 0.0, 1.0, 0.4;
+  C.col(3) = 0.7 * C.col(0) - 1.3 * C.col(2);
+  C.col(4) << 0.3, -0.2, 1.0;
+  C.col(5).setZero();
+  C.col(6) << -0.6, 0.9, 0.1;
+  C.col(7) << 0.2, 0.2, 0.2;
+  const Eigen::Vector3d d(3.0, -1.0, 2.0);
+  Eigen::VectorXd lo(8), hi(8);
+  lo << -1, -2, -1, -0.5, -3, -1, -1, -2;
+  hi << 2, 1, 1, 0.5, 1, 1, 2, 2;
+  const Polytope p = BoxImage(C, d, lo, hi);
+  const Polytope all = ConvexHull(BoxImageCorners(C, d, lo, hi));
+  ASSERT_TRUE(p.ok());
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(p.dimension, 3);
+  ExpectConsistent(p);
+  // The same set: each inside the other. (The hull of all corners may keep, as vertices, corners
+  // that are in exact arithmetic on an edge or a face, e.g. from the parallel columns: rounding
+  // puts them a hair outside. Those are within the tolerance of the pruned hull.)
+  const double tol = 1e-9 * Scale(all.vertices);
+  for (Eigen::Index i = 0; i < all.vertices.cols(); ++i)
+    EXPECT_LE(p.H.MaxViolation(all.vertices.col(i)), tol) << all.vertices.col(i).transpose();
+  for (Eigen::Index i = 0; i < p.vertices.cols(); ++i)
+    EXPECT_LE(all.H.MaxViolation(p.vertices.col(i)), tol) << p.vertices.col(i).transpose();
+  EXPECT_GE(p.num_vertices(), all.num_vertices() - 4);
+}
+
+TEST(BoxImage, RankTwoIsAPolygonInItsPlane) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Matrix<double, 3, 2> B;
+  B << 1.0, 0.2, -0.5, 1.0, 0.3, -0.7;
+  Eigen::Matrix<double, 2, 6> R;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 6; ++j) R(i, j) = u(rng);
+  const Eigen::Matrix3Xd C = B * R;
+  const Eigen::Vector3d d(1.0, 2.0, 3.0);
+  const Eigen::VectorXd lo = -Eigen::VectorXd::Ones(6), hi = 2.0 * Eigen::VectorXd::Ones(6);
+  const Polytope p = BoxImage(C, d, lo, hi);
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.dimension, 2);
+  EXPECT_EQ(p.num_vertices(), 12);  // A generic 2-D zonotope of 6 generators.
+  EXPECT_EQ(p.H.rows(), 12 + 2);
+  ExpectConsistent(p, 2);
+  const Eigen::Vector3d nrm = B.col(0).cross(B.col(1)).normalized();
+  for (Eigen::Index i = 0; i < p.vertices.cols(); ++i)
+    EXPECT_NEAR(nrm.dot(p.vertices.col(i) - d), 0.0, 1e-12);
+  const Eigen::Matrix3Xd corners = BoxImageCorners(C, d, lo, hi);
+  for (Eigen::Index i = 0; i < corners.cols(); ++i)
+    EXPECT_LE(p.H.MaxViolation(corners.col(i)), 1e-9 * Scale(corners));
+  EXPECT_GT(p.H.MaxViolation(d + 1e-6 * nrm), 0.0);
+}
+
+TEST(BoxImage, RankOneIsASegmentAndRankZeroAPoint) {
+  const Eigen::Vector3d dir(1.0, -2.0, 0.5);
+  Eigen::Matrix<double, 1, 4> r;
+  r << 1.0, -0.5, 2.0, 0.25;
+  const Eigen::Matrix3Xd C = dir * r;
+  const Eigen::Vector3d d(0.0, 1.0, -1.0);
+  const Eigen::VectorXd lo = -Eigen::VectorXd::Ones(4), hi = Eigen::VectorXd::Ones(4);
+  const Polytope seg = BoxImage(C, d, lo, hi);
+  ASSERT_TRUE(seg.ok());
+  EXPECT_EQ(seg.dimension, 1);
+  const double t = r.cwiseAbs().sum();  // max of r·τ over the box
+  ExpectSameVertices(seg.vertices, {d + t * dir, d - t * dir}, 1e-12);
+  EXPECT_EQ(seg.H.rows(), 6);
+  ExpectConsistent(seg, 1);
+  EXPECT_GT(seg.H.MaxViolation(d + dir.unitOrthogonal() * 1e-6), 0.0);
+
+  const Polytope point = BoxImage(Eigen::Matrix3Xd::Zero(3, 5), d, -Eigen::VectorXd::Ones(5),
+                                  Eigen::VectorXd::Ones(5));
+  ASSERT_TRUE(point.ok());
+  EXPECT_EQ(point.dimension, 0);
+  ExpectSameVertices(point.vertices, {d}, 1e-15);
+  EXPECT_EQ(point.H.rows(), 6);
+  EXPECT_LE(point.H.MaxViolation(d), 0.0);
+  EXPECT_GT(point.H.MaxViolation(d + Eigen::Vector3d(0, 1e-9, 0)), 0.0);
+}
+
+TEST(BoxImage, BadInputIsAStatusOrAnException) {
+  const Eigen::Matrix3Xd C = Eigen::Matrix3Xd::Identity(3, 3);
+  Eigen::Vector3d hi(1.0, kInf, 1.0);
+  EXPECT_EQ(BoxImage(C, Eigen::Vector3d::Zero(), -hi, hi).status, PolytopeStatus::kNonFinite);
+  EXPECT_EQ(ConvexHull(Eigen::Matrix3Xd(3, 0)).status, PolytopeStatus::kEmpty);
+  EXPECT_THROW(
+      BoxImage(C, Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(3)),
+      std::invalid_argument);
+  EXPECT_THROW(
+      BoxImage(C, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero()),
+      std::invalid_argument);
+}
+
+TEST(FrictionCone, PyramidInscribedInTheCone) {
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();
+  const double mu = 0.6;
+  const int ng = 6;
+  const HRep cone = FrictionCone(2.0 * n, mu, ng);
+  ASSERT_EQ(cone.rows(), ng + 1);
+  for (int k = 0; k < cone.rows(); ++k) {
+    EXPECT_NEAR(cone.G.row(k).norm(), 1.0, 1e-12);
+    EXPECT_EQ(cone.h(k), 0.0);
+  }
+  EXPECT_LT(cone.MaxViolation(n), 0.0);
+  EXPECT_GT(cone.MaxViolation(-n), 0.0);
+  // The generators are on the cone's surface and on exactly two pyramid faces.
+  const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+  for (int k = 0; k < ng; ++k) {
+    const double th = 2 * M_PI * k / ng;
+    const Eigen::Vector3d g = n + mu * (std::cos(th) * t1 + std::sin(th) * t2);
+    const Eigen::VectorXd s = cone.G * g;
+    EXPECT_NEAR(s.maxCoeff(), 0.0, 1e-12);
+    EXPECT_EQ((s.array().abs() < 1e-12).count(), 2);
+    // Just outside the real cone: outside the pyramid too.
+    EXPECT_GT(cone.MaxViolation(g + 1e-3 * (g - n)), 0.0);
+  }
+  // μ = 0: only the normal ray.
+  const HRep flat = FrictionCone(n, 0.0, 4);
+  EXPECT_LE(flat.MaxViolation(3.0 * n), 1e-12);
+  EXPECT_GT(flat.MaxViolation(n + 1e-3 * t1), 0.0);
+  EXPECT_THROW(FrictionCone(n, -0.1, 4), std::invalid_argument);
+  EXPECT_THROW(FrictionCone(n, 0.5, 2), std::invalid_argument);
+  EXPECT_THROW(FrictionCone(Eigen::Vector3d::Zero(), 0.5, 4), std::invalid_argument);
+}
+
+Polytope Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return BoxImage(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), lo, hi);
+}
+
+TEST(Intersect, BoxStraddlingTheConeIsATruncatedPyramid) {
+  // Cube [−1,1]² × [−0.5,1.5] ∩ pyramid |x| + |y| ≤ 0.5 z (4 generators on the axes): the sides
+  // of the cube do not cut; the apex and the top diamond of half-width 0.75 remain.
+  const Polytope box = Box({-1, -1, -0.5}, {1, 1, 1.5});
+  const Polytope p = Intersect(box, FrictionCone(Eigen::Vector3d::UnitZ(), 0.5, 4));
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.dimension, 3);
+  ExpectSameVertices(p.vertices,
+                     {{0, 0, 0}, {0.75, 0, 1.5}, {-0.75, 0, 1.5}, {0, 0.75, 1.5}, {0, -0.75, 1.5}},
+                     1e-12);
+  ExpectConsistent(p);
+  // μ = 1: the sides cut the diamond: 8 top vertices, 4 where the cone's edges leave the cube.
+  const Polytope q = Intersect(box, FrictionCone(Eigen::Vector3d::UnitZ(), 1.0, 4));
+  ASSERT_TRUE(q.ok());
+  std::vector<Eigen::Vector3d> expected = {{0, 0, 0}};
+  for (double s : {-1.0, 1.0}) {
+    expected.push_back({s, 0, 1});
+    expected.push_back({0, s, 1});
+    for (double t : {-1.0, 1.0}) {
+      expected.push_back({s, 0.5 * t, 1.5});
+      expected.push_back({0.5 * t, s, 1.5});
+    }
+  }
+  ExpectSameVertices(q.vertices, expected, 1e-12);
+  ExpectConsistent(q);
+}
+
+TEST(Intersect, OutsideIsEmptyAndTouchingIsAPoint) {
+  const HRep cone = FrictionCone(Eigen::Vector3d::UnitZ(), 0.7, 8);
+  const Polytope below = Intersect(Box({-1, -1, -3}, {1, 1, -1}), cone);
+  EXPECT_EQ(below.status, PolytopeStatus::kEmpty);
+  EXPECT_EQ(below.dimension, -1);
+  // Beside the cone, above the ground.
+  EXPECT_EQ(Intersect(Box({5, -1, 0.1}, {6, 1, 1}), cone).status, PolytopeStatus::kEmpty);
+  // A box below the ground with a face at z = 0 around the apex: only the apex.
+  const Polytope apex = Intersect(Box({-1, -1, -1}, {1, 1, 0}), cone);
+  ASSERT_TRUE(apex.ok());
+  EXPECT_EQ(apex.dimension, 0);
+  EXPECT_LT(apex.vertices.col(0).norm(), 1e-12);
+  // An empty polytope stays empty.
+  EXPECT_EQ(Intersect(Polytope{}, cone).status, PolytopeStatus::kEmpty);
+}
+
+TEST(Intersect, FlatPolygonIsClippedInItsPlane) {
+  // The parallelogram z = 1, |x| ≤ 2, |y| ≤ 1 cut by |x| + |y| ≤ z (4 generators).
+  Eigen::Matrix<double, 3, 2> C;
+  C << 1, 0, 0, 1, 0, 0;
+  const Polytope flat =
+      BoxImage(C, Eigen::Vector3d(0, 0, 1), Eigen::Vector2d(-2, -1), Eigen::Vector2d(2, 1));
+  ASSERT_EQ(flat.dimension, 2);
+  const Polytope p = Intersect(flat, FrictionCone(Eigen::Vector3d::UnitZ(), 1.0, 4));
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.dimension, 2);
+  ExpectSameVertices(p.vertices, {{1, 0, 1}, {-1, 0, 1}, {0, 1, 1}, {0, -1, 1}}, 1e-12);
+  ExpectConsistent(p, 2);
+}
+
+class RandomIntersection : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomIntersection, VerticesAreThoseOfTheStackedHRep) {
+  const int rank = GetParam();
+  std::mt19937 rng(200 + rank);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int nonempty = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 6;
+    Eigen::Matrix3Xd basis(3, rank);
+    for (int i = 0; i < rank; ++i) basis.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    Eigen::MatrixXd R(rank, n);
+    for (int i = 0; i < rank; ++i)
+      for (int j = 0; j < n; ++j) R(i, j) = u(rng);
+    const Eigen::Matrix3Xd C = 10.0 * basis * R;
+    const Eigen::Vector3d normal = Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1.0).normalized();
+    const Eigen::Vector3d d = 30.0 * normal + 10.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::VectorXd lo = -Eigen::VectorXd::Ones(n), hi = Eigen::VectorXd::Ones(n);
+    const Polytope box = BoxImage(C, d, lo, hi);
+    ASSERT_TRUE(box.ok());
+    ASSERT_EQ(box.dimension, rank);
+    const HRep cone = FrictionCone(normal, 0.3 + 0.5 * std::abs(u(rng)), 4 + 2 * (trial % 3));
+    const Polytope p = Intersect(box, cone);
+    const double scale = Scale(box.vertices), tol = 1e-9 * scale;
+    const std::vector<Eigen::Vector3d> brute = BruteForceVertices(HRep::Stack(box.H, cone), tol);
+    if (!p.ok()) {
+      EXPECT_EQ(p.status, PolytopeStatus::kEmpty);
+      EXPECT_TRUE(brute.empty()) << "trial " << trial;
+      continue;
+    }
+    ++nonempty;
+    EXPECT_LE(p.dimension, rank);
+    ExpectConsistent(p, std::min(3, p.dimension));
+    for (Eigen::Index i = 0; i < p.vertices.cols(); ++i) {
+      EXPECT_LE(box.H.MaxViolation(p.vertices.col(i)), tol);
+      EXPECT_LE(cone.MaxViolation(p.vertices.col(i)), tol);
+    }
+    if (rank == 3) ExpectSameVertices(p.vertices, brute, 1e-7 * scale);
+  }
+  EXPECT_GE(nonempty, 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rank, RandomIntersection, ::testing::Values(1, 2, 3));
+
+}  // namespace
+}  // namespace ukemi::polytopes
