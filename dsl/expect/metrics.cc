@@ -71,6 +71,25 @@ void ComputeTorqueRatio(const Recording& rec, Metrics& m) {
   }
 }
 
+void ComputeExcursion(const Recording& rec, Metrics& m) {
+  const size_t nj = rec.nj();
+  const size_t n = std::min(rec.num_samples(), nj == 0 ? 0 : rec.q.size() / nj);
+  if (!m.first_impact_s || n == 0) return;
+  size_t s0 = 0;
+  while (s0 < n && rec.t[s0] < *m.first_impact_s) ++s0;
+  if (s0 >= n) return;
+  double best = 0;
+  size_t joint = 0;
+  for (size_t j = 0; j < nj; ++j)
+    for (size_t s = s0; s < n; ++s)
+      if (const double d = std::abs(rec.Joint(rec.q, s, j) - rec.Joint(rec.q, s0, j)); d > best) {
+        best = d;
+        joint = j;
+      }
+  m.max_joint_excursion_rad = best;
+  if (joint < rec.joint_names.size()) m.max_excursion_joint = rec.joint_names[joint];
+}
+
 void ComputeRest(const Recording& rec, const MetricOptions& options, Metrics& m) {
   const size_t n = std::min(rec.num_samples(), rec.com_velocity.size());
   if (n == 0) return;
@@ -155,6 +174,7 @@ Metrics ComputeMetrics(const Recording& recording, const MetricOptions& options)
   ComputeFallDetected(recording, options, m);
   ComputeFirstImpact(recording, RecordPeriod(recording, options), m);
   ComputeTorqueRatio(recording, m);
+  ComputeExcursion(recording, m);
   ComputeRest(recording, options, m);
   m.control_ticks = recording.control_ticks;
   ComputeController(recording, m);

@@ -23,6 +23,10 @@ struct Metrics {
   /// them) [N]: "the arm is not crushed" of a side fall.
   std::optional<double> first_impact_peak_force_n;
   std::optional<double> max_torque_ratio;  ///< max |τ|/τ_max over limited joints and samples [-].
+  /// How far the compliance let the joints give after the first impact: max over joints and
+  /// samples after it of |q(t) − q(t_impact)| [rad], and that joint.
+  std::optional<double> max_joint_excursion_rad;
+  std::string max_excursion_joint;
   std::optional<double> final_com_speed_mps;  ///< ‖v_WCom‖ at the last sample [m/s].
   /// First time at or after the first impact (t = 0 without impact) from which ‖v_WCom‖ stays
   /// below MetricOptions::rest_speed_mps until the end [s].

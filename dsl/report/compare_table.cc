@@ -39,13 +39,15 @@ std::string FormatStrategyTable(const std::vector<CompareEntry>& entries,
   std::vector<std::string> header = {"strategy"};
   std::vector<std::string> imu = {"IMU peak"}, imu_z = {"IMU peak z"}, stop = {"knee stop hit"},
                            hits = {"joint limit hits"}, torque = {"max torque ratio"},
-                           impact = {"first impact"}, rest = {"rest time"}, passed = {"passed"};
+                           excursion = {"max excursion"}, impact = {"first impact"},
+                           rest = {"rest time"}, passed = {"passed"};
   for (size_t i = 0; i < entries.size(); ++i) {
     const CompareEntry& e = entries[i];
     const Metrics& m = e.report.metrics;
     header.push_back(e.report.strategy);
     if (!e.report.input_error.empty()) {
-      for (auto* row : {&imu, &imu_z, &stop, &hits, &torque, &impact, &rest}) row->push_back("-");
+      for (auto* row : {&imu, &imu_z, &stop, &hits, &torque, &excursion, &impact, &rest})
+        row->push_back("-");
       passed.push_back("invalid");
       continue;
     }
@@ -55,11 +57,16 @@ std::string FormatStrategyTable(const std::vector<CompareEntry>& entries,
     stop.push_back(!k.knee ? "-" : k.hit ? "yes at " + FormatQuantity(k.hit->time_s, "s") : "no");
     hits.push_back(std::to_string(m.joint_limit_hits));
     torque.push_back(FormatQuantity(m.max_torque_ratio, ""));
+    excursion.push_back(m.max_joint_excursion_rad
+                            ? FormatQuantity(m.max_joint_excursion_rad, "rad") + " " +
+                                  m.max_excursion_joint
+                            : "-");
     impact.push_back(FormatQuantity(m.first_impact_s, "s"));
     rest.push_back(FormatQuantity(m.rest_time_s, "s"));
     passed.push_back(!e.report.complete ? "incomplete" : e.report.passed() ? "yes" : "no");
   }
-  for (auto* row : {&header, &imu, &imu_z, &stop, &hits, &torque, &impact, &rest, &passed})
+  for (auto* row :
+       {&header, &imu, &imu_z, &stop, &hits, &torque, &excursion, &impact, &rest, &passed})
     table.AddRow(*row);
   return table.Format("  ");
 }

@@ -91,6 +91,18 @@ TEST(MetricsTest, MaxTorqueRatioOverLimitedJointsOnly) {
   EXPECT_FALSE(ComputeMetrics(r).max_torque_ratio);
 }
 
+TEST(MetricsTest, MaxJointExcursionIsMeasuredFromTheFirstImpact) {
+  Recording r = MakeRecording();                            // Every joint at 0.5 rad throughout.
+  EXPECT_FALSE(ComputeMetrics(r).max_joint_excursion_rad);  // no impact
+  r.q[100 * 2 + 0] = 2.0;                                   // before the impact: not counted
+  r.first_contacts = {{"BODY", "ground", 0.3, false}};
+  r.q[500 * 2 + 1] = 0.1;  // L_KNEE_P gives 0.4 rad after it
+  r.q[600 * 2 + 0] = 0.7;  // R_KNEE_P 0.2 rad
+  const Metrics m = ComputeMetrics(r);
+  EXPECT_NEAR(*m.max_joint_excursion_rad, 0.4, 1e-12);
+  EXPECT_EQ(m.max_excursion_joint, "L_KNEE_P");
+}
+
 TEST(MetricsTest, RestTimeWhenComSpeedDropsBelowOneCentimetrePerSecond) {
   // v(t) = 1 − t m/s until it reaches 0: below 0.01 m/s for t > 0.99 s, first sample 0.991 s.
   Recording r = MakeRecording();

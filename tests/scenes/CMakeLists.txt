@@ -24,8 +24,9 @@ foreach(_scene ${_ukemi_scenes})
     set_tests_properties(scene.${_name}.none PROPERTIES TIMEOUT 300 LABELS scene)
   endif()
   # A scene with expectations written for a gain strategy also runs under it.
-  foreach(_strategy oneshot zero adaptive)
-    if(_text MATCHES "\nexpect [^\n]* for [a-z_, ]*${_strategy}")
+  foreach(_strategy oneshot zero adaptive adaptive_mpc)
+    # The name whole: `for adaptive_mpc` does not ask for an `adaptive` run.
+    if(_text MATCHES "\nexpect [^\n]* for ([a-z_]+, *)*${_strategy}(,|\n| )")
       add_test(NAME scene.${_name}.${_strategy}
         COMMAND $<TARGET_FILE:ukemi> run ${_scene} --quiet --strategy ${_strategy}
                 --out ${CMAKE_BINARY_DIR}/scene-results/${_name}.${_strategy}
