@@ -68,6 +68,23 @@ plot::Series VectorSeries(const Recording& rec, const std::vector<Eigen::Vector3
   return s;
 }
 
+/// A controller series (ControllerLog) by name over its tick times; empty when absent.
+plot::Series ControllerSeries(const Recording& rec, const std::string& column,
+                              const std::string& name, Rgb color) {
+  plot::Series s;
+  s.name = name;
+  s.color = color;
+  const ControllerLog& log = rec.controller;
+  const int k = log.Series(column);
+  const size_t w = log.series_names.size();
+  if (k < 0 || w == 0) return s;
+  const size_t n = std::min(log.tick_t.size(), log.values.size() / w);
+  s.x.assign(log.tick_t.begin(), log.tick_t.begin() + static_cast<long>(n));
+  s.y.reserve(n);
+  for (size_t i = 0; i < n; ++i) s.y.push_back(log.values[i * w + static_cast<size_t>(k)]);
+  return s;
+}
+
 plot::Plot TimePlot(const std::string& title, const std::string& y_label) {
   plot::Plot p;
   p.width = kRunPlotWidth;
@@ -205,6 +222,25 @@ std::vector<std::string> WriteRunPlots(const std::string& dir, const Recording& 
     kb.series.push_back(std::move(s));
   }
   Write(folder, "plot_KB.png", kb, written);
+
+  // adaptive_mpc's preview (thesis Fig. 4.4–4.5): the linear momentum M ṡ and the gravity
+  // force M g with their split per contact (M ṡ⁰_c, M g_c of the plan), one plot per axis.
+  if (rec.controller.Series("momentum_x") >= 0) {
+    const char* limbs[] = {"left_hand", "right_hand", "left_foot", "right_foot"};
+    for (const char* what : {"momentum", "gravity"})
+      for (const char* axis : {"x", "y", "z"}) {
+        const bool momentum = std::string(what) == "momentum";
+        plot::Plot p = TimePlot(
+            std::string(momentum ? "Linear momentum" : "Gravity force") + " and its split, " + axis,
+            momentum ? "p [N*s]" : "f [N]");
+        p.series.push_back(ControllerSeries(rec, std::string(what) + "_" + axis,
+                                            momentum ? "total" : "M g", Rgb{{0, 0, 0}}));
+        for (size_t c = 0; c < 4; ++c)
+          p.series.push_back(ControllerSeries(rec, std::string(what) + "_" + limbs[c] + "_" + axis,
+                                              limbs[c], PaletteColor(c)));
+        Write(folder, std::string("plot_") + what + "_" + axis + ".png", p, written);
+      }
+  }
   return written;
 }
 

@@ -208,14 +208,39 @@ TEST_F(PlotsCliTest, RobotWithoutKneeOrPitchNamesStillGetsPlots) {
   // No pitch-joint name: every joint is plotted.
   EXPECT_EQ(PlottedJoints(rec), (std::vector<size_t>{0, 1}));
   const std::vector<std::string> run = WriteRunPlots(dir_.string(), rec, robot);
-  EXPECT_EQ(run,
-            (std::vector<std::string>{"plot_imu.png", "plot_com_speed.png", "plot_q_joint1.png",
-                                      "plot_tau_joint1.png", "plot_q_joint2.png",
-                                      "plot_tau_joint2.png", "plot_K.png", "plot_B.png",
-                                      "plot_KB.png"}));
+  EXPECT_EQ(run, (std::vector<std::string>{"plot_imu.png", "plot_com_speed.png",
+                                           "plot_q_joint1.png", "plot_tau_joint1.png",
+                                           "plot_q_joint2.png", "plot_tau_joint2.png", "plot_K.png",
+                                           "plot_B.png", "plot_KB.png"}));
   EXPECT_EQ(WriteComparePlots(dir_.string(), {{"zero", &rec, &robot}}),
             (std::vector<std::string>{"plot_imu_z.png"}));
   EXPECT_EQ(KneeStopOf(rec).knee, false);
+}
+
+TEST_F(PlotsCliTest, PreviewSeriesGetTheMomentumAndGravityPlots) {
+  // adaptive_mpc's controller series (Fig. 4.4–4.5): six more plots, only when they exist.
+  const std::vector<std::string> joints = {"joint1"};
+  Recording rec = RecordingWith(joints);
+  const RobotDescription robot = RobotWith(joints);
+  ControllerLog& log = rec.controller;
+  for (const char* what : {"momentum_", "gravity_"}) {
+    for (const char* axis : {"x", "y", "z"}) log.series_names.push_back(what + std::string(axis));
+    for (const char* limb : {"left_hand", "right_hand", "left_foot", "right_foot"})
+      for (const char* axis : {"x", "y", "z"})
+        log.series_names.push_back(what + std::string(limb) + "_" + axis);
+  }
+  for (int tick = 0; tick < 100; ++tick) {
+    log.tick_t.push_back(0.005 * tick);
+    for (size_t k = 0; k < log.series_names.size(); ++k)
+      log.values.push_back(tick < 10 ? std::nan("") : 10.0 - 0.1 * tick + static_cast<double>(k));
+  }
+  const std::vector<std::string> run = WriteRunPlots(dir_.string(), rec, robot);
+  const std::vector<std::string> preview(run.end() - 6, run.end());
+  EXPECT_EQ(preview, (std::vector<std::string>{"plot_momentum_x.png", "plot_momentum_y.png",
+                                               "plot_momentum_z.png", "plot_gravity_x.png",
+                                               "plot_gravity_y.png", "plot_gravity_z.png"}));
+  for (const std::string& f : preview) ExpectPng(dir_ / f);
+  ExpectNoTemporaryFiles(dir_);
 }
 
 TEST(CompareTable, KneeStopHitIsTheFirstStopOfAKneeJoint) {
