@@ -36,8 +36,8 @@ void BM_Preview(benchmark::State& state) {
   const Eigen::Vector3d v(0.4, 0.02, -0.15), g(0, 0, -9.81);
   double polytope = 0, fdqp = 0, lmpc = 0;
   for (auto _ : state) {
-    const preview::PreviewPlan plan = p.Plan(w.world->model(), w.contacts,
-                                             w.world->model().Com(), v, g);
+    const preview::PreviewPlan plan =
+        p.Plan(w.world->model(), w.contacts, w.world->model().Com(), v, g);
     if (!plan.ok) state.SkipWithError(plan.failure.c_str());
     polytope += plan.polytope_ms;
     fdqp += plan.fdqp_ms;

@@ -119,6 +119,44 @@ qp::QpProblem BuildFdqp(const FdqpInput& input, const FdqpSettings& settings,
 /// kInvalidProblem without calling the solver.
 FdqpResult SolveFdqp(const FdqpInput& input, const FdqpSettings& settings, qp::QpSolver& solver);
 
+// ---------------------------------------------------------------------------------------------
+// The same QP on the polytopes' H-representations (Eq. 4.8), without their vertices.
+//
+// Eq. 4.19 with α^g_{c,i}, α^a_{c,i} ≥ 0 says f^g_c = β^g_c p^g, f^a_c = β^a_c p^a with p^g, p^a in
+// P_c and β^g_c + β^a_c ≤ 1 (β^g_c = Σ_i α^g_{c,i}): for a bounded P_c = {f : G_c f ≤ h_c} that is
+// exactly  G_c f^g_c ≤ β^g_c h_c,  G_c f^a_c ≤ β^a_c h_c,  β^g_c + β^a_c ≤ 1,  β ≥ 0  (the
+// perspective of P_c; β = 0 forces f = 0). Eq. 4.17, 4.18 and the cost of Eq. 4.23 are linear and
+// quadratic in f^g_c, f^a_c and k alone. So the decision vector shrinks from 2 Σ_c |V_c| + 1 to
+// 8 n_c + 1 variables (33 for four contacts, against 60–250 with 15–60 vertices each), the
+// rows growing to 2 Σ_c |facets_c|: the same optimum in f, k, much faster for the active-set
+// backend (docs/benchmarks.md). The regularization is on β (ε) and on f (ε / F², F the largest
+// |h_c|, so that it weighs as ε on α would); only it differs from the vertex form, so the two
+// agree on k and the forces up to it (Fdqp.HalfspaceFormMatchesTheVertexForm).
+
+/// A contact's polytope as halfspaces {f : G f ≤ h}, bounded (Eq. 4.8).
+struct ContactHalfspaces {
+  std::string name;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> G;
+  Eigen::VectorXd h;
+};
+
+struct FdqpHalfspaceInput {
+  std::vector<ContactHalfspaces> contacts;
+  double mass = 0;
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+};
+
+/// Variables: per contact c (in order) f^g_c [3], f^a_c [3], β^g_c, β^a_c, then k; without
+/// momentum (‖ṡ⁰‖ < min_velocity) f^g_c, β^g_c only. *valid false for inconsistent input.
+qp::QpProblem BuildFdqpHalfspaces(const FdqpHalfspaceInput& input, const FdqpSettings& settings,
+                                  bool* valid = nullptr);
+
+/// Builds, solves and reads the split; ContactShare::alpha_g, alpha_a are empty (no vertices).
+/// The same edge cases and placeholders as SolveFdqp. Never throws.
+FdqpResult SolveFdqpHalfspaces(const FdqpHalfspaceInput& input, const FdqpSettings& settings,
+                               qp::QpSolver& solver);
+
 /// The split from a solution z of BuildFdqp's problem (used by SolveFdqp; exposed to read a
 /// reference solver's z the same way).
 FdqpResult ReadFdqpSolution(const FdqpInput& input, const FdqpSettings& settings,

@@ -82,6 +82,10 @@ PreviewPlan Preview::Plan(const RobotModel& model, const std::vector<PreviewCont
   input.mass = plan.mass;
   input.gravity = gravity;
   input.velocity = com_velocity;
+  FdqpHalfspaceInput halfspaces;
+  halfspaces.mass = plan.mass;
+  halfspaces.gravity = gravity;
+  halfspaces.velocity = com_velocity;
   std::vector<size_t> used;
   for (size_t i = 0; i < n; ++i) {
     PreviewContactPlan& c = plan.contacts[i];
@@ -92,6 +96,8 @@ PreviewPlan Preview::Plan(const RobotModel& model, const std::vector<PreviewCont
     c.polytope_vertices = polytope[i].feasible.num_vertices();
     if (!c.polytope_ok) continue;
     input.contacts.push_back({contacts[i].name, polytope[i].feasible.vertices});
+    halfspaces.contacts.push_back(
+        {contacts[i].name, polytope[i].feasible.H.G, polytope[i].feasible.H.h});
     used.push_back(i);
   }
   if (used.empty()) {
@@ -100,10 +106,14 @@ PreviewPlan Preview::Plan(const RobotModel& model, const std::vector<PreviewCont
     return plan;
   }
   t0 = std::chrono::steady_clock::now();
-  plan.fdqp = SolveFdqp(input, settings_.fdqp, *fdqp_solver_);
+  plan.fdqp = settings_.fdqp_halfspaces
+                  ? SolveFdqpHalfspaces(halfspaces, settings_.fdqp, *fdqp_solver_)
+                  : SolveFdqp(input, settings_.fdqp, *fdqp_solver_);
   plan.fdqp_ms = MsSince(t0);
   if (!plan.fdqp.ok() && !settings_.dump_dir.empty())
-    qp::DumpQpProblem(BuildFdqp(input, settings_.fdqp), settings_.dump_dir, "fdqp", t);
+    qp::DumpQpProblem(settings_.fdqp_halfspaces ? BuildFdqpHalfspaces(halfspaces, settings_.fdqp)
+                                                : BuildFdqp(input, settings_.fdqp),
+                      settings_.dump_dir, "fdqp", t);
   if (!plan.fdqp.ok()) {
     plan.failure = std::string("force distribution ") + qp::ToString(plan.fdqp.status);
     plan.total_ms = MsSince(start);

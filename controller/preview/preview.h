@@ -49,6 +49,9 @@ struct PreviewSettings {
   int generators = 4;   ///< Friction-pyramid edges.
   CenterOfMassWeights weights;
   FdqpSettings fdqp;
+  /// The FDQP on the polytopes' halfspaces (SolveFdqpHalfspaces: the same optimum, fewer
+  /// variables) or, false, on their vertices as the thesis writes it (SolveFdqp).
+  bool fdqp_halfspaces = true;
   std::string qp_backend = "goldfarb_idnani";
   /// Write every FDQP whose solve fails here (qp::DumpQpProblem, prefix "fdqp"); empty: none.
   std::string dump_dir;

@@ -12,6 +12,7 @@
 
 #include "controller/polytopes/limb_polytope.h"
 #include "controller/preview/thread_pool.h"
+#include "controller/qp/qp.h"
 #include "engine/robot/urdf_loader.h"
 #include "engine/world/world.h"
 #include "tests/common/test_paths.h"
@@ -107,6 +108,51 @@ TEST_F(WallPreview, ThreadsGiveTheSamePlanBitForBit) {
   EXPECT_EQ(serial.trajectory.accelerations(), parallel.trajectory.accelerations());
   for (size_t i = 0; i < serial.contacts.size(); ++i)
     EXPECT_EQ(serial.contacts[i].lmpc.U, parallel.contacts[i].lmpc.U) << i;
+}
+
+TEST_F(WallPreview, HalfspaceFdqpMatchesTheVertexFdqp) {
+  // The same FDQP (Eq. 4.16–4.25) on the polytopes' vertices and on their halfspaces: the same
+  // optimum (force_distribution.h).
+  preview::FdqpInput vin;
+  preview::FdqpHalfspaceInput hin;
+  vin.mass = hin.mass = model().total_mass();
+  const std::vector<Eigen::Vector3d> velocities = {
+      Eigen::Vector3d(0.4, 0.02, -0.15), Eigen::Vector3d(0.1, -0.3, 0.2), Eigen::Vector3d::Zero()};
+  for (const Eigen::Vector3d& v : velocities) {
+    vin.velocity = hin.velocity = v;
+    vin.contacts.clear();
+    hin.contacts.clear();
+    for (const preview::PreviewContact& c : Contacts()) {
+      const polytopes::ContactPolytope cp = polytopes::ComputeContactPolytope(
+          model(), c.frame, c.point, c.joints, c.normal, c.friction, 4);
+      ASSERT_TRUE(cp.ok()) << c.name;
+      vin.contacts.push_back({c.name, cp.feasible.vertices});
+      hin.contacts.push_back({c.name, cp.feasible.H.G, cp.feasible.H.h});
+    }
+    for (const std::string& backend : qp::QpBackends()) {
+      auto s1 = qp::MakeQpSolver(backend), s2 = qp::MakeQpSolver(backend);
+      const preview::FdqpResult a = preview::SolveFdqp(vin, {}, *s1);
+      const preview::FdqpResult b = preview::SolveFdqpHalfspaces(hin, {}, *s2);
+      ASSERT_TRUE(a.ok() && b.ok()) << backend;
+      EXPECT_NEAR(a.k, b.k, 1e-4 * std::max(1.0, a.k)) << backend;
+      EXPECT_EQ(a.momentum_split, b.momentum_split);
+      // The split itself is not unique (only the regularizations, which differ, pick one):
+      // compare Eq. 4.23's cost, which both minimize.
+      const auto cost = [](const preview::FdqpResult& r) {
+        const preview::FdqpSettings d;
+        const auto& c = r.contacts;  // lh, rh, lf, rf
+        return d.gravity_balance_weight * (c[3].gravity_force - c[2].gravity_force).squaredNorm() +
+               d.momentum_balance_weight *
+                   (c[1].momentum_force - c[0].momentum_force).squaredNorm() -
+               d.k_weight * r.k;
+      };
+      EXPECT_NEAR(cost(a), cost(b), 1e-4 * std::max(1.0, std::abs(cost(a)))) << backend;
+      // Eq. 4.9 holds for the halfspace form too.
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
+      for (const auto& c : b.contacts) g += c.gravity;
+      EXPECT_LT((g - Eigen::Vector3d(0, 0, -9.81)).norm(), 1e-7);
+    }
+  }
 }
 
 TEST_F(WallPreview, ABadContactIsLeftOutAndNoContactIsAFailure) {
