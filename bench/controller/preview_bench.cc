@@ -16,6 +16,7 @@
 
 #include "controller/preview/force_distribution.h"
 #include "controller/preview/lmpc.h"
+#include "tests/common/force_sets.h"
 
 namespace ukemi::preview {
 namespace {
@@ -36,24 +37,14 @@ struct Times {
   }
 };
 
-Eigen::Matrix3Xd BoxPoints(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int count,
-                           std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  Eigen::Matrix3Xd v(3, count);
-  for (int i = 0; i < count; ++i) {
-    for (int a = 0; a < 3; ++a) v(a, i) = lo[a] + (hi[a] - lo[a]) * u(rng);
-  }
-  return v;
-}
-
 FdqpInput FdqpCase(int vertices) {
   std::mt19937 rng(5);
   const Eigen::Matrix3d mirror = Eigen::Vector3d(1, -1, 1).asDiagonal();
   FdqpInput in;
   in.mass = 40;
   in.velocity = Eigen::Vector3d(1.0, 0, -0.4);
-  const Eigen::Matrix3Xd rf = BoxPoints({-150, -120, 50}, {150, 180, 800}, vertices, rng);
-  const Eigen::Matrix3Xd rh = BoxPoints({-400, -60, -100}, {50, 90, 100}, vertices, rng);
+  const Eigen::Matrix3Xd rf = test::BoxPoints({-150, -120, 50}, {150, 180, 800}, vertices, rng);
+  const Eigen::Matrix3Xd rh = test::BoxPoints({-400, -60, -100}, {50, 90, 100}, vertices, rng);
   in.contacts = {{"lh", mirror * rh}, {"rh", rh}, {"lf", mirror * rf}, {"rf", rf}};
   return in;
 }
@@ -79,18 +70,9 @@ void RunFdqp(benchmark::State& state, const std::string& backend, int vertices) 
 
 // |F_x| + |F_y| + |F_z − 400| ≤ 400 (8 facets), the sequence of initial states.
 std::vector<Lmpc> LmpcSequence() {
-  Eigen::MatrixXd G(8, 3);
-  Eigen::VectorXd h(8);
-  int r = 0;
-  for (int sx : {-1, 1}) {
-    for (int sy : {-1, 1}) {
-      for (int sz : {-1, 1}) {
-        G.row(r) << sx, sy, sz;
-        h[r] = 400 + 400 * sz;
-        ++r;
-      }
-    }
-  }
+  Eigen::MatrixXd G;
+  Eigen::VectorXd h;
+  test::Octahedron(400, G, h);
   std::vector<Lmpc> seq;
   for (int k = 0; k < 50; ++k) {
     Eigen::Matrix<double, 6, 1> x0;

@@ -9,25 +9,17 @@
 
 #include "controller/preview/lmpc.h"
 #include "controller/qp/goldfarb_idnani.h"
+#include "tests/common/force_sets.h"
 #include "tests/controller/qp/ipopt_reference.h"
 
 namespace ukemi::preview {
 namespace {
 
+using test::BoxPoints;
+
 constexpr double kMass = 40;
 const Eigen::Vector3d kGravity(0, 0, -9.81);
 const Eigen::Matrix3d kMirror = Eigen::Vector3d(1, -1, 1).asDiagonal();  // y → −y.
-
-// `count` points uniform in the box [lo, hi] (a V-representation need not be minimal).
-Eigen::Matrix3Xd BoxPoints(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int count,
-                           std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  Eigen::Matrix3Xd v(3, count);
-  for (int i = 0; i < count; ++i) {
-    for (int a = 0; a < 3; ++a) v(a, i) = lo[a] + (hi[a] - lo[a]) * u(rng);
-  }
-  return v;
-}
 
 // The 8 corners of the box.
 Eigen::Matrix3Xd BoxCorners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {

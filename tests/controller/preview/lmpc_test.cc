@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 
+#include "tests/common/force_sets.h"
 #include "tests/controller/qp/ipopt_reference.h"
 
 namespace ukemi::preview {
@@ -273,18 +274,9 @@ TEST(Lmpc, ControlBoundsRespectedWhenActive) {
 Lmpc PolytopeLmpc() {
   Eigen::Matrix<double, 6, 1> x0;
   x0 << 0, 0, 0.8, 1.0, 0.3, -0.6;
-  Eigen::MatrixXd G(8, 3);
-  Eigen::VectorXd h(8);
-  int r = 0;
-  for (int sx : {-1, 1}) {
-    for (int sy : {-1, 1}) {
-      for (int sz : {-1, 1}) {
-        G.row(r) << sx, sy, sz;
-        h[r] = 300 + 300 * sz;  // |x| + |y| + |z − 300| ≤ 300 (an octahedron above 0).
-        ++r;
-      }
-    }
-  }
+  Eigen::MatrixXd G;
+  Eigen::VectorXd h;
+  test::Octahedron(300, G, h);  // |x| + |y| + |z − 300| ≤ 300.
   return MakeCenterOfMassLmpc(kMass, Eigen::Vector3d(0, 0, -9.81), kT, x0, kN, G, h);
 }
 
