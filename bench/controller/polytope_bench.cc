@@ -1,9 +1,12 @@
 // polytope_bench: the contact-force polytopes of thesis §4.1.1 (Eq. 4.6–4.8). BM_Hull: the 3-D
 // convex hull (CGAL, facets merged) of 64 and 128 Gaussian points; BM_BoxImage: the box image
-// of a random 3 × n map (n = 6, 7: 64, 128 corners); BM_Intersect: a 7-joint box image ∩ an
-// 8-sided friction pyramid; BM_ContactPolytope: ComputeContactPolytope (limb dynamics, box
-// image, cone) for each of hrp4like's limbs, kneeling just after landing (joints moving), and
-// BM_LimbDynamics: its model part alone (Eq. 4.4–4.6). Each
+// (closed-form zonotope) of a random 3 × n map (n = 6, 7: 64, 128 corners) and
+// BM_BoxImageCornerHull the same as the CGAL hull of all its corners, for reference;
+// BM_Intersect: a 7-joint box image ∩ an 8-sided friction pyramid; BM_ContactPolytope:
+// ComputeContactPolytope (limb dynamics, box image, cone) for each of hrp4like's limbs, kneeling
+// just after landing (joints moving), BM_LimbDynamics: its model part alone (Eq. 4.4–4.6), and
+// BM_LimbBoxImage / BM_LimbIntersect / BM_LimbCornerHull its geometric parts (the last the
+// CGAL hull of the right hand's 2⁷ corners, for reference). Each
 // reports the median, 90th percentile and max of the individual calls (median_us, p90_us,
 // max_us) and the vertex count. Run pinned: taskset -c 1 nice bin/polytope_bench.
 #include <benchmark/benchmark.h>
@@ -73,6 +76,12 @@ void BM_BoxImage(benchmark::State& state) {
   Timed(state, [&] { return BoxImage(b.C, b.d, b.lo, b.hi); });
 }
 
+void BM_BoxImageCornerHull(benchmark::State& state) {
+  const RandomBox b(static_cast<int>(state.range(0)));
+  const Eigen::Matrix3Xd corners = BoxImageCorners(b.C, b.d, b.lo, b.hi);
+  Timed(state, [&] { return ConvexHull(corners); });
+}
+
 void BM_Intersect(benchmark::State& state) {
   const RandomBox b(7);
   const Polytope p = BoxImage(b.C, b.d, b.lo, b.hi);
@@ -134,6 +143,15 @@ void BM_LimbIntersect(benchmark::State& state, const std::string& frame,
   Timed(state, [&] { return Intersect(cp.actuation, cp.cone); });
 }
 
+void BM_LimbCornerHull(benchmark::State& state, const std::string& frame,
+                       const std::vector<std::string>& joints) {
+  const RobotModel& m = TheScene().world->model();
+  const ContactPolytope cp = ComputeContactPolytope(
+      m, frame, Eigen::Vector3d::Zero(), JointIndices(m, joints), Eigen::Vector3d::UnitZ(), 0.7, 8);
+  const Eigen::Matrix3Xd corners = BoxImageCorners(cp.limb.C, cp.limb.d, cp.tau_lo, cp.tau_hi);
+  Timed(state, [&] { return ConvexHull(corners); });
+}
+
 std::vector<std::string> Arm(const std::string& s) {
   return {s + "_SHOULDER_P", s + "_SHOULDER_R", s + "_SHOULDER_Y", s + "_ELBOW_P",
           s + "_WRIST_Y",    s + "_WRIST_P",    s + "_WRIST_R"};
@@ -144,6 +162,7 @@ std::vector<std::string> Leg(const std::string& s) {
 
 BENCHMARK(BM_Hull)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoxImage)->Arg(6)->Arg(7)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BoxImageCornerHull)->Arg(6)->Arg(7)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Intersect)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ContactPolytope, right_hand, std::string("R_wrist"), Arm("R"))
     ->Unit(benchmark::kMicrosecond);
@@ -158,6 +177,8 @@ BENCHMARK_CAPTURE(BM_LimbDynamics, right_hand, std::string("R_wrist"), Arm("R"))
 BENCHMARK_CAPTURE(BM_LimbBoxImage, right_hand, std::string("R_wrist"), Arm("R"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_LimbIntersect, right_hand, std::string("R_wrist"), Arm("R"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LimbCornerHull, right_hand, std::string("R_wrist"), Arm("R"))
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -119,13 +119,16 @@ const tasks::Task* FallController::TrackPreview(double t) {
 
 void FallController::LogPreview(const SensorReadings& s, std::vector<double>& values) const {
   if (!preview_) return;
+  // From the impact until rest: the totals every tick, the split of the last plan attempt when
+  // its force distribution succeeded (a failed one's placeholders are not a split).
   const bool on = phase_enum_ == Phase::kImpact && last_preview_.has_value();
+  const bool split = on && last_preview_->fdqp.ok();
   const double M = on ? last_preview_->mass : 0;
   for (int a = 0; a < 3; ++a) values.push_back(on ? M * s.com_velocity(a) : kNaN);
   for (int a = 0; a < 3; ++a) values.push_back(on ? M * config_.gravity(a) : kNaN);
   for (const PreviewLimb& pl : kPreviewLimbs) {
     const preview::PreviewContactPlan* c = nullptr;
-    if (on)
+    if (split)
       for (const preview::PreviewContactPlan& k : last_preview_->contacts)
         if (k.name == pl.fdqp && k.polytope_ok) c = &k;
     for (int a = 0; a < 3; ++a) values.push_back(c ? M * c->share.velocity(a) : kNaN);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -302,6 +303,41 @@ Polytope Solid(const Eigen::Matrix3Xd& pts, double extent, double tol) {
     out.faces.push_back(std::move(loop));
   }
   if (rows.size() < 4) return Polytope{};
+
+  // A vertex of a solid is on at least 3 facets. CGAL keeps, as vertices, points that are in
+  // exact arithmetic inside an edge or a facet when rounding puts them a hair outside (e.g. the
+  // corners of parallel generators of a box image): on 1 or 2 merged facets only, they are not
+  // extreme within the tolerance. Drop them (and the facets left with fewer than 3 vertices).
+  for (;;) {
+    std::vector<int> count(static_cast<std::size_t>(nv), 0);
+    for (const auto& f : out.faces)
+      for (int i : f) ++count[static_cast<std::size_t>(i)];
+    if (std::all_of(count.begin(), count.end(), [](int c) { return c >= 3; })) break;
+    std::vector<int> keep(static_cast<std::size_t>(nv), -1);
+    int kept = 0;
+    for (int i = 0; i < nv; ++i)
+      if (count[static_cast<std::size_t>(i)] >= 3) keep[static_cast<std::size_t>(i)] = kept++;
+    Eigen::Matrix3Xd vertices(3, kept);
+    for (int i = 0; i < nv; ++i)
+      if (keep[static_cast<std::size_t>(i)] >= 0)
+        vertices.col(keep[static_cast<std::size_t>(i)]) = out.vertices.col(i);
+    std::vector<Row> kept_rows;
+    std::vector<std::vector<int>> kept_faces;
+    for (std::size_t f = 0; f < out.faces.size(); ++f) {
+      std::vector<int> loop;
+      for (int i : out.faces[f])
+        if (keep[static_cast<std::size_t>(i)] >= 0)
+          loop.push_back(keep[static_cast<std::size_t>(i)]);
+      if (loop.size() < 3) continue;
+      kept_rows.push_back(rows[f]);
+      kept_faces.push_back(std::move(loop));
+    }
+    out.vertices = std::move(vertices);
+    rows = std::move(kept_rows);
+    out.faces = std::move(kept_faces);
+    nv = kept;
+    if (rows.size() < 4 || nv < 4) return Polytope{};
+  }
   out.H = ToHRep(rows);
   out.status = PolytopeStatus::kOk;
   out.dimension = 3;
@@ -378,6 +414,310 @@ Eigen::Matrix3Xd ZonotopeCandidates(const Eigen::Matrix3Xd& C, const Eigen::Vect
   Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(out.size()));
   for (std::size_t i = 0; i < out.size(); ++i) m.col(static_cast<Eigen::Index>(i)) = out[i];
   return m;
+}
+
+// Whether the loops (vertex indices 0..nv−1) close a polyhedral sphere: every directed edge
+// once, its reverse once (consistently oriented, two faces per edge), every vertex used, and
+// Euler's V − E + F = 2.
+bool ClosedSurface(const std::vector<std::vector<int>>& faces, int nv) {
+  std::vector<std::pair<int, int>> edges;
+  std::vector<char> used(static_cast<std::size_t>(nv), 0);
+  for (const auto& f : faces) {
+    if (f.size() < 3) return false;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const int a = f[i], b = f[(i + 1) % f.size()];
+      if (a < 0 || a >= nv || a == b) return false;
+      used[static_cast<std::size_t>(a)] = 1;
+      edges.emplace_back(a, b);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return false;
+  for (const auto& [a, b] : edges)
+    if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(b, a))) return false;
+  if (std::find(used.begin(), used.end(), 0) != used.end()) return false;
+  const long e = static_cast<long>(edges.size()) / 2;
+  return nv - e + static_cast<long>(faces.size()) == 2;
+}
+
+// Lexicographic order of the columns, and the loops renumbered to it: the canonical form.
+void SortVertices(Polytope& p) {
+  const Eigen::Index nv = p.vertices.cols();
+  std::vector<int> order(static_cast<std::size_t>(nv));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double* x = p.vertices.col(a).data();
+    const double* y = p.vertices.col(b).data();
+    return std::lexicographical_compare(x, x + 3, y, y + 3);
+  });
+  std::vector<int> rank(static_cast<std::size_t>(nv));
+  Eigen::Matrix3Xd sorted(3, nv);
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    sorted.col(i) = p.vertices.col(order[static_cast<std::size_t>(i)]);
+    rank[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = static_cast<int>(i);
+  }
+  p.vertices = std::move(sorted);
+  for (auto& f : p.faces)
+    for (int& i : f) i = rank[static_cast<std::size_t>(i)];
+}
+
+// The zonotope {C τ + d : τ in the box} (Eq. 4.6–4.8) of rank 3 in closed form, no hull. With
+// the generators g_k = C_k (hi_k − lo_k)/2 (null ones dropped, parallel ones summed into one
+// direction) and the center c = C (hi + lo)/2 + d:
+//   - facets: every plane spanned by two directions (with all the directions in it, within the
+//     tolerance) gives the two facets of normal ±n; the facet of n is the zonogon of the in-plane
+//     directions around c + Σ_{k out} sign(n·g_k) g_k, and h = n·c + Σ_k |n·g_k| (Eq. A.2);
+//   - its loop: the in-plane directions, oriented to angles in [0, π) about n and sorted, are
+//     flipped from −1 to +1 then back, one edge each: counter-clockwise seen from outside;
+//   - vertices (Eq. A.1): the sign vectors met on the loops, each the corner c + Σ_k s_k g_k.
+// O(n³), exact up to the rounding of the sums. Empty (the caller falls back to the hull) when not
+// applicable: rank < 3 by ConvexHull's test, or the tolerance makes the planes inconsistent
+// (a pair of directions in two planes, or loops not closing a polyhedral sphere).
+Polytope DirectZonotope(const Eigen::Matrix3Xd& C, const Eigen::Vector3d& d,
+                        const Eigen::VectorXd& tau_lo, const Eigen::VectorXd& tau_hi, double tol) {
+  const Eigen::Index n = C.cols();
+  if (n < 3 || n > 31) return {};
+  const Eigen::Matrix3Xd g = C * (0.5 * (tau_hi - tau_lo)).asDiagonal();
+  const Eigen::Vector3d center = C * (0.5 * (tau_hi + tau_lo)) + d;
+  const Eigen::VectorXd len = g.colwise().norm().transpose();
+  const double gmax = len.maxCoeff();
+  if (!(gmax > 0.0) || !std::isfinite(len.sum()) || !center.allFinite()) return {};
+  // Rank 3 by ConvexHull's test on the corners: their centered second moment is 2ⁿ g gᵀ, so the
+  // singular-value ratios are those of g.
+  const Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 3>> svd(g.transpose());
+  const Eigen::Vector3d sv = svd.singularValues();
+  if (!(sv(2) > tol * sv(0))) return {};
+
+  // Directions: generator k joins direction j (with orientation ±1) when parallel to it.
+  std::vector<Eigen::Vector3d> dir, unit;
+  std::vector<int> group(static_cast<std::size_t>(n), -1);
+  std::vector<double> orient(static_cast<std::size_t>(n), 1.0);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    if (!(len(k) > tol * gmax)) continue;  // Null: τ_k at its upper bound in every vertex.
+    std::size_t j = 0;
+    while (j < unit.size() && unit[j].cross(g.col(k)).norm() > tol * len(k)) ++j;
+    if (j == unit.size()) {
+      dir.push_back(Eigen::Vector3d::Zero());
+      unit.push_back(g.col(k) / len(k));
+    }
+    orient[uk] = unit[j].dot(g.col(k)) >= 0.0 ? 1.0 : -1.0;
+    dir[j] += orient[uk] * g.col(k);
+    group[uk] = static_cast<int>(j);
+  }
+  const int m = static_cast<int>(dir.size());
+  if (m < 3) return {};
+  std::vector<double> dlen(static_cast<std::size_t>(m));
+  for (int j = 0; j < m; ++j)
+    dlen[static_cast<std::size_t>(j)] = dir[static_cast<std::size_t>(j)].norm();
+
+  // Planes of directions: each pair of directions in exactly one.
+  struct Plane {
+    Eigen::Vector3d n;
+    std::vector<int> members;
+  };
+  std::vector<Plane> planes;
+  std::vector<char> covered(static_cast<std::size_t>(m * m), 0);
+  const auto at = [&](int a, int b) -> char& {
+    return covered[static_cast<std::size_t>(a * m + b)];
+  };
+  for (int i = 0; i < m; ++i) {
+    for (int j = i + 1; j < m; ++j) {
+      if (at(i, j)) continue;
+      Eigen::Vector3d nrm =
+          dir[static_cast<std::size_t>(i)].cross(dir[static_cast<std::size_t>(j)]);
+      const double nn = nrm.norm();
+      if (!(nn > 0.0)) return {};
+      nrm /= nn;
+      Plane plane{nrm, {}};
+      for (int k = 0; k < m; ++k) {
+        if (k == i || k == j ||
+            std::abs(nrm.dot(dir[static_cast<std::size_t>(k)])) <=
+                tol * dlen[static_cast<std::size_t>(k)])
+          plane.members.push_back(k);
+      }
+      for (std::size_t a = 0; a < plane.members.size(); ++a)
+        for (std::size_t b = a + 1; b < plane.members.size(); ++b) {
+          char& c = at(plane.members[a], plane.members[b]);
+          if (c) return {};  // Inconsistent within the tolerance.
+          c = 1;
+        }
+      planes.push_back(std::move(plane));
+    }
+  }
+
+  // Facet loops as sign vectors (bit k set: direction k at +1).
+  std::vector<std::vector<std::uint32_t>> loops;
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<char> in_plane(static_cast<std::size_t>(m));
+  std::vector<std::pair<double, int>> angle;
+  for (const Plane& plane : planes) {
+    for (const double sigma : {1.0, -1.0}) {
+      const Eigen::Vector3d N = sigma * plane.n;
+      std::fill(in_plane.begin(), in_plane.end(), 0);
+      for (int k : plane.members) in_plane[static_cast<std::size_t>(k)] = 1;
+      std::uint32_t mask = 0;
+      for (int k = 0; k < m; ++k)
+        if (!in_plane[static_cast<std::size_t>(k)] && N.dot(dir[static_cast<std::size_t>(k)]) > 0.0)
+          mask |= std::uint32_t{1} << k;
+      const Eigen::Vector3d e1 = dir[static_cast<std::size_t>(plane.members[0])].normalized();
+      const Eigen::Vector3d e2 = N.cross(e1);
+      angle.clear();
+      for (int k : plane.members) {
+        const Eigen::Vector3d& v = dir[static_cast<std::size_t>(k)];
+        double th = std::atan2(v.dot(e2), v.dot(e1));
+        double ok = 1.0;
+        if (th < 0.0) {
+          th += kPi;
+          ok = -ok;
+        }
+        if (th >= kPi) {
+          th -= kPi;
+          ok = -ok;
+        }
+        angle.emplace_back(th, k);
+        if (ok > 0.0) continue;  // Start at oriented −1: actual sign −ok.
+        mask |= std::uint32_t{1} << k;
+      }
+      std::sort(angle.begin(), angle.end());
+      std::vector<std::uint32_t> loop;
+      loop.push_back(mask);
+      for (const auto& [th, k] : angle) {
+        mask ^= std::uint32_t{1} << k;
+        loop.push_back(mask);
+      }
+      for (std::size_t t = 0; t + 1 < angle.size(); ++t) {
+        mask ^= std::uint32_t{1} << angle[t].second;
+        loop.push_back(mask);
+      }
+      loops.push_back(std::move(loop));
+      normals.push_back(N);
+    }
+  }
+
+  // Vertices: the distinct sign vectors, as corners.
+  std::vector<std::uint32_t> masks;
+  for (const auto& loop : loops) masks.insert(masks.end(), loop.begin(), loop.end());
+  std::sort(masks.begin(), masks.end());
+  masks.erase(std::unique(masks.begin(), masks.end()), masks.end());
+  Polytope out;
+  const auto nv = static_cast<Eigen::Index>(masks.size());
+  out.vertices.resize(3, nv);
+  for (Eigen::Index v = 0; v < nv; ++v) {
+    Eigen::Vector3d p = center;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const int j = group[static_cast<std::size_t>(k)];
+      const bool plus = j < 0 || ((masks[static_cast<std::size_t>(v)] >> j) & 1u);
+      if (plus == (orient[static_cast<std::size_t>(k)] > 0.0)) {
+        p += g.col(k);
+      } else {
+        p -= g.col(k);
+      }
+    }
+    out.vertices.col(v) = p;
+  }
+  for (const auto& loop : loops) {
+    std::vector<int> face;
+    for (std::uint32_t s : loop)
+      face.push_back(
+          static_cast<int>(std::lower_bound(masks.begin(), masks.end(), s) - masks.begin()));
+    out.faces.push_back(std::move(face));
+  }
+  if (!ClosedSurface(out.faces, static_cast<int>(nv))) return {};
+
+  // Rows: the support value, raised to the vertices' max (every vertex inside exactly).
+  const double eps = tol * std::max(len.sum(), center.norm());
+  std::vector<Row> rows;
+  for (std::size_t f = 0; f < normals.size(); ++f) {
+    const Eigen::Vector3d& N = normals[f];
+    const double h = std::max(N.dot(center) + (N.transpose() * g).cwiseAbs().sum(),
+                              (N.transpose() * out.vertices).maxCoeff());
+    for (int i : out.faces[f])
+      if (!(h - N.dot(out.vertices.col(i)) <= eps)) return {};
+    rows.push_back({N, h});
+  }
+  out.H = ToHRep(rows);
+  SortVertices(out);
+  out.status = PolytopeStatus::kOk;
+  out.dimension = 3;
+  return out;
+}
+
+// The solid P ∩ {G f ≤ h} from the points of its clipped face loops `pts` and the candidate
+// facet rows (P's facets, then the cuts, unit normals), without a hull: a row is a facet when at
+// least 3 of the (deduplicated) points are on its plane within eps (rows with the same point set
+// are one facet, e.g. a cut through a facet of P); a point is a vertex when on at least 3 facets
+// (fewer: inside an edge or a facet); a facet's loop is its vertices in angular order about its
+// outward normal. Empty (the caller falls back to ConvexHull) when the points are flat by
+// ConvexHull's test or the facets do not close a polyhedral sphere.
+Polytope AssembleClipped(const std::vector<Row>& candidates, const Eigen::Matrix3Xd& pts,
+                         double eps, double tol) {
+  const Eigen::Vector3d m0 = pts.rowwise().mean();
+  const double extent0 = (pts.colwise() - m0).colwise().norm().maxCoeff();
+  if (!(extent0 > tol * m0.norm()) || extent0 == 0.0) return {};
+  const Eigen::Matrix3Xd u = Unique(pts, tol * extent0);
+  const Eigen::Vector3d m = u.rowwise().mean();
+  const Eigen::Matrix3Xd centered = u.colwise() - m;
+  const double extent = centered.colwise().norm().maxCoeff();
+  if (!(extent > tol * m.norm()) || extent == 0.0) return {};
+  const Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 3>> svd(centered.transpose());
+  const Eigen::Vector3d s = svd.singularValues();
+  if (!(s(2) > tol * s(0))) return {};
+
+  const auto nu = static_cast<int>(u.cols());
+  std::vector<std::vector<int>> on;  // Points on each facet.
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<int> count(static_cast<std::size_t>(nu), 0);
+  for (const Row& r : candidates) {
+    const Eigen::RowVectorXd dist = r.g.transpose() * u;
+    std::vector<int> t;
+    for (int i = 0; i < nu; ++i)
+      if (std::abs(dist(i) - r.h) <= eps) t.push_back(i);
+    if (t.size() < 3 || std::find(on.begin(), on.end(), t) != on.end()) continue;
+    for (int i : t) ++count[static_cast<std::size_t>(i)];
+    on.push_back(std::move(t));
+    normals.push_back(r.g);
+  }
+  if (on.size() < 4) return {};
+
+  std::vector<int> index(static_cast<std::size_t>(nu), -1);
+  int nv = 0;
+  for (int i = 0; i < nu; ++i)
+    if (count[static_cast<std::size_t>(i)] >= 3) index[static_cast<std::size_t>(i)] = nv++;
+  Polytope out;
+  out.vertices.resize(3, nv);
+  for (int i = 0; i < nu; ++i)
+    if (index[static_cast<std::size_t>(i)] >= 0)
+      out.vertices.col(index[static_cast<std::size_t>(i)]) = u.col(i);
+  std::vector<Row> rows;
+  std::vector<Eigen::Vector3d> loop_pts;
+  std::vector<int> loop_idx;
+  for (std::size_t f = 0; f < on.size(); ++f) {
+    loop_pts.clear();
+    loop_idx.clear();
+    for (int i : on[f]) {
+      const int v = index[static_cast<std::size_t>(i)];
+      if (v < 0) continue;
+      loop_pts.push_back(out.vertices.col(v));
+      loop_idx.push_back(v);
+    }
+    if (loop_idx.size() < 3) return {};
+    std::vector<int> face;
+    for (int i : OrderAround(loop_pts, normals[f]))
+      face.push_back(loop_idx[static_cast<std::size_t>(i)]);
+    // Every input point inside exactly (as ConvexHull): the support value over all of them.
+    const Row row = Support(normals[f], pts);
+    for (int v : face)
+      if (!(row.h - row.g.dot(out.vertices.col(v)) <= eps)) return {};
+    rows.push_back(row);
+    out.faces.push_back(std::move(face));
+  }
+  if (!ClosedSurface(out.faces, nv)) return {};
+  out.H = ToHRep(rows);
+  SortVertices(out);
+  out.status = PolytopeStatus::kOk;
+  out.dimension = 3;
+  return out;
 }
 
 // Bad API arguments of the box: sizes, count, tau_lo > tau_hi (NaN bounds pass: a status).
@@ -497,9 +837,24 @@ Polytope BoxImage(const Eigen::Matrix3Xd& C, const Eigen::Vector3d& d,
     out.status = PolytopeStatus::kNonFinite;
     return out;
   }
+  // Rank 3: the closed form (no hull); otherwise, or if it declines, the hull of the corners.
+  Polytope direct = DirectZonotope(C, d, tau_lo, tau_hi, relative_tolerance);
+  if (direct.ok()) return direct;
   const Eigen::Matrix3Xd candidates = ZonotopeCandidates(C, d, tau_lo, tau_hi, relative_tolerance);
   if (candidates.cols() > 0) return ConvexHull(candidates, relative_tolerance);
   return ConvexHull(BoxImageCorners(C, d, tau_lo, tau_hi), relative_tolerance);
+}
+
+Polytope ZonotopeBoxImage(const Eigen::Matrix3Xd& C, const Eigen::Vector3d& d,
+                          const Eigen::VectorXd& tau_lo, const Eigen::VectorXd& tau_hi,
+                          double relative_tolerance) {
+  CheckBox(C, tau_lo, tau_hi, "ZonotopeBoxImage");
+  if (!C.allFinite() || !d.allFinite() || !tau_lo.allFinite() || !tau_hi.allFinite()) {
+    Polytope out;
+    out.status = PolytopeStatus::kNonFinite;
+    return out;
+  }
+  return DirectZonotope(C, d, tau_lo, tau_hi, relative_tolerance);
 }
 
 HRep FrictionCone(const Eigen::Vector3d& normal, double friction, int generators) {
@@ -560,11 +915,29 @@ Polytope Intersect(const Polytope& p, const HRep& halfspaces, double relative_to
   for (int k = 0; k < halfspaces.rows(); ++k) {
     const Eigen::Vector3d g = halfspaces.G.row(k).transpose();
     const double h = halfspaces.h(k);
+    // Nothing outside: the plane cuts nothing (its cap would be points already on the loops).
+    bool outside = false;
+    for (const Loop& loop : faces)
+      for (const auto& x : loop) outside = outside || g.dot(x) - h > eps;
+    if (!outside) continue;
     std::vector<Loop> kept;
+    kept.reserve(faces.size() + 1);
     Loop cap;
-    for (const Loop& loop : faces) {
-      Loop clipped = Clip(loop, g, h, eps, cap);
-      if (!clipped.empty()) kept.push_back(std::move(clipped));
+    for (Loop& loop : faces) {
+      bool in = true, out = true;
+      for (const auto& x : loop) {
+        const double dx = g.dot(x) - h;
+        in = in && dx <= eps;
+        out = out && dx > eps;
+      }
+      if (out) continue;
+      if (in) {  // Clip would copy it: keep it, its points on the plane join the cap.
+        for (const auto& x : loop)
+          if (g.dot(x) - h >= -eps) cap.push_back(x);
+        kept.push_back(std::move(loop));
+        continue;
+      }
+      kept.push_back(Clip(loop, g, h, eps, cap));
     }
     // A solid cut by the plane gains a facet: the cap polygon, needed by the next planes.
     if (src.dimension == 3 && cap.size() >= 3 && g.norm() > 0.0) {
@@ -587,6 +960,19 @@ Polytope Intersect(const Polytope& p, const HRep& halfspaces, double relative_to
   Eigen::Index c = 0;
   for (const Loop& loop : faces)
     for (const auto& x : loop) pts.col(c++) = x;
+  if (src.dimension == 3) {
+    // The facets are among P's and the cuts' planes: assemble them directly, no hull.
+    std::vector<Row> candidates;
+    for (int k = 0; k < src.H.rows(); ++k)
+      candidates.push_back({src.H.G.row(k).transpose(), src.H.h(k)});
+    for (int k = 0; k < halfspaces.rows(); ++k) {
+      const Eigen::Vector3d g = halfspaces.G.row(k).transpose();
+      const double len = g.norm();
+      if (len > 0.0) candidates.push_back({g / len, halfspaces.h(k) / len});
+    }
+    Polytope direct = AssembleClipped(candidates, pts, eps, relative_tolerance);
+    if (direct.ok()) return direct;
+  }
   return ConvexHull(pts, relative_tolerance);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "ukemi/ukemi.h"
@@ -120,6 +121,41 @@ TEST(GainStrategies, WithoutARobotFileOnlyThePostImpactPartRuns) {
   // §3.4: B jumps at the impact, K rises back afterwards.
   EXPECT_GT(a.B(a.SampleAt(1.02), a.knee), 1.0);
   EXPECT_GT(a.K(a.SampleAt(1.9), a.knee), 10 * a.K(a.SampleAt(1.02), a.knee));
+}
+
+TEST(GainStrategies, AdaptiveMpcPlansAtTheWallAndIsTheSameOnAnyThreadCount) {
+  // scenes/wall_push.fall (§4.4): the hands hit the wall at 0.84 s.
+  const auto run = [](const std::string& threads) {
+    LoadOptions o;
+    o.strategy = "adaptive_mpc";
+    o.sets = {"controller.mpc_threads=" + threads};
+    return Simulate(LoadScene(UKEMI_SOURCE_DIR "/scenes/wall_push.fall", o));
+  };
+  const RunResult serial = run("1"), parallel = run("4");
+  ASSERT_TRUE(serial.simulated) << serial.messages;
+  ASSERT_TRUE(parallel.simulated) << parallel.messages;
+  const ControllerLog& log = serial.recording.controller;
+  bool planned = false;
+  for (const auto& e : log.events) planned = planned || e.what.rfind("preview: 4 contacts", 0) == 0;
+  EXPECT_TRUE(planned) << "both hands and both feet in the first plan";
+  // The split of gravity is logged per contact, and the feet take most of its vertical part
+  // (Fig. 4.5: all of it; the FDQP's optimum leaves the hands' share free, measured 70–100 %).
+  const int feet_z[] = {log.Series("gravity_left_foot_z"), log.Series("gravity_right_foot_z")};
+  const int total_z = log.Series("gravity_z");
+  ASSERT_TRUE(feet_z[0] >= 0 && feet_z[1] >= 0 && total_z >= 0);
+  const size_t w = log.series_names.size();
+  int logged = 0;
+  for (size_t i = 0; i < log.tick_t.size(); ++i) {
+    const double f = log.values[i * w + static_cast<size_t>(feet_z[0])] +
+                     log.values[i * w + static_cast<size_t>(feet_z[1])];
+    if (std::isnan(f)) continue;
+    ++logged;
+    EXPECT_LT(f, 0.6 * log.values[i * w + static_cast<size_t>(total_z)]) << log.tick_t[i];
+  }
+  EXPECT_GT(logged, 50);
+  // The threads change nothing (Fig. 4.3's parallel preview, made deterministic).
+  EXPECT_EQ(serial.recording.q, parallel.recording.q);
+  EXPECT_EQ(serial.recording.K, parallel.recording.K);
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 //     d = J⁻ᵀ c − Λ J̇q̇, the polytope is the flat parallelogram; stretched (singular), a segment;
 //   - hrp4like and JVRC-1 standing and kneeling just after landing (joints moving): for both
 //     hands and feet, Eq. 4.6 against a direct KKT solve of Eq. 4.4–4.5 at random torques in the
-//     box, and the polytopes finite, non-empty, inside the friction cone.
+//     box, and the polytopes finite, non-empty, inside the friction cone; the closed-form box
+//     image equal to the CGAL hull of all the corners (hrp4like's arms have parallel
+//     generators), the cone intersection to a brute-force vertex enumeration, every call the
+//     same bit for bit.
 #include "controller/polytopes/limb_polytope.h"
 
 #include <gtest/gtest.h>
@@ -324,6 +327,75 @@ TEST_P(RobotPolytopes, HandsAndFeetPolytopesAreFiniteNonEmptyInTheCone) {
     const Eigen::Matrix3Xd corners = BoxImageCorners(cp.limb.C, cp.limb.d, cp.tau_lo, cp.tau_hi);
     for (Eigen::Index i = 0; i < corners.cols(); ++i)
       EXPECT_LE(cp.actuation.H.MaxViolation(corners.col(i)), tol);
+  }
+}
+
+// Brute-force vertex enumeration of {G f ≤ h}: every feasible intersection of three
+// independent planes, deduplicated.
+std::vector<Eigen::Vector3d> BruteForceVertices(const HRep& H, double tol) {
+  std::vector<Eigen::Vector3d> out;
+  for (int a = 0; a < H.rows(); ++a)
+    for (int b = a + 1; b < H.rows(); ++b)
+      for (int c = b + 1; c < H.rows(); ++c) {
+        Eigen::Matrix3d M;
+        M << H.G.row(a), H.G.row(b), H.G.row(c);
+        if (std::abs(M.determinant()) < 1e-9) continue;
+        const Eigen::Vector3d x =
+            Eigen::FullPivLU<Eigen::Matrix3d>(M).solve(Eigen::Vector3d(H.h(a), H.h(b), H.h(c)));
+        if (H.MaxViolation(x) > tol) continue;
+        bool seen = false;
+        for (const auto& y : out) seen = seen || (x - y).norm() < 1e3 * tol;
+        if (!seen) out.push_back(x);
+      }
+  return out;
+}
+
+// Each column of `a` within tol of a column of `b`.
+void ExpectColumnsIn(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b, double tol) {
+  for (Eigen::Index i = 0; i < a.cols(); ++i) {
+    double best = 1e300;
+    for (Eigen::Index k = 0; k < b.cols(); ++k) best = std::min(best, (a.col(i) - b.col(k)).norm());
+    EXPECT_LT(best, tol) << a.col(i).transpose();
+  }
+}
+
+TEST_P(RobotPolytopes, PolytopesAreTheHullOfTheCornersAndTheBruteForceVertices) {
+  // The closed-form box image (the arms of hrp4like have parallel generators) against the CGAL
+  // hull of all 2ⁿ corners; the cone intersection against a brute-force enumeration; every call
+  // the same bit for bit.
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  for (const Limb& l : limbs_.limbs) {
+    SCOPED_TRACE(l.frame);
+    const std::vector<int> joints = JointIndices(model(), l.joints);
+    const ContactPolytope cp = ComputeContactPolytope(model(), l.frame, l.p_F, joints, up, 0.7, 8);
+    ASSERT_TRUE(cp.ok());
+    const Polytope all = ConvexHull(BoxImageCorners(cp.limb.C, cp.limb.d, cp.tau_lo, cp.tau_hi));
+    ASSERT_TRUE(all.ok());
+    const double scale = std::max(1.0, all.vertices.colwise().norm().maxCoeff());
+    const double tol = 1e-9 * scale;
+    EXPECT_EQ(cp.actuation.num_vertices(), all.num_vertices());
+    EXPECT_EQ(cp.actuation.H.rows(), all.H.rows());
+    ExpectColumnsIn(cp.actuation.vertices, all.vertices, tol);
+    ExpectColumnsIn(all.vertices, cp.actuation.vertices, tol);
+    const std::vector<Eigen::Vector3d> brute =
+        BruteForceVertices(HRep::Stack(cp.actuation.H, cp.cone), tol);
+    Eigen::Matrix3Xd bm(3, static_cast<Eigen::Index>(brute.size()));
+    for (std::size_t i = 0; i < brute.size(); ++i) bm.col(static_cast<Eigen::Index>(i)) = brute[i];
+    EXPECT_EQ(cp.feasible.num_vertices(), bm.cols());
+    ExpectColumnsIn(cp.feasible.vertices, bm, 1e-7 * scale);
+    ExpectColumnsIn(bm, cp.feasible.vertices, 1e-7 * scale);
+    for (int call = 0; call < 3; ++call) {
+      const ContactPolytope again =
+          ComputeContactPolytope(cp.limb, cp.tau_lo, cp.tau_hi, up, 0.7, 8);
+      EXPECT_EQ(again.actuation.vertices, cp.actuation.vertices);
+      EXPECT_EQ(again.actuation.H.G, cp.actuation.H.G);
+      EXPECT_EQ(again.actuation.H.h, cp.actuation.H.h);
+      EXPECT_EQ(again.actuation.faces, cp.actuation.faces);
+      EXPECT_EQ(again.feasible.vertices, cp.feasible.vertices);
+      EXPECT_EQ(again.feasible.H.G, cp.feasible.H.G);
+      EXPECT_EQ(again.feasible.H.h, cp.feasible.H.h);
+      EXPECT_EQ(again.feasible.faces, cp.feasible.faces);
+    }
   }
 }
 

@@ -3,9 +3,13 @@
 //   - a planar 2-link arm's image in 3-D is a flat parallelogram (dimension 2, slab rows);
 //   - random boxes: H and V agree, the hull holds every corner, and the counts are those of a
 //     generic 3-D zonotope (n² − n + 2 vertices, n(n − 1) facets);
+//   - the closed-form zonotope (ZonotopeBoxImage) with parallel, coplanar and null generators
+//     against the CGAL hull of all corners, and generators parallel or coplanar up to the
+//     tolerance (whichever path BoxImage takes, H/V agree and every corner is inside);
 //   - rank 2, 1, 0 maps: dimension, vertices and H-rep right, no throw;
 //   - the friction pyramid, and its intersection with box images (straddling, outside: empty,
-//     touching at the apex: a point) against a closed form and a brute-force vertex enumeration.
+//     touching at the apex: a point) against a closed form and a brute-force vertex enumeration;
+//   - ConvexHull and Intersect the same bit for bit in every call.
 #include "controller/polytopes/polytope.h"
 
 #include <gtest/gtest.h>
@@ -248,6 +252,141 @@ TEST(BoxImage, DegenerateGeneratorsGiveTheHullOfAllCorners) {
   for (Eigen::Index i = 0; i < p.vertices.cols(); ++i)
     EXPECT_LE(all.H.MaxViolation(p.vertices.col(i)), tol) << p.vertices.col(i).transpose();
   EXPECT_GE(p.num_vertices(), all.num_vertices() - 4);
+}
+
+TEST(ZonotopeBoxImage, IsTheHullOfAllCornersWithParallelAndCoplanarGenerators) {
+  // Random maps with repeated directions (parallel columns, either sign), columns in the plane of
+  // two others and null columns: the closed form against the CGAL hull of all 2ⁿ corners (same
+  // vertices, same facets), H/V consistent, and the same bit for bit on every call.
+  std::mt19937 rng(300);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 4 + trial % 5;
+    Eigen::Matrix3Xd C(3, n);
+    for (int j = 0; j < n; ++j) {
+      const int kind = j < 3 ? 0 : static_cast<int>(std::floor(4.0 * std::abs(u(rng))));
+      if (kind == 1) {
+        C.col(j) = (2.0 * u(rng)) * C.col(j - 1 - (trial % (j - 1)));  // Parallel.
+      } else if (kind == 2) {
+        C.col(j) = u(rng) * C.col(0) + u(rng) * C.col(1);  // Coplanar with 0 and 1.
+      } else if (kind == 3 && trial % 3 == 0) {
+        C.col(j).setZero();
+      } else {
+        C.col(j) = 10.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      }
+    }
+    const Eigen::Vector3d d(100 * u(rng), 100 * u(rng), 100 * u(rng));
+    Eigen::VectorXd lo(n), hi(n);
+    for (int j = 0; j < n; ++j) {
+      lo(j) = -1.0 - 5.0 * std::abs(u(rng));
+      hi(j) = 1.0 + 5.0 * std::abs(u(rng));
+    }
+    SCOPED_TRACE(trial);
+    const Polytope z = ZonotopeBoxImage(C, d, lo, hi);
+    ASSERT_TRUE(z.ok());
+    ASSERT_EQ(z.dimension, 3);
+    ExpectConsistent(z, 4);  // Zonotope facets are zonogons: at least 4 vertices.
+    const Polytope all = ConvexHull(BoxImageCorners(C, d, lo, hi));
+    ASSERT_TRUE(all.ok());
+    const double tol = 1e-9 * Scale(all.vertices);
+    EXPECT_EQ(z.num_vertices(), all.num_vertices());
+    EXPECT_EQ(z.H.rows(), all.H.rows());
+    for (Eigen::Index i = 0; i < all.vertices.cols(); ++i)
+      EXPECT_LE(z.H.MaxViolation(all.vertices.col(i)), tol);
+    for (Eigen::Index i = 0; i < z.vertices.cols(); ++i) {
+      EXPECT_LE(all.H.MaxViolation(z.vertices.col(i)), tol);
+      double best = kInf;
+      for (Eigen::Index k = 0; k < all.vertices.cols(); ++k)
+        best = std::min(best, (all.vertices.col(k) - z.vertices.col(i)).norm());
+      EXPECT_LE(best, tol);
+    }
+    for (int k = 0; k < z.H.rows(); ++k)
+      ExpectHasRow(all.H, z.H.G.row(k).transpose(), z.H.h(k), 1e-7);
+    const Polytope again = BoxImage(C, d, lo, hi);
+    EXPECT_EQ(again.vertices, z.vertices);
+    EXPECT_EQ(again.H.G, z.H.G);
+    EXPECT_EQ(again.H.h, z.H.h);
+    EXPECT_EQ(again.faces, z.faces);
+  }
+}
+
+TEST(BoxImage, NearlyParallelAndNearlyCoplanarGeneratorsAtTheTolerance) {
+  // Generators parallel or coplanar up to perturbations around the tolerance (1e-9): whichever
+  // path BoxImage takes (closed form or hull), the polytope holds every corner, H and V agree,
+  // and the cut by a cone holds its vertices in both.
+  std::mt19937 rng(400);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double deltas[] = {1e-6, 1e-8, 1e-9, 3e-10, 1e-10, 1e-12, 1e-15, 0.0};
+  for (int trial = 0; trial < 64; ++trial) {
+    const int n = 5 + trial % 3;
+    const double delta = deltas[trial % 8];
+    Eigen::Matrix3Xd C(3, n);
+    for (int j = 0; j < 3; ++j) C.col(j) = 10.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    for (int j = 3; j < n; ++j) {
+      const Eigen::Vector3d noise = 10.0 * delta * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      const Eigen::Vector3d base = (trial + j) % 2
+                                       ? Eigen::Vector3d(1.7 * C.col(j % 3))
+                                       : Eigen::Vector3d(0.6 * C.col(0) - 1.1 * C.col(1));
+      C.col(j) = base + noise;
+    }
+    const Eigen::Vector3d d(5 * u(rng), 5 * u(rng), 40.0 + 5 * u(rng));
+    const Eigen::VectorXd hi = Eigen::VectorXd::Ones(n);
+    SCOPED_TRACE(trial);
+    const Polytope p = BoxImage(C, d, -hi, hi);
+    ASSERT_TRUE(p.ok());
+    EXPECT_EQ(p.dimension, 3);
+    ExpectConsistent(p);
+    const double tol = 1e-9 * Scale(p.vertices);
+    const Eigen::Matrix3Xd corners = BoxImageCorners(C, d, -hi, hi);
+    for (Eigen::Index i = 0; i < corners.cols(); ++i)
+      EXPECT_LE(p.H.MaxViolation(corners.col(i)), tol);
+    const HRep cone = FrictionCone(Eigen::Vector3d::UnitZ(), 0.5, 6);
+    const Polytope cut = Intersect(p, cone);
+    ASSERT_NE(cut.status, PolytopeStatus::kNonFinite);
+    if (!cut.ok()) continue;
+    if (cut.dimension == 3) ExpectConsistent(cut);
+    for (Eigen::Index i = 0; i < cut.vertices.cols(); ++i) {
+      EXPECT_LE(p.H.MaxViolation(cut.vertices.col(i)), tol);
+      EXPECT_LE(cone.MaxViolation(cut.vertices.col(i)), tol);
+    }
+  }
+}
+
+TEST(ZonotopeBoxImage, DeclinesRankBelowThreeAndBadInput) {
+  Eigen::Matrix<double, 3, 4> C = Eigen::Matrix<double, 3, 4>::Zero();
+  C.topRows<2>() << 1, 0, 1, 2, 0, 1, 1, -1;
+  const Eigen::VectorXd hi = Eigen::VectorXd::Ones(4);
+  EXPECT_EQ(ZonotopeBoxImage(C, Eigen::Vector3d::Zero(), -hi, hi).status, PolytopeStatus::kEmpty);
+  EXPECT_EQ(BoxImage(C, Eigen::Vector3d::Zero(), -hi, hi).dimension, 2);
+  Eigen::VectorXd inf = hi;
+  inf(2) = kInf;
+  EXPECT_EQ(
+      ZonotopeBoxImage(Eigen::Matrix3Xd::Identity(3, 4), Eigen::Vector3d::Zero(), -hi, inf).status,
+      PolytopeStatus::kNonFinite);
+  EXPECT_THROW(ZonotopeBoxImage(C, Eigen::Vector3d::Zero(), hi, -hi), std::invalid_argument);
+}
+
+TEST(Intersect, IsTheSameBitForBitInEveryCall) {
+  // The direct assembly of the clipped solid (no hull) is canonical.
+  std::mt19937 rng(9);
+  std::normal_distribution<double> gauss;
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::Matrix3Xd C(3, 6);
+    for (double& x : C.reshaped()) x = 10.0 * gauss(rng);
+    const Eigen::VectorXd hi = Eigen::VectorXd::Ones(6);
+    const Polytope box = BoxImage(C, Eigen::Vector3d(0, 0, 20), -hi, hi);
+    const HRep cone = FrictionCone(Eigen::Vector3d(0.1, 0, 1), 0.7, 8);
+    const Polytope first = Intersect(box, cone);
+    ASSERT_TRUE(first.ok());
+    ExpectConsistent(first);
+    for (int call = 0; call < 4; ++call) {
+      const Polytope again = Intersect(box, cone);
+      EXPECT_EQ(again.vertices, first.vertices);
+      EXPECT_EQ(again.H.G, first.H.G);
+      EXPECT_EQ(again.H.h, first.H.h);
+      EXPECT_EQ(again.faces, first.faces);
+    }
+  }
 }
 
 TEST(BoxImage, RankTwoIsAPolygonInItsPlane) {
