@@ -5,6 +5,7 @@
 add_executable(polytope_tests polytope_test.cc)
 target_link_libraries(polytope_tests PRIVATE ukemi_controller_polytopes GTest::gtest_main
                       ukemi_warnings)
+target_include_directories(polytope_tests PRIVATE ${UKEMI_SOURCE_DIR})
 gtest_discover_tests(polytope_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "polytopes."
                      PROPERTIES LABELS "unit;controller")
 

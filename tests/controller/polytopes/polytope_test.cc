@@ -22,6 +22,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/controller/polytopes/brute_force.h"
+
 namespace ukemi::polytopes {
 namespace {
 
@@ -82,25 +84,7 @@ std::vector<Eigen::Vector3d> Corners(const Eigen::Matrix3Xd& C, const Eigen::Vec
   return out;
 }
 
-// Brute-force vertex enumeration of {G f ≤ h}: every feasible intersection of three
-// independent planes, deduplicated.
-std::vector<Eigen::Vector3d> BruteForceVertices(const HRep& H, double tol) {
-  std::vector<Eigen::Vector3d> out;
-  for (int a = 0; a < H.rows(); ++a)
-    for (int b = a + 1; b < H.rows(); ++b)
-      for (int c = b + 1; c < H.rows(); ++c) {
-        Eigen::Matrix3d M;
-        M << H.G.row(a), H.G.row(b), H.G.row(c);
-        const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
-        if (std::abs(M.determinant()) < 1e-9) continue;
-        const Eigen::Vector3d x = lu.solve(Eigen::Vector3d(H.h(a), H.h(b), H.h(c)));
-        if (H.MaxViolation(x) > tol) continue;
-        bool seen = false;
-        for (const auto& y : out) seen = seen || (x - y).norm() < 1e3 * tol;
-        if (!seen) out.push_back(x);
-      }
-  return out;
-}
+using testing::BruteForceVertices;
 
 TEST(BoxImage, FullRankThreeJointsIsTheParallelepiped) {
   Eigen::Matrix3d C;
