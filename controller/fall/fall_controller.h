@@ -213,7 +213,6 @@ class FallController final : public ControlHook {
   std::optional<preview::PreviewPlan> last_preview_;  ///< The last attempt (logged).
   double plan_time_ = 0;
   int plan_tick_ = 0, preview_failures_ = 0;
-  std::vector<double> preview_ms_;
 
   // Log.
   ControllerLog log_;

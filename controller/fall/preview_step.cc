@@ -96,7 +96,6 @@ void FallController::PlanPreview(const SensorReadings& s, const RobotModel& mode
   last_preview_ = std::move(plan);
   plan_time_ = s.t;
   plan_tick_ = tick_;
-  preview_ms_.push_back(plan_->total_ms);
 }
 
 std::vector<int> FallController::PreviewJoints() const {
