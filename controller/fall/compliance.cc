@@ -134,21 +134,30 @@ void FallController::SolveAdaptive(const SensorReadings& s, const RobotModel& mo
                    q_ref_, s.t, tick_ % 10 == 0 ? config_.qp_dump_dir : "", cmd, log_);
 }
 
-void FallController::RampBack(double t, const RobotModel& model, ServoCommand& cmd) {
-  // §3.5.2: once at rest the gains go back to a stable set (the ones at detection), linearly
-  // over ramp_s, around the configuration at rest.
-  if (config_.gains == GainStrategy::kStiff || softened_.empty()) return;
-  if (rest_time_ < 0) {
-    rest_time_ = t;
-    K_rest_ = cmd.K;
-    B_rest_ = cmd.B;
-    q_ref_ = model.joint_q();
+void FallController::Rest(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {
+  // §4.4: "the weight of the posture task is increased and the CoM trajectory is updated to a
+  // fixed set-point task at the current CoM position. We then stop the adaptive-QP and revert
+  // to the standard QP whole-body controller"; §3.5.2: the gains go back to a stable set (the
+  // ones at detection), here without a torque step (GainRamp). Under stiff the ramp keeps the
+  // gains and the references' torques as they are.
+  if (!ramp_.started()) {
+    const Eigen::VectorXd q = model.joint_q();
+    ServoCommand held = cmd;
+    held.q_ref = q_ref_;
+    ramp_.Start(s.t, held, q, K0_, B0_, config_.ramp_s);
+    q_ref_ = q;
     qd_ref_.setZero();
-    log_.events.push_back({t, "at rest: gains ramp back to the default set"});
+    posture_->set_target(q);
+    posture_->weight = config_.rest_posture_weight;
+    com_->set_target(s.com);
+    com_->weight = config_.rest_com_weight;
+    com_->dim_weight.resize(0);  // All three axes.
+    log_.events.push_back(
+        {s.t, "at rest: the standard QP resumes, gains ramp back to the default set"});
   }
-  const double a = std::clamp((t - rest_time_) / config_.ramp_s, 0.0, 1.0);
-  cmd.K = (1 - a) * K_rest_ + a * K0_;
-  cmd.B = (1 - a) * B_rest_ + a * B0_;
+  posture_->set_reference_state(q_ref_, qd_ref_);
+  SolveAndIntegrate(s, model, {posture_.get(), com_.get()}, cmd);
+  ramp_.Apply(s.t, cmd);
 }
 
 bool AdaptiveGainStep(const gains::AdaptiveQp& adaptive, qp::QpSolver& solver,

@@ -189,14 +189,17 @@ std::vector<wbc::SupportContact> FallController::SupportContacts(const SensorRea
   return out;
 }
 
+std::vector<const tasks::Task*> FallController::FallTasks() const {
+  return {posture_.get(),        com_.get(),     torso_.get(),
+          hand_[0].get(),        hand_[1].get(), hands_distance_.get(),
+          knees_distance_.get(), arm_[0].get(),  arm_[1].get()};
+}
+
 void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
+                                       const std::vector<const tasks::Task*>& tasks,
                                        ServoCommand& cmd) {
-  std::vector<const tasks::Task*> active = {
-      posture_.get(),        com_.get(),     torso_.get(),
-      hand_[0].get(),        hand_[1].get(), hands_distance_.get(),
-      knees_distance_.get(), arm_[0].get(),  arm_[1].get()};
   const std::vector<wbc::SupportContact> contacts = SupportContacts(s, model);
-  const wbc::WbcProblem p = wbc_.Build(model, active, contacts, collisions_);
+  const wbc::WbcProblem p = wbc_.Build(model, tasks, contacts, collisions_);
   const qp::QpResult r = solver_->Solve(p.qp);
 
   ++log_.qp_solves;
@@ -277,26 +280,27 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
       Reshape(s, model, dir);
       last_time_to_impact_ = PredictImpact(s, model);
       SoftenBeforeImpact(s.t, cmd);
-      SolveAndIntegrate(s, model, cmd);
+      SolveAndIntegrate(s, model, FallTasks(), cmd);
       break;
     }
-    case Phase::kImpact:
-    case Phase::kRest: {
+    case Phase::kRest:
+      Rest(s, model, cmd);
+      break;
+    case Phase::kImpact: {
       if (s.t - impact_time_ <= 0.3) MeasureSingularity(s, model);  // Limbs landing later.
-      if (config_.gains != GainStrategy::kStiff && phase_enum_ == Phase::kImpact) {
+      if (config_.gains != GainStrategy::kStiff) {
         // Limbs landing later get their gains changed before their own impact, and comply
         // from it on (§3.3.2: legs can comply while the arms still reshape).
         last_time_to_impact_ = PredictImpact(s, model);
         SoftenBeforeImpact(s.t, cmd);
         ComplyLanded(s, model, cmd);
       }
-      if (phase_enum_ == Phase::kRest) RampBack(s.t, model, cmd);
-      if (phase_enum_ == Phase::kImpact && HandsInTheAir(s.t)) {
+      if (HandsInTheAir(s.t)) {
         // The hands still in the air keep reshaping until they land (their shoulder angle is
         // what Fig. 2.4 / 2.6 are about, and the body keeps turning after the knees landed).
         // Only their arms move: every other joint keeps its reference from the impact (stiff).
         Reshape(s, model, direction_.Update(Signals(s)));
-        SolveAndIntegrate(s, model, cmd);
+        SolveAndIntegrate(s, model, FallTasks(), cmd);
         for (int j = 0; j < q_ref_.size(); ++j)
           if (const int arm = airborne_arm_joint_[static_cast<size_t>(j)];
               arm == 0 || !HandAirborne(arm - 1)) {
@@ -310,13 +314,11 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
       // Stiff: the references stay where the impact found them (Fig. 3.14's "Stiff").
       cmd.q_ref = q_ref_;
       cmd.qd_ref.setZero();
-      if (phase_enum_ == Phase::kImpact) {
-        if (s.com_velocity.norm() < config_.rest_speed) {
-          if (slow_since_ < 0) slow_since_ = s.t;
-          if (s.t - slow_since_ >= config_.rest_hold_s) SetPhase(Phase::kRest);
-        } else {
-          slow_since_ = -1;
-        }
+      if (s.com_velocity.norm() < config_.rest_speed) {
+        if (slow_since_ < 0) slow_since_ = s.t;
+        if (s.t - slow_since_ >= config_.rest_hold_s) SetPhase(Phase::kRest);
+      } else {
+        slow_since_ = -1;
       }
       break;
     }

@@ -11,7 +11,10 @@
 // - impact: the references freeze where they are and the gains stay the default stiff ones
 //   (the "Stiff" reference of Fig. 3.14; the gain strategies of §3.3 replace this phase);
 //   the fall-singularity angles at the impact (Def. 1, Eq. 2.1) are measured;
-// - rest: the CoM has stayed slower than 1 cm/s for 0.1 s (§3.5.2).
+// - rest: the CoM has stayed slower than 1 cm/s for 0.1 s (§3.5.2, §4.4): the adaptive QP stops,
+//   the standard whole-body QP resumes (a high-weight posture task at the configuration at
+//   rest, a CoM set-point where the CoM is) and the gains ramp back to the stable set without
+//   a torque step (gain_ramp.h).
 #include <array>
 #include <map>
 #include <memory>
@@ -23,6 +26,7 @@
 #include "controller/detection/detector.h"
 #include "controller/detection/fall_direction.h"
 #include "controller/detection/impact_prediction.h"
+#include "controller/fall/gain_ramp.h"
 #include "controller/gains/adaptive_qp.h"
 #include "controller/landing/search.h"
 #include "controller/landing/workspace.h"
@@ -97,6 +101,9 @@ struct FallControllerConfig {
   double preview_com_weight = 100, preview_com_stiffness = 50, preview_posture_weight = 1;
   double rest_speed = 0.01;  ///< [m/s] (§3.5.2).
   double rest_hold_s = 0.1;
+  /// At rest, the standard QP's posture weight ("increased", §4.4: 20× the pre-impact 5) and
+  /// its CoM set-point weight.
+  double rest_posture_weight = 100, rest_com_weight = 10;
   std::string qp_dump_dir;  ///< Dump every 10th QP here (fixtures); empty: none.
   int workspace_samples = 3000;
   Eigen::Vector3d gravity{0, 0, -9.81};  ///< The scenario's [m/s²].
@@ -133,7 +140,8 @@ class FallController final : public ControlHook {
   void Soften(const std::string& limb, double t, const std::string& why, ServoCommand& cmd);
   void ComplyLanded(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   void SolveAdaptive(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
-  void RampBack(double t, const RobotModel& model, ServoCommand& cmd);
+  /// The rest phase's tick: the standard QP and the gain ramp (§3.5.2, §4.4).
+  void Rest(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
   // adaptive_mpc's preview (preview_step.cc).
   void InitPreview();
   std::vector<preview::PreviewContact> PreviewContacts(const SensorReadings& s,
@@ -144,7 +152,11 @@ class FallController final : public ControlHook {
   void LogPreview(const SensorReadings& s, std::vector<double>& values) const;
   bool HandsInTheAir(double t) const;
   bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
-  void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
+  /// The whole-body QP over `tasks`; its accelerations integrated into q_ref_, q̇_ref_.
+  void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
+                         const std::vector<const tasks::Task*>& tasks, ServoCommand& cmd);
+  /// The pre-impact tasks (posture, CoM, torso, hands, distances, arm directions).
+  std::vector<const tasks::Task*> FallTasks() const;
   bool ImpactDetected(const SensorReadings& s) const;
   /// A contact carrying more than 1 N (lighter ones are not counted anywhere).
   static bool Loaded(const ContactSample& c);
@@ -201,8 +213,7 @@ class FallController final : public ControlHook {
   std::unique_ptr<gains::AdaptiveQp> adaptive_;
   std::unique_ptr<qp::QpSolver> adaptive_solver_;
   std::unique_ptr<tasks::PostureTask> hold_;
-  double rest_time_ = -1;
-  Eigen::VectorXd K_rest_, B_rest_;
+  GainRamp ramp_;
   detection::ImpactPrediction prediction_;
   std::vector<std::string> prediction_names_;
 

@@ -70,9 +70,7 @@ void PostImpactHook::Tick(const SensorReadings& s, const RobotModel& model, Serv
       if (slow_since_ < 0) slow_since_ = s.t;
       if (s.t - slow_since_ >= config_.rest_hold_s) {
         phase_ = "rest";
-        rest_time_ = s.t;
-        K_rest_ = cmd.K;
-        B_rest_ = cmd.B;
+        ramp_.Start(s.t, cmd, model.joint_q(), K0_, B0_, config_.ramp_s);
         q_ref_ = model.joint_q();
         log_.events.push_back({s.t, "at rest: gains ramp back to the default set"});
       }
@@ -81,12 +79,11 @@ void PostImpactHook::Tick(const SensorReadings& s, const RobotModel& model, Serv
     }
   }
   if (phase_ == "rest") {
-    // §3.5.2: back to the initial gains, linearly, around the configuration at rest.
-    const double a = std::clamp((s.t - rest_time_) / config_.ramp_s, 0.0, 1.0);
+    // §3.5.2: back to the initial gains, linearly, around the configuration at rest, keeping
+    // the servos' torque at rest (GainRamp).
     cmd.q_ref = q_ref_;
     cmd.qd_ref.setZero();
-    cmd.K = (1 - a) * K_rest_ + a * K0_;
-    cmd.B = (1 - a) * B_rest_ + a * B0_;
+    ramp_.Apply(s.t, cmd);
   }
   qd_prev_ = s.qd;
   has_prev_ = true;

@@ -5,13 +5,15 @@
 // `velocity_jump` within one control period, as an impulse gives); from then on every joint
 // complies (selected for the adaptive QP: the chains from the impact to the root are the whole
 // robot here), q_ref = the configuration at the impact, q̇_ref = 0 (§3.3); at rest (every joint
-// slower than `rest_speed` for `rest_hold_s`) the gains ramp back to the initial set (§3.5.2).
+// slower than `rest_speed` for `rest_hold_s`) the gains ramp back to the initial set (§3.5.2)
+// without a torque step (gain_ramp.h).
 //
 //   standing ──impact──▶ impact ──at rest──▶ rest
 #include <memory>
 #include <string>
 
 #include "controller/fall/fall_controller.h"
+#include "controller/fall/gain_ramp.h"
 #include "controller/gains/adaptive_qp.h"
 #include "controller/qp/qp.h"
 #include "controller/tasks/tasks.h"
@@ -44,9 +46,10 @@ class PostImpactHook final : public ControlHook {
   std::unique_ptr<gains::AdaptiveQp> adaptive_;
   std::unique_ptr<tasks::PostureTask> hold_;
   std::string phase_ = "standing";
-  Eigen::VectorXd qd_prev_, K0_, B0_, K_rest_, B_rest_, q_ref_;
+  Eigen::VectorXd qd_prev_, K0_, B0_, q_ref_;
+  GainRamp ramp_;
   bool has_prev_ = false;
-  double slow_since_ = -1, rest_time_ = -1;
+  double slow_since_ = -1;
   ControllerLog log_;
 };
 

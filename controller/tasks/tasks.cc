@@ -27,10 +27,16 @@ PostureTask::PostureTask(const RobotModel& model, Eigen::VectorXd target)
 TaskTerms PostureTask::Evaluate(const RobotModel& model) const {
   TaskTerms t;
   const int n = model.num_joints();
-  t.error = target_ - model.joint_q();
   t.J = Eigen::MatrixXd::Zero(n, model.nv());
   t.J.rightCols(n).setIdentity();
   t.JdotV = Eigen::VectorXd::Zero(n);
+  if (q_ref_.size() == n && qd_ref_.size() == n) {
+    // Eq. 3.1 on the references: k_p (q* − q_ref) + k_v (ẋ* − q̇) with ẋ* = q̇ − q̇_ref.
+    t.error = target_ - q_ref_;
+    t.target_velocity = model.joint_qd() - qd_ref_;
+  } else {
+    t.error = target_ - model.joint_q();
+  }
   return t;
 }
 

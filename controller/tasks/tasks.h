@@ -57,9 +57,17 @@ class PostureTask final : public Task {
   const Eigen::VectorXd& target() const { return target_; }
   void set_target(Eigen::VectorXd q) { target_ = std::move(q); }
   void set_target(int joint, double q) { target_(joint) = q; }
+  /// Acts on the controller's reference state (q_ref, q̇_ref) instead of the measured one:
+  /// ϑ = q* − q_ref and a damping on q̇_ref. A position-controlled robot in contact cannot follow
+  /// every reference its QP integrates; a task on the measured joints does not see that drift,
+  /// one on the references does and bounds it. Empty vectors: the measured state (default).
+  void set_reference_state(Eigen::VectorXd q_ref, Eigen::VectorXd qd_ref) {
+    q_ref_ = std::move(q_ref);
+    qd_ref_ = std::move(qd_ref);
+  }
 
  private:
-  Eigen::VectorXd target_;
+  Eigen::VectorXd target_, q_ref_, qd_ref_;
 };
 
 /// Center of mass: ϑ = c* − c (world); a set point, or a trajectory (c*, ċ*, c̈*) such as the

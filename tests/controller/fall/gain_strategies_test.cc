@@ -123,6 +123,36 @@ TEST(GainStrategies, WithoutARobotFileOnlyThePostImpactPartRuns) {
   EXPECT_GT(a.K(a.SampleAt(1.9), a.knee), 10 * a.K(a.SampleAt(1.02), a.knee));
 }
 
+TEST(GainStrategies, AtRestTheStandardQpResumesAndTheGainsReturnWithoutAJolt) {
+  // scenes/wall_push.fall under adaptive: at rest (≈1.7 s) the adaptive QP stops, the standard
+  // whole-body QP holds the rest posture and CoM (§4.4) and the gains ramp back to the default
+  // set over 0.5 s (§3.5.2) keeping the servos' torque: the robot stays at rest throughout.
+  const DropRun a = Drop("adaptive", "wall_push", "3 s");
+  ASSERT_TRUE(a.r.simulated) << a.r.messages;
+  double rest = -1;
+  for (const auto& e : a.r.recording.controller.events)
+    if (e.what.find("the standard QP resumes") != std::string::npos) rest = e.time_s;
+  ASSERT_GT(rest, 0) << "never at rest";
+  ASSERT_LT(rest, 2.3);
+  const auto& rec = a.r.recording;
+  const size_t r0 = a.SampleAt(rest), end = rec.t.size() - 1;
+  double speed = 0, drift = 0;
+  for (size_t i = r0; i <= end; ++i) {
+    speed = std::max(speed, rec.com_velocity[i].norm());
+    for (size_t j = 0; j < a.nj; ++j)
+      drift = std::max(drift, std::abs(rec.q[i * a.nj + j] - rec.q[r0 * a.nj + j]));
+  }
+  EXPECT_LT(speed, 0.01) << "the CoM moved faster than the rest threshold after the switch";
+  EXPECT_LT(drift, 0.01) << "a joint moved after the switch [rad]";
+  // The ramp ends on the gains the servos started with.
+  const size_t after = a.SampleAt(rest + 0.55);
+  ASSERT_LT(after, rec.t.size());
+  for (size_t j = 0; j < a.nj; ++j) {
+    EXPECT_NEAR(a.K(after, static_cast<int>(j)), a.K(0, static_cast<int>(j)), 1e-9) << j;
+    EXPECT_NEAR(a.B(after, static_cast<int>(j)), a.B(0, static_cast<int>(j)), 1e-9) << j;
+  }
+}
+
 TEST(GainStrategies, AdaptiveMpcPlansAtTheWallAndIsTheSameOnAnyThreadCount) {
   // scenes/wall_push.fall (§4.4): the hands hit the wall at 0.84 s.
   const auto run = [](const std::string& threads) {

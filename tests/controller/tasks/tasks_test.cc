@@ -105,6 +105,24 @@ TEST_P(TaskFiniteDifferences, Posture) {
       "posture");
 }
 
+TEST_P(TaskFiniteDifferences, PostureOnTheReferenceStateActsOnTheReferences) {
+  // ϑ = q* − q_ref and k_v (ẋ* − q̇) = −k_v q̇_ref: the measured joints no longer enter.
+  auto w = At(0);
+  const RobotModel& m = w->model();
+  const int n = m.num_joints();
+  tasks::PostureTask task(m, Eigen::VectorXd::Constant(n, 0.2));
+  task.stiffness = 9;  // k_v = 6
+  const Eigen::VectorXd q_ref = Eigen::VectorXd::LinSpaced(n, -0.3, 0.3);
+  const Eigen::VectorXd qd_ref = Eigen::VectorXd::LinSpaced(n, 1, -1);
+  task.set_reference_state(q_ref, qd_ref);
+  const tasks::TaskTerms t = task.Evaluate(m);
+  EXPECT_TRUE(t.error.isApprox(Eigen::VectorXd::Constant(n, 0.2) - q_ref));
+  const Eigen::VectorXd a = task.DesiredAcceleration(t, m.generalized_velocity());
+  EXPECT_LT((a - (9 * t.error - 6 * qd_ref)).norm(), 1e-9);
+  task.set_reference_state({}, {});  // Back to the measured state.
+  EXPECT_TRUE(task.Evaluate(m).error.isApprox(Eigen::VectorXd::Constant(n, 0.2) - m.joint_q()));
+}
+
 TEST_P(TaskFiniteDifferences, Com) {
   Check(
       [](const RobotModel&) {
