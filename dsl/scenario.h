@@ -30,6 +30,9 @@ struct ControllerSpec {
   double mpc_step_s = 0.015;
   int mpc_replan_ticks = 1;  ///< The preview is planned again every that many control ticks.
   int mpc_threads = 4;       ///< Threads of the per-contact preview work (1: serial).
+  /// `limits horizon 50 ms`: the adaptive QP bounds the joints it tunes so that their limits hold
+  /// over this horizon [s]; 0: no limit rows (the thesis's choice, §3.3.2).
+  double limit_horizon_s = 0;
   bool impact_anticipation = true;
   SourceLocation where;
   /// `controller external NAME`: a controller the embedding program registered
@@ -41,23 +44,23 @@ struct ControllerSpec {
 };
 
 enum class ExpectationKind {
-  kNoJointLimitHit,      ///< expect no joint limit hit
-  kImuPeakBelow,         ///< expect imu peak < X g | m/s^2
-  kTorquesWithinLimits,  ///< expect torques within limits
-  kFallDetectedWithin,   ///< expect fall detected within T
-  kNoFallDetected,       ///< expect no fall detected
-  kFirstContactOn,       ///< expect first contact on {bodies}
-  kAtRestBy,             ///< expect at rest by T
-  kAtRestAfterImpact,    ///< expect at rest within T of impact
-  kNoFallSingularity,    ///< expect no fall singularity at impact
-  kMaxContactForceBelow, ///< expect max contact force on BODY < F
-  kComHeightAboveAtEnd,  ///< expect com height > H at end
-  kFirstImpactWithin,    ///< expect first impact within [T1, T2]
+  kNoJointLimitHit,       ///< expect no joint limit hit
+  kImuPeakBelow,          ///< expect imu peak < X g | m/s^2
+  kTorquesWithinLimits,   ///< expect torques within limits
+  kFallDetectedWithin,    ///< expect fall detected within T
+  kNoFallDetected,        ///< expect no fall detected
+  kFirstContactOn,        ///< expect first contact on {bodies}
+  kAtRestBy,              ///< expect at rest by T
+  kAtRestAfterImpact,     ///< expect at rest within T of impact
+  kNoFallSingularity,     ///< expect no fall singularity at impact
+  kMaxContactForceBelow,  ///< expect max contact force on BODY < F
+  kComHeightAboveAtEnd,   ///< expect com height > H at end
+  kFirstImpactWithin,     ///< expect first impact within [T1, T2]
 };
 
 struct ExpectationSpec {
   ExpectationKind kind = ExpectationKind::kNoJointLimitHit;
-  std::string text;   ///< The expectation as written, after `expect`.
+  std::string text;  ///< The expectation as written, after `expect`.
   SourceLocation where;
   double limit = 0;   ///< In SI (m/s², s, N, m); see `unit`.
   double limit2 = 0;  ///< Second bound where there is one (kFirstImpactWithin upper bound).

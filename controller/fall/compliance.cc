@@ -52,6 +52,7 @@ void FallController::InitCompliance(const RobotModel& model) {
   InitPreview();
   gains::AdaptiveQpSettings a;
   a.dt = config_.period_s;
+  a.joint_limit_horizon = config_.limit_horizon_s;
   adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
   adaptive_solver_ = qp::MakeQpSolver(config_.qp_backend);
 }

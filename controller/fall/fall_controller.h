@@ -73,6 +73,9 @@ struct FallControllerConfig {
   /// kept by a high-weight posture task, not by constraints) and the ramp back to the default
   /// gains at rest (§3.5.2) [s].
   double hold_weight = 10, hold_stiffness = 100, ramp_s = 0.5;
+  /// > 0: the adaptive QP also bounds its joints' accelerations so that their limits hold over
+  /// this horizon [s] (gains::AdaptiveQpSettings::joint_limit_horizon; not the thesis's choice).
+  double limit_horizon_s = 0;
   std::string detector = "tilt";
   std::optional<double> detector_threshold;  ///< In the detector's unit (MakeDetector).
   std::string qp_backend = "goldfarb_idnani";

@@ -17,6 +17,7 @@ PostImpactHook::PostImpactHook(PostImpactConfig config, const RobotModel& model)
     throw std::invalid_argument("PostImpactHook: unknown QP backend '" + config_.qp_backend + "'");
   gains::AdaptiveQpSettings a;
   a.dt = config_.period_s;
+  a.joint_limit_horizon = config_.limit_horizon_s;
   adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
   log_.qp_backend = solver_->name();
   q_ref_ = model.joint_q();

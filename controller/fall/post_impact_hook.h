@@ -27,6 +27,7 @@ struct PostImpactConfig {
   double period_s = 0.005;
   double velocity_jump = 1.0;                     ///< [rad/s] within one period: an impact.
   double hold_weight = 10, hold_stiffness = 100;  ///< As FallControllerConfig.
+  double limit_horizon_s = 0;                     ///< As FallControllerConfig.
   double rest_speed = 0.01, rest_hold_s = 0.1, ramp_s = 0.5;  ///< [rad/s], [s], [s].
 };
 

@@ -198,6 +198,29 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
     qp.x_upper(k0 + i) = PerJoint(s.max_stiffness, s.max_stiffness_per_joint, j);
     qp.x_upper(b0 + i) = PerJoint(s.max_damping, s.max_damping_per_joint, j);
   }
+  if (s.joint_limit_horizon > 0) {
+    // Not the thesis's (§3.3.2 keeps limits out of the constraints): the selected joints' q̈
+    // bounded so that q + q̇h + ½q̈h² stays within [lo, hi] over the horizon h. A joint already
+    // past a limit gets the bound that brings it back; lo ≤ hi keeps the box non-empty.
+    const double h = s.joint_limit_horizon;
+    const Eigen::VectorXd q = model.joint_q(), qd = model.joint_qd();
+    for (int j : selected) {
+      const double lo = model.joint_lower()(j), hi = model.joint_upper()(j);
+      const double drift = q(j) + qd(j) * h;
+      const double a_lo = std::isfinite(lo) ? 2 * (lo - drift) / (h * h) : -kInf;
+      const double a_hi = std::isfinite(hi) ? 2 * (hi - drift) / (h * h) : kInf;
+      double& x_lo = qp.x_lower(off + j);
+      double& x_hi = qp.x_upper(off + j);
+      if (a_hi < x_lo) {  // The limit needs more than the q̈ bound allows: the limit wins.
+        x_lo = x_hi = a_hi;
+      } else if (a_lo > x_hi) {
+        x_lo = x_hi = a_lo;
+      } else {
+        x_lo = std::max(x_lo, a_lo);
+        x_hi = std::min(x_hi, a_hi);
+      }
+    }
+  }
   return out;
 }
 

@@ -29,7 +29,8 @@
 //   - Joint position and velocity limits are purposely not constraints after the impact (§3.3.2,
 //     "Important note"): a QP that cannot absorb the impact would fail and leave the robot stiff.
 //     As the thesis suggests, the caller keeps the joints inside their limits with a high-weight,
-//     stiff PostureTask (target q_ref) among `tasks`; no limit rows are added here.
+//     stiff PostureTask (target q_ref) among `tasks`; by default no limit rows are added here.
+//     `joint_limit_horizon` > 0 adds them as q̈ bounds, to measure what the thesis's choice costs.
 //   - The objective is Eq. 3.25 as printed: w_λ‖λ‖² without ½ (Hessian 2w_λ), unlike
 //     wbc::WbcSettings::lambda_weight (½w_λ‖λ‖²); ω_G is split into w_K and w_B (equal by default);
 //     gains are penalized absolutely (not relative to previous values), as Eq. 3.25 does.
@@ -66,6 +67,9 @@ struct AdaptiveQpSettings {
   Eigen::VectorXd max_stiffness_per_joint, max_damping_per_joint;
   /// |q̈_joint| bound of Eq. 3.24 [rad/s²] (inf: none; the base is never bounded).
   double max_joint_acceleration = std::numeric_limits<double>::infinity();
+  /// > 0: the selected joints' position limits as q̈ bounds over this horizon h [s],
+  /// lo ≤ q + q̇h + ½q̈h² ≤ hi. 0 (default): none, the thesis's choice (§3.3.2).
+  double joint_limit_horizon = 0;
 };
 
 /// The PD gains (num_joints each, by joint) of the servos of the joints outside the selection;

@@ -28,6 +28,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
     post.gains = *gains;
     post.qp_backend = spec.qp_backend;
     post.period_s = spec.period_s;
+    post.limit_horizon_s = spec.limit_horizon_s;
     return std::make_unique<fall::PostImpactHook>(post, model);
   }
   if (file.empty())
@@ -51,6 +52,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.preview_step_s = spec.mpc_step_s;
   config.preview_replan_ticks = spec.mpc_replan_ticks;
   config.preview_threads = spec.mpc_threads;
+  config.limit_horizon_s = spec.limit_horizon_s;
   for (const auto& [task, weight] : spec.task_weights) {
     if (fall::SetFallWeight(config.weights, task, weight)) continue;
     std::string names;

@@ -123,8 +123,8 @@ Scenario ScenarioBuilder::Build(const std::string& file) {
   scenario_.world.sim.control_period_s = scenario_.controller.period_s;
   // `expect ... for S`: keep only the expectations that apply to the strategy that runs.
   std::erase_if(scenario_.expectations, [&](const ExpectationSpec& e) {
-    return !e.strategies.empty() &&
-           std::find(e.strategies.begin(), e.strategies.end(), scenario_.controller.strategy) == e.strategies.end();
+    return !e.strategies.empty() && std::find(e.strategies.begin(), e.strategies.end(),
+                                              scenario_.controller.strategy) == e.strategies.end();
   });
   CheckOverlaps();
   return std::move(scenario_);
@@ -396,6 +396,7 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   c.mpc_step_s = Si(s, "mpc_step", c.mpc_step_s);
   if (const double* n = s.Get<double>("mpc_replan")) c.mpc_replan_ticks = static_cast<int>(*n);
   if (const double* n = s.Get<double>("mpc_threads")) c.mpc_threads = static_cast<int>(*n);
+  c.limit_horizon_s = Si(s, "limit_horizon", c.limit_horizon_s);
 }
 
 void ScenarioBuilder::ApplySimulate(const Statement& s) {

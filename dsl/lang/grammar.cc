@@ -309,12 +309,12 @@ std::vector<StatementSpec> MakeGrammar() {
   impulse.required = {"velocity", "time"};
   g.push_back(impulse);
 
-  StatementSpec controller = Statement(
-      StatementKind::kController, "controller", true,
-      "controller STRATEGY|external NAME [period 5 ms] "
-      "[detect tilt > 15 deg | com > 0.05 m | capture > 0.02 m | freefall [< 0.3 g]] "
-      "[landing on|off] [weight TASK W] [qp goldfarb_idnani|alglib] "
-      "[mpc horizon 15 step 15 ms] [mpc replan 1] [mpc threads 4] [anticipation on|off]");
+  StatementSpec controller =
+      Statement(StatementKind::kController, "controller", true,
+                "controller STRATEGY|external NAME [period 5 ms] "
+                "[detect tilt > 15 deg | com > 0.05 m | capture > 0.02 m | freefall [< 0.3 g]] "
+                "[landing on|off] [weight TASK W] [qp goldfarb_idnani|alglib] "
+                "[mpc horizon 15 step 15 ms] [mpc replan 1] [mpc threads 4] [anticipation on|off]");
   SetPositional(controller,
                 Positional("strategy", Of(ValueType::kName, "the strategy"), "STRATEGY"), false);
   ClauseSpec weight =
@@ -347,12 +347,16 @@ std::vector<StatementSpec> MakeGrammar() {
              Of(ValueType::kInteger, "the preview's threads", Range::kPositive), "mpc threads 4"),
       Clause("anticipation", "anticipation", Of(ValueType::kSwitch, "anticipation"),
              "anticipation on|off"),
+      Clause("limits horizon", "limit_horizon",
+             Quantity(kDuration, Range::kNonNegative, "the joint-limit horizon"),
+             "limits horizon 50 ms"),
   };
   g.push_back(controller);
 
   StatementSpec simulate = Statement(
       StatementKind::kSimulate, "simulate", true,
-      "simulate 3 s [accuracy 1e-3] [integrator semi_explicit_euler2|rk_merson|rk3|verlet|semi_explicit_euler] "
+      "simulate 3 s [accuracy 1e-3] [integrator "
+      "semi_explicit_euler2|rk_merson|rk3|verlet|semi_explicit_euler] "
       "[max step 1 ms] [record every 1 ms] [friction transition 0.05 m/s] [gravity 9.81 m/s^2]");
   SetPositional(simulate,
                 Positional("duration",

@@ -365,6 +365,13 @@ TEST(Controller, LandingWeightsMpcAnticipation) {
   EXPECT_DOUBLE_EQ(MustParse("controller mpc step 20 ms\n").controller.mpc_step_s, 0.02);
 }
 
+TEST(Controller, LimitsHorizon) {
+  EXPECT_DOUBLE_EQ(
+      MustParse("controller adaptive limits horizon 50 ms\n").controller.limit_horizon_s, 0.05);
+  EXPECT_EQ(MustParse("controller adaptive\n").controller.limit_horizon_s, 0);
+  EXPECT_EQ(MustParse("controller adaptive limits horizon 0 s\n").controller.limit_horizon_s, 0);
+}
+
 TEST(Controller, External) {
   const ControllerSpec c = MustParse("controller external crouch_on_tilt period 2 ms\n").controller;
   EXPECT_EQ(c.strategy, "external");

@@ -383,6 +383,41 @@ TEST(AdaptiveQpOneJoint, NoTaskNoLoadGivesZeroGains) {
   }
 }
 
+TEST(AdaptiveQpOneJoint, LimitHorizonBoundsTheAccelerationToKeepTheLimit) {
+  // q = 0.1 moving at −2 rad/s toward its lower limit (OneJointModel: [−3, 3]). Over h = 0.5 s,
+  // q + q̇h = −0.9, so q̈ ≥ 2(−3 + 0.9)/h² = −16.8 and q̈ ≤ 2(3 + 0.9)/h² = 31.2.
+  const OneJointModel m(0.5, 0.0, 0.1, -2.0, 100);
+  ASSERT_EQ(m.joint_lower()(0), -3);
+  tasks::PostureTask toward(m, Eigen::VectorXd::Constant(1, -5));  // Drives past the limit.
+  toward.stiffness = 100;
+  const Eigen::VectorXd q_ref = Eigen::VectorXd::Constant(1, -0.5);
+  AdaptiveQpSettings s;
+  const auto solve = [&](const RobotModel& model, double horizon) {
+    s.joint_limit_horizon = horizon;
+    const AdaptiveProblem p =
+        AdaptiveQp(s).Build(model, {&toward}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+    const qp::QpResult r = qp::MakeQpSolver("goldfarb_idnani")->Solve(p.qp);
+    EXPECT_TRUE(r.ok()) << horizon << ": " << qp::ToString(r.status);
+    return std::make_pair(p, AdaptiveQp::Decode(model, p, r.x));
+  };
+  const auto [p0, free] = solve(m, 0);
+  EXPECT_EQ(p0.qp.x_lower(0), -std::numeric_limits<double>::infinity());
+  EXPECT_LT(free.qdd(0), -100) << "without the bounds the task drives past the limit";
+  const auto [p1, bounded] = solve(m, 0.5);
+  EXPECT_NEAR(p1.qp.x_lower(0), -16.8, 1e-9);
+  EXPECT_NEAR(p1.qp.x_upper(0), 31.2, 1e-9);
+  EXPECT_NEAR(bounded.qdd(0), -16.8, 1e-6);
+  // Nearly at the limit and still going: over h = 0.1 s the limit asks q̈ ≥ 20, more than
+  // |q̈| ≤ 5 allows; the limit wins and the box stays non-empty.
+  const OneJointModel at_limit(0.5, 0.0, -2.9, -2.0, 100);
+  s.max_joint_acceleration = 5;
+  s.joint_limit_horizon = 0.1;
+  const AdaptiveProblem p2 =
+      AdaptiveQp(s).Build(at_limit, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+  EXPECT_NEAR(p2.qp.x_lower(0), 20, 1e-9);
+  EXPECT_NEAR(p2.qp.x_upper(0), 20, 1e-9);
+}
+
 TEST(AdaptiveQpOneJoint, TorqueLimitsThatCannotHoldTheLoadAreInfeasible) {
   // q̈ ≥ −1 (Eq. 3.24) needs τ = I q̈ + c ≥ 1.5 N·m; the motor gives 1 N·m.
   const OneJointModel m(0.5, 2.0, 0.1, -2.0, 1.0);
