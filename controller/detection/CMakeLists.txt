@@ -6,6 +6,7 @@ add_library(ukemi_controller_detection STATIC
   detector.cc
   fall_direction.cc
   impact_prediction.cc
+  impact_cues.cc
 )
 target_include_directories(ukemi_controller_detection PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_controller_detection PUBLIC Eigen3::Eigen PRIVATE ukemi_warnings)

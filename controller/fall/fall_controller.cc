@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -79,6 +81,14 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
       robot_(std::move(robot)),
       surfaces_(std::move(surfaces)),
       predictor_(surfaces_),
+      impact_cues_([] {
+        // Force sensors and IMU. Not the encoders: the gain strategies zero a limb's gains
+        // before its impact and its joints then swing (jvrc1_drop under adaptive: 6.8 rad/s
+        // in one period, 0.2 s before the feet touch), which that cue takes for an impact.
+        detection::ImpactCueSettings c;
+        c.joint_velocity_jump = std::numeric_limits<double>::infinity();
+        return c;
+      }()),
       wbc_([&] {
         wbc::WbcSettings s;
         s.dt = config_.period_s;
@@ -254,6 +264,10 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
   const auto start = std::chrono::steady_clock::now();
   const bool was_falling = phase_enum_ == Phase::kFalling || phase_enum_ == Phase::kStanding;
   ++tick_;
+  double cue_size = 0;
+  const detection::ImpactCue cue = phase_enum_ == Phase::kStanding || phase_enum_ == Phase::kFalling
+                                       ? UpdateImpactCues(s, &cue_size)
+                                       : detection::ImpactCue::kNone;
   switch (phase_enum_) {
     case Phase::kStanding: {
       // The servos hold the initial posture; the detector watches, the impact predictor keeps
@@ -264,11 +278,16 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
       [[fallthrough]];
     }
     case Phase::kFalling: {
-      if (ImpactDetected(s)) {
+      if (cue != detection::ImpactCue::kNone) {
         impact_time_ = s.t;
         q_impact_ = q_ref_;
         MeasureSingularity(s, model);
-        log_.events.push_back({s.t, "impact"});
+        char what[96];
+        std::snprintf(what, sizeof what, "impact (%s: %.4g %s)", detection::ToString(cue), cue_size,
+                      cue == detection::ImpactCue::kContact ? "N"
+                      : cue == detection::ImpactCue::kImu   ? "m/s^2 in one period"
+                                                            : "rad/s in one period");
+        log_.events.push_back({s.t, what});
         SetPhase(Phase::kImpact);
         qd_ref_.setZero();
         ComplyLanded(s, model, cmd);

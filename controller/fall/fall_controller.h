@@ -25,6 +25,7 @@
 
 #include "controller/detection/detector.h"
 #include "controller/detection/fall_direction.h"
+#include "controller/detection/impact_cues.h"
 #include "controller/detection/impact_prediction.h"
 #include "controller/fall/gain_ramp.h"
 #include "controller/gains/adaptive_qp.h"
@@ -160,7 +161,8 @@ class FallController final : public ControlHook {
                          const std::vector<const tasks::Task*>& tasks, ServoCommand& cmd);
   /// The pre-impact tasks (posture, CoM, torso, hands, distances, arm directions).
   std::vector<const tasks::Task*> FallTasks() const;
-  bool ImpactDetected(const SensorReadings& s) const;
+  /// The impact cues of this tick (detection::ImpactCues; `size`: the cue's value).
+  detection::ImpactCue UpdateImpactCues(const SensorReadings& s, double* size);
   /// A contact carrying more than 1 N (lighter ones are not counted anywhere).
   static bool Loaded(const ContactSample& c);
   /// A loaded contact on a body that was not supporting the robot at detection.
@@ -182,6 +184,7 @@ class FallController final : public ControlHook {
   std::unique_ptr<detection::FallDetector> detector_;
   detection::FallDirectionEstimator direction_;
   detection::ImpactPredictor predictor_;
+  detection::ImpactCues impact_cues_;
   std::unique_ptr<qp::QpSolver> solver_;
   wbc::WholeBodyQp wbc_;
   std::vector<wbc::CollisionPair> collisions_;

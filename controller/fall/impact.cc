@@ -20,9 +20,14 @@ constexpr double kContactForce = 1.0;  // [N]: a contact that carries less is no
 
 }  // namespace
 
-bool FallController::ImpactDetected(const SensorReadings& s) const {
-  return std::any_of(s.contacts.begin(), s.contacts.end(),
-                     [this](const ContactSample& c) { return IsImpact(c); });
+detection::ImpactCue FallController::UpdateImpactCues(const SensorReadings& s, double* size) {
+  // §3.5.1: force sensors (a body that was not a support at detection), IMU, encoders. Standing,
+  // nothing is an impact yet: the cues only keep their previous sample.
+  double force = 0;
+  if (phase_enum_ == Phase::kFalling)
+    for (const ContactSample& c : s.contacts)
+      if (IsImpact(c)) force = std::max(force, c.normal_force);
+  return impact_cues_.Update(force, s.imu_specific_force, s.qd, size);
 }
 
 const Limb* FallController::NearestLimb(const RobotModel& model, const Eigen::Vector3d& p_W) const {

@@ -21,12 +21,20 @@ PostImpactHook::PostImpactHook(PostImpactConfig config, const RobotModel& model)
   adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
   log_.qp_backend = solver_->name();
   q_ref_ = model.joint_q();
+  detection::ImpactCueSettings cue;
+  cue.joint_velocity_jump = config_.velocity_jump;
+  cues_ = detection::ImpactCues(cue);
 }
 
-bool PostImpactHook::ImpactDetected(const SensorReadings& s) const {
-  for (const ContactSample& c : s.contacts)
-    if (c.normal_force > 1.0) return true;
-  return has_prev_ && (s.qd - qd_prev_).cwiseAbs().maxCoeff() > config_.velocity_jump;
+bool PostImpactHook::ImpactDetected(const SensorReadings& s) {
+  // §3.5.1's cues (detection::ImpactCues), with every contact counted (no supports here) and
+  // this hook's joint-velocity threshold (an impulse on a fixed-base robot).
+  double force = 0;
+  for (const ContactSample& c : s.contacts) force = std::max(force, c.normal_force);
+  double size = 0;
+  cue_ = cues_.Update(force, s.imu_specific_force, s.qd, &size);
+  cue_size_ = size;
+  return cue_ != detection::ImpactCue::kNone;
 }
 
 void PostImpactHook::Comply(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd) {
@@ -52,7 +60,8 @@ void PostImpactHook::Tick(const SensorReadings& s, const RobotModel& model, Serv
       B0_ = cmd.B;
       q_ref_ = model.joint_q();
       char what[96];
-      std::snprintf(what, sizeof what, "impact: %s gains on every joint", ToString(config_.gains));
+      std::snprintf(what, sizeof what, "impact (%s: %.4g): %s gains on every joint",
+                    detection::ToString(cue_), cue_size_, ToString(config_.gains));
       log_.events.push_back({s.t, what});
       if (config_.gains == GainStrategy::kOneShot) {  // §2.4: P ÷ 1000, D ÷ 100.
         cmd.K = K0_ / 1000;
@@ -86,8 +95,6 @@ void PostImpactHook::Tick(const SensorReadings& s, const RobotModel& model, Serv
     cmd.qd_ref.setZero();
     ramp_.Apply(s.t, cmd);
   }
-  qd_prev_ = s.qd;
-  has_prev_ = true;
 }
 
 }  // namespace ukemi::fall

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "controller/detection/impact_cues.h"
 #include "controller/fall/fall_controller.h"
 #include "controller/fall/gain_ramp.h"
 #include "controller/gains/adaptive_qp.h"
@@ -39,7 +40,7 @@ class PostImpactHook final : public ControlHook {
   void Finish(ControllerLog& log) override { log = std::move(log_); }
 
  private:
-  bool ImpactDetected(const SensorReadings& s) const;
+  bool ImpactDetected(const SensorReadings& s);
   void Comply(const SensorReadings& s, const RobotModel& model, ServoCommand& cmd);
 
   PostImpactConfig config_;
@@ -47,9 +48,11 @@ class PostImpactHook final : public ControlHook {
   std::unique_ptr<gains::AdaptiveQp> adaptive_;
   std::unique_ptr<tasks::PostureTask> hold_;
   std::string phase_ = "standing";
-  Eigen::VectorXd qd_prev_, K0_, B0_, q_ref_;
+  Eigen::VectorXd K0_, B0_, q_ref_;
   GainRamp ramp_;
-  bool has_prev_ = false;
+  detection::ImpactCues cues_;
+  detection::ImpactCue cue_ = detection::ImpactCue::kNone;
+  double cue_size_ = 0;
   double slow_since_ = -1;
   ControllerLog log_;
 };

@@ -4,6 +4,7 @@ add_executable(detection_tests
   detector_test.cc
   fall_direction_test.cc
   impact_prediction_test.cc
+  impact_cues_test.cc
 )
 target_link_libraries(detection_tests PRIVATE ukemi_controller_detection ukemi_warnings
                       GTest::gtest_main)
