@@ -33,6 +33,9 @@ struct ControllerSpec {
   /// `limits horizon 50 ms`: the adaptive QP bounds the joints it tunes so that their limits hold
   /// over this horizon [s]; 0: no limit rows (the thesis's choice, §3.3.2).
   double limit_horizon_s = 0;
+  /// `gain rate W`: the adaptive QP penalizes W (‖K − K_prev‖² + ‖B − B_prev‖²); 0: not (the
+  /// thesis's Eq. 3.25).
+  double gain_rate_weight = 0;
   bool impact_anticipation = true;
   SourceLocation where;
   /// `controller external NAME`: a controller the embedding program registered

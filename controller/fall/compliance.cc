@@ -53,6 +53,7 @@ void FallController::InitCompliance(const RobotModel& model) {
   gains::AdaptiveQpSettings a;
   a.dt = config_.period_s;
   a.joint_limit_horizon = config_.limit_horizon_s;
+  a.gain_rate_weight = config_.gain_rate_weight;
   adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
   adaptive_solver_ = qp::MakeQpSolver(config_.qp_backend);
 }
@@ -168,8 +169,8 @@ bool AdaptiveGainStep(const gains::AdaptiveQp& adaptive, qp::QpSolver& solver,
                       const std::string& dump_dir, ServoCommand& cmd, ControllerLog& log) {
   gains::AdaptiveProblem p;
   try {
-    p = adaptive.Build(model, tasks, contacts, selected, q_ref,
-                       Eigen::VectorXd::Zero(q_ref.size()));
+    p = adaptive.Build(model, tasks, contacts, selected, q_ref, Eigen::VectorXd::Zero(q_ref.size()),
+                       {}, {cmd.K, cmd.B});
   } catch (const std::exception& e) {
     ++log.qp_failures;
     log.events.push_back({t, std::string("adaptive qp not built: ") + e.what()});

@@ -77,6 +77,9 @@ struct FallControllerConfig {
   /// > 0: the adaptive QP also bounds its joints' accelerations so that their limits hold over
   /// this horizon [s] (gains::AdaptiveQpSettings::joint_limit_horizon; not the thesis's choice).
   double limit_horizon_s = 0;
+  /// w_Δ of the adaptive QP's gain-rate term (gains::AdaptiveQpSettings::gain_rate_weight;
+  /// not the thesis's): 0, none.
+  double gain_rate_weight = 0;
   std::string detector = "tilt";
   std::optional<double> detector_threshold;  ///< In the detector's unit (MakeDetector).
   std::string qp_backend = "goldfarb_idnani";

@@ -33,8 +33,8 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
                                   const std::vector<const tasks::Task*>& tasks,
                                   const std::vector<wbc::SupportContact>& contacts,
                                   const std::vector<int>& selected, const Eigen::VectorXd& q_ref,
-                                  const Eigen::VectorXd& qd_ref,
-                                  const NonSelectedServos& others) const {
+                                  const Eigen::VectorXd& qd_ref, const NonSelectedServos& others,
+                                  const PreviousGains& previous) const {
   const AdaptiveQpSettings& s = settings_;
   const int nv = model.nv(), nj = model.num_joints(), off = model.joint_velocity_offset();
   CheckSize(q_ref, nj, "q_ref", false);
@@ -43,6 +43,8 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
   CheckSize(s.max_damping_per_joint, nj, "max_damping_per_joint", true);
   CheckSize(others.K, nj, "NonSelectedServos::K", true);
   CheckSize(others.B, nj, "NonSelectedServos::B", others.K.size() == 0);
+  CheckSize(previous.K, nj, "PreviousGains::K", true);
+  CheckSize(previous.B, nj, "PreviousGains::B", previous.K.size() == 0);
   if (!(s.dt > 0)) Fail("dt = " + std::to_string(s.dt) + ", must be > 0");
   if (s.generators < 1) Fail("generators = " + std::to_string(s.generators) + ", must be ≥ 1");
   std::vector<int> slot(static_cast<size_t>(nj), -1);  // Joint → index in K, B.
@@ -103,6 +105,16 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
   qp.g.head(nv + nl) = w.qp.g;
   qp.H.diagonal().segment(k0, ns).array() += 2 * s.stiffness_weight;  // Eq. 3.25: w_K‖K‖²
   qp.H.diagonal().segment(b0, ns).array() += 2 * s.damping_weight;    // Eq. 3.25: w_B‖B‖²
+  if (s.gain_rate_weight > 0 && previous.K.size() == nj) {
+    // Ours: w_Δ‖K − K_prev‖² + w_Δ‖B − B_prev‖² (gains that do not jump between ticks).
+    for (int i = 0; i < ns; ++i) {
+      const int j = selected[static_cast<size_t>(i)];
+      qp.H(k0 + i, k0 + i) += 2 * s.gain_rate_weight;
+      qp.H(b0 + i, b0 + i) += 2 * s.gain_rate_weight;
+      qp.g(k0 + i) -= 2 * s.gain_rate_weight * previous.K(j);
+      qp.g(b0 + i) -= 2 * s.gain_rate_weight * previous.B(j);
+    }
+  }
 
   // H, c and JᵀG (nv × nl, in wbc's generator order) as the whole-body QP built them.
   const Eigen::MatrixXd& M = w.mass;

@@ -70,6 +70,10 @@ struct AdaptiveQpSettings {
   /// > 0: the selected joints' position limits as q̈ bounds over this horizon h [s],
   /// lo ≤ q + q̇h + ½q̈h² ≤ hi. 0 (default): none, the thesis's choice (§3.3.2).
   double joint_limit_horizon = 0;
+  /// w_Δ of an added w_Δ(‖K − K_prev‖² + ‖B − B_prev‖²) when Build gets the previous gains (not
+  /// in Eq. 3.25, which penalizes only their size and lets them jump between ticks) [same unit
+  /// as w_K]; 0: none, the thesis's objective.
+  double gain_rate_weight = 0;
 };
 
 /// The PD gains (num_joints each, by joint) of the servos of the joints outside the selection;
@@ -98,6 +102,11 @@ struct AdaptiveProblem {
   int damping_offset() const { return nv + num_lambda + num_selected; }
 };
 
+/// The gains in force (num_joints each, by joint) for `gain_rate_weight`; empty: no such term.
+struct PreviousGains {
+  Eigen::VectorXd K, B;
+};
+
 /// A solution, decoded.
 struct AdaptiveGains {
   Eigen::VectorXd qdd;     ///< Joint accelerations q̈ (num_joints) [rad/s²].
@@ -117,7 +126,8 @@ class AdaptiveQp {
   AdaptiveProblem Build(const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
                         const std::vector<wbc::SupportContact>& contacts,
                         const std::vector<int>& selected, const Eigen::VectorXd& q_ref,
-                        const Eigen::VectorXd& qd_ref, const NonSelectedServos& others = {}) const;
+                        const Eigen::VectorXd& qd_ref, const NonSelectedServos& others = {},
+                        const PreviousGains& previous = {}) const;
 
   /// q̈ (joints), λ, K, B and τ_S of a solution x of p.qp.
   static AdaptiveGains Decode(const RobotModel& model, const AdaptiveProblem& p,

@@ -397,6 +397,7 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   if (const double* n = s.Get<double>("mpc_replan")) c.mpc_replan_ticks = static_cast<int>(*n);
   if (const double* n = s.Get<double>("mpc_threads")) c.mpc_threads = static_cast<int>(*n);
   c.limit_horizon_s = Si(s, "limit_horizon", c.limit_horizon_s);
+  if (const double* w = s.Get<double>("gain_rate")) c.gain_rate_weight = *w;
 }
 
 void ScenarioBuilder::ApplySimulate(const Statement& s) {

@@ -372,6 +372,11 @@ TEST(Controller, LimitsHorizon) {
   EXPECT_EQ(MustParse("controller adaptive limits horizon 0 s\n").controller.limit_horizon_s, 0);
 }
 
+TEST(Controller, GainRate) {
+  EXPECT_EQ(MustParse("controller adaptive gain rate 1e-3\n").controller.gain_rate_weight, 1e-3);
+  EXPECT_EQ(MustParse("controller adaptive\n").controller.gain_rate_weight, 0);
+}
+
 TEST(Controller, External) {
   const ControllerSpec c = MustParse("controller external crouch_on_tilt period 2 ms\n").controller;
   EXPECT_EQ(c.strategy, "external");

@@ -418,6 +418,32 @@ TEST(AdaptiveQpOneJoint, LimitHorizonBoundsTheAccelerationToKeepTheLimit) {
   EXPECT_NEAR(p2.qp.x_upper(0), 20, 1e-9);
 }
 
+TEST(AdaptiveQpOneJoint, GainRateTermPullsTowardThePreviousGains) {
+  // At e = ė = 0 the gains leave the dynamics: the objective in K is w_K K² + w_Δ(K − K_prev)²,
+  // minimal at K = w_Δ K_prev / (w_K + w_Δ); the same for B.
+  const OneJointModel m(0.5, 0.0, 0.1, 0.0, 100);
+  const Eigen::VectorXd q_ref = Eigen::VectorXd::Constant(1, 0.1);
+  AdaptiveQpSettings s;
+  s.gain_rate_weight = 1e-3;
+  PreviousGains previous{Eigen::VectorXd::Constant(1, 1000), Eigen::VectorXd::Constant(1, 20)};
+  for (const std::string& backend : qp::QpBackends()) {
+    const AdaptiveProblem p =
+        AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1), {}, previous);
+    const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+    ASSERT_TRUE(r.ok()) << backend;
+    const AdaptiveGains g = AdaptiveQp::Decode(m, p, r.x);
+    const double tol = backend == "goldfarb_idnani" ? 1e-9 : 1e-4;
+    EXPECT_NEAR(g.K(0), 1e-3 * 1000 / (1e-5 + 1e-3), tol * 1000) << backend;
+    EXPECT_NEAR(g.B(0), 1e-3 * 20 / (1e-5 + 1e-3), tol * 20) << backend;
+  }
+  // Without previous gains, or with w_Δ = 0, Eq. 3.25 alone: zero gains.
+  const AdaptiveProblem none = AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+  EXPECT_TRUE(none.qp.g.isZero());
+  EXPECT_THROW(AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1), {},
+                                   {Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)}),
+               std::invalid_argument);
+}
+
 TEST(AdaptiveQpOneJoint, TorqueLimitsThatCannotHoldTheLoadAreInfeasible) {
   // q̈ ≥ −1 (Eq. 3.24) needs τ = I q̈ + c ≥ 1.5 N·m; the motor gives 1 N·m.
   const OneJointModel m(0.5, 2.0, 0.1, -2.0, 1.0);
