@@ -144,9 +144,7 @@ void FallController::Rest(const SensorReadings& s, const RobotModel& model, Serv
   // gains and the references' torques as they are.
   if (!ramp_.started()) {
     const Eigen::VectorXd q = model.joint_q();
-    ServoCommand held = cmd;
-    held.q_ref = q_ref_;
-    ramp_.Start(s.t, held, q, K0_, B0_, config_.ramp_s);
+    ramp_.Start(s.t, cmd, q, K0_, B0_, config_.ramp_s);  // cmd.q_ref: the impact phase's q_ref_.
     q_ref_ = q;
     qd_ref_.setZero();
     posture_->set_target(q);

@@ -17,7 +17,7 @@ endif()
 # The post-impact adaptive-gain QP (§3.3.2) on hrp4like and JVRC-1 (needs a World for the
 # model), on a 1-dof closed form, against both backends and the Ipopt reference of tests/controller/qp.
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-add_executable(adaptive_qp_tests adaptive_qp_test.cc
+add_executable(adaptive_qp_tests adaptive_qp_test.cc adaptive_qp_one_joint_test.cc
                ${UKEMI_SOURCE_DIR}/tests/controller/qp/ipopt_reference.cc)
 target_link_libraries(adaptive_qp_tests PRIVATE ukemi_controller_adaptive ukemi_engine
                       PkgConfig::IPOPT ukemi_warnings GTest::gtest_main)

@@ -1,0 +1,227 @@
+// The adaptive-gain QP (§3.3.2, Eq. 3.22–3.26) on one joint with a fixed base, where the answer
+// has a closed form or is plain to see:
+//   - the optimal K, B (interior and with B at its bound B̄);
+//   - no task and no load: the gains are 0;
+//   - the optional joint-limit bounds over a horizon, and the optional gain-rate term;
+//   - torque limits that cannot hold the dynamics: a non-ok status, no throw, no NaN;
+//   - bad arguments throw.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "controller/gains/adaptive_qp.h"
+#include "controller/qp/qp.h"
+#include "engine/model/robot_model.h"
+
+namespace ukemi::gains {
+namespace {
+
+// One joint, fixed base: inertia I, bias c (gravity), no contacts.
+
+class OneJointModel final : public RobotModel {
+ public:
+  OneJointModel(double inertia, double bias, double q, double qd, double effort)
+      : inertia_(inertia),
+        bias_(bias),
+        q_(Eigen::VectorXd::Constant(1, q)),
+        qd_(Eigen::VectorXd::Constant(1, qd)),
+        lower_(Eigen::VectorXd::Constant(1, -3)),
+        upper_(Eigen::VectorXd::Constant(1, 3)),
+        effort_(Eigen::VectorXd::Constant(1, effort)),
+        vmax_(Eigen::VectorXd::Constant(1, 10)) {}
+  int nv() const override { return 1; }
+  int num_joints() const override { return 1; }
+  int joint_velocity_offset() const override { return 0; }
+  const std::vector<std::string>& joint_names() const override { return names_; }
+  const Eigen::VectorXd& joint_lower() const override { return lower_; }
+  const Eigen::VectorXd& joint_upper() const override { return upper_; }
+  const Eigen::VectorXd& joint_effort() const override { return effort_; }
+  const Eigen::VectorXd& joint_velocity_limit() const override { return vmax_; }
+  double total_mass() const override { return 1; }
+  Eigen::VectorXd generalized_velocity() const override { return qd_; }
+  Eigen::VectorXd joint_q() const override { return q_; }
+  Eigen::VectorXd joint_qd() const override { return qd_; }
+  Eigen::MatrixXd MassMatrix() const override { return Eigen::MatrixXd::Constant(1, 1, inertia_); }
+  Eigen::VectorXd Bias() const override { return Eigen::VectorXd::Constant(1, bias_); }
+  bool HasFrame(const std::string&) const override { return false; }
+  Eigen::Vector3d PointPosition(const std::string&, const Eigen::Vector3d& p) const override {
+    return p;
+  }
+  Eigen::MatrixXd PointJacobian(const std::string&, const Eigen::Vector3d&) const override {
+    return Eigen::MatrixXd::Zero(3, 1);
+  }
+  Eigen::Vector3d PointJdotV(const std::string&, const Eigen::Vector3d&) const override {
+    return Eigen::Vector3d::Zero();
+  }
+  Eigen::Matrix3d FrameRotation(const std::string&) const override {
+    return Eigen::Matrix3d::Identity();
+  }
+  Eigen::Vector3d Com() const override { return Eigen::Vector3d::Zero(); }
+  Eigen::MatrixXd ComJacobian() const override { return Eigen::MatrixXd::Zero(3, 1); }
+  Eigen::Vector3d ComJdotV() const override { return Eigen::Vector3d::Zero(); }
+  Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd&, const std::string&,
+                                          const Eigen::Vector3d& p,
+                                          const std::string&) const override {
+    return p;
+  }
+
+ private:
+  double inertia_, bias_;
+  Eigen::VectorXd q_, qd_, lower_, upper_, effort_, vmax_;
+  std::vector<std::string> names_{"joint"};
+};
+
+// I q̈ + c = K e + B ė with a posture task (w, a* = k_p (q* − q) − k_v q̇). With w' = w + ε,
+// â = w a*/w', the objective is ½w'(q̈ − â)² + w_K K² + w_B B² + const; its stationary point:
+//   δ = â − q̈ = (â + c/I) / (1 + w' (e²/w_K + ė²/w_B) / 2I²),
+//   K = w' δ e / (2 I w_K),  B = w' δ ė / (2 I w_B),
+// interior when δe, δė ≥ 0 and within K̄, B̄, τ̄. With B at B̄: δ = (â + (c − B̄ė)/I) /
+// (1 + w' e²/(2 I² w_K)) and K as above.
+TEST(AdaptiveQpOneJoint, OptimalGainsMatchTheClosedForm) {
+  const double I = 0.5, c = 2.0, q = 0.1, qd = -2.0, q_ref = 0.15;
+  const OneJointModel m(I, c, q, qd, 100);
+  tasks::PostureTask posture(m, Eigen::VectorXd::Constant(1, q_ref));
+  posture.weight = 1;
+  posture.stiffness = 100;
+  posture.damping = 20;
+  const double e = q_ref - q, ed = 0 - qd;
+  const double a_star = 100 * e - 20 * qd;
+  for (const std::string& backend : qp::QpBackends()) {
+    for (const bool clip : {false, true}) {
+      AdaptiveQpSettings s;
+      s.stiffness_weight = 1e-3;
+      s.damping_weight = 2e-3;
+      s.regularization = 1e-6;
+      if (clip) s.max_damping = 5;
+      const double w = 1 + s.regularization, a_hat = a_star / w;
+      double delta, K, B;
+      if (!clip) {
+        delta = (a_hat + c / I) /
+                (1 + w * (e * e / s.stiffness_weight + ed * ed / s.damping_weight) / (2 * I * I));
+        B = w * delta * ed / (2 * I * s.damping_weight);
+      } else {
+        B = s.max_damping;
+        delta = (a_hat + (c - B * ed) / I) / (1 + w * e * e / (2 * I * I * s.stiffness_weight));
+      }
+      K = w * delta * e / (2 * I * s.stiffness_weight);
+      ASSERT_GT(K, 0);
+      ASSERT_GT(B, 0);
+      const AdaptiveProblem p = AdaptiveQp(s).Build(
+          m, {&posture}, {}, {0}, Eigen::VectorXd::Constant(1, q_ref), Eigen::VectorXd::Zero(1));
+      const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+      ASSERT_TRUE(r.ok()) << backend << ": " << qp::ToString(r.status);
+      const AdaptiveGains a = AdaptiveQp::Decode(m, p, r.x);
+      const double tol = backend == "goldfarb_idnani" ? 1e-8 : 1e-5;
+      EXPECT_NEAR(a.K(0), K, tol * std::max(1.0, K)) << backend << " clip " << clip;
+      EXPECT_NEAR(a.B(0), B, tol * std::max(1.0, B)) << backend << " clip " << clip;
+      EXPECT_NEAR(a.qdd(0), a_hat - delta, tol * std::abs(a_hat)) << backend << " clip " << clip;
+      EXPECT_NEAR(a.tau(0), K * e + B * ed, tol * std::max(1.0, K * e + B * ed)) << backend;
+      EXPECT_NEAR(I * a.qdd(0) + c, a.tau(0), 1e-6) << backend << " (Eq. 3.26)";
+    }
+  }
+}
+
+TEST(AdaptiveQpOneJoint, NoTaskNoLoadGivesZeroGains) {
+  const OneJointModel m(0.5, 0.0, 0.1, -2.0, 100);
+  const AdaptiveProblem p =
+      AdaptiveQp(AdaptiveQpSettings{})
+          .Build(m, {}, {}, {0}, Eigen::VectorXd::Constant(1, 0.15), Eigen::VectorXd::Zero(1));
+  for (const std::string& backend : qp::QpBackends()) {
+    const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+    ASSERT_TRUE(r.ok()) << backend;
+    // The interior-point backend stops ~1e-5 inside the active bounds K, B ≥ 0.
+    EXPECT_LE(r.x.cwiseAbs().maxCoeff(), backend == "goldfarb_idnani" ? 1e-12 : 1e-4) << backend;
+  }
+}
+
+TEST(AdaptiveQpOneJoint, LimitHorizonBoundsTheAccelerationToKeepTheLimit) {
+  // q = 0.1 moving at −2 rad/s toward its lower limit (OneJointModel: [−3, 3]). Over h = 0.5 s,
+  // q + q̇h = −0.9, so q̈ ≥ 2(−3 + 0.9)/h² = −16.8 and q̈ ≤ 2(3 + 0.9)/h² = 31.2.
+  const OneJointModel m(0.5, 0.0, 0.1, -2.0, 100);
+  ASSERT_EQ(m.joint_lower()(0), -3);
+  tasks::PostureTask toward(m, Eigen::VectorXd::Constant(1, -5));  // Drives past the limit.
+  toward.stiffness = 100;
+  const Eigen::VectorXd q_ref = Eigen::VectorXd::Constant(1, -0.5);
+  AdaptiveQpSettings s;
+  const auto solve = [&](const RobotModel& model, double horizon) {
+    s.joint_limit_horizon = horizon;
+    const AdaptiveProblem p =
+        AdaptiveQp(s).Build(model, {&toward}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+    const qp::QpResult r = qp::MakeQpSolver("goldfarb_idnani")->Solve(p.qp);
+    EXPECT_TRUE(r.ok()) << horizon << ": " << qp::ToString(r.status);
+    return std::make_pair(p, AdaptiveQp::Decode(model, p, r.x));
+  };
+  const auto [p0, free] = solve(m, 0);
+  EXPECT_EQ(p0.qp.x_lower(0), -std::numeric_limits<double>::infinity());
+  EXPECT_LT(free.qdd(0), -100) << "without the bounds the task drives past the limit";
+  const auto [p1, bounded] = solve(m, 0.5);
+  EXPECT_NEAR(p1.qp.x_lower(0), -16.8, 1e-9);
+  EXPECT_NEAR(p1.qp.x_upper(0), 31.2, 1e-9);
+  EXPECT_NEAR(bounded.qdd(0), -16.8, 1e-6);
+  // Nearly at the limit and still going: over h = 0.1 s the limit asks q̈ ≥ 20, more than
+  // |q̈| ≤ 5 allows; the limit wins and the box stays non-empty.
+  const OneJointModel at_limit(0.5, 0.0, -2.9, -2.0, 100);
+  s.max_joint_acceleration = 5;
+  s.joint_limit_horizon = 0.1;
+  const AdaptiveProblem p2 =
+      AdaptiveQp(s).Build(at_limit, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+  EXPECT_NEAR(p2.qp.x_lower(0), 20, 1e-9);
+  EXPECT_NEAR(p2.qp.x_upper(0), 20, 1e-9);
+}
+
+TEST(AdaptiveQpOneJoint, GainRateTermPullsTowardThePreviousGains) {
+  // At e = ė = 0 the gains leave the dynamics: the objective in K is w_K K² + w_Δ(K − K_prev)²,
+  // minimal at K = w_Δ K_prev / (w_K + w_Δ); the same for B.
+  const OneJointModel m(0.5, 0.0, 0.1, 0.0, 100);
+  const Eigen::VectorXd q_ref = Eigen::VectorXd::Constant(1, 0.1);
+  AdaptiveQpSettings s;
+  s.gain_rate_weight = 1e-3;
+  PreviousGains previous{Eigen::VectorXd::Constant(1, 1000), Eigen::VectorXd::Constant(1, 20)};
+  for (const std::string& backend : qp::QpBackends()) {
+    const AdaptiveProblem p =
+        AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1), {}, previous);
+    const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+    ASSERT_TRUE(r.ok()) << backend;
+    const AdaptiveGains g = AdaptiveQp::Decode(m, p, r.x);
+    const double tol = backend == "goldfarb_idnani" ? 1e-9 : 1e-4;
+    EXPECT_NEAR(g.K(0), 1e-3 * 1000 / (1e-5 + 1e-3), tol * 1000) << backend;
+    EXPECT_NEAR(g.B(0), 1e-3 * 20 / (1e-5 + 1e-3), tol * 20) << backend;
+  }
+  // Without previous gains, or with w_Δ = 0, Eq. 3.25 alone: zero gains.
+  const AdaptiveProblem none = AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+  EXPECT_TRUE(none.qp.g.isZero());
+  EXPECT_THROW(AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1), {},
+                                   {Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)}),
+               std::invalid_argument);
+}
+
+TEST(AdaptiveQpOneJoint, TorqueLimitsThatCannotHoldTheLoadAreInfeasible) {
+  // q̈ ≥ −1 (Eq. 3.24) needs τ = I q̈ + c ≥ 1.5 N·m; the motor gives 1 N·m.
+  const OneJointModel m(0.5, 2.0, 0.1, -2.0, 1.0);
+  AdaptiveQpSettings s;
+  s.max_joint_acceleration = 1;
+  const AdaptiveProblem p = AdaptiveQp(s).Build(m, {}, {}, {0}, Eigen::VectorXd::Constant(1, 0.15),
+                                                Eigen::VectorXd::Zero(1));
+  for (const std::string& backend : qp::QpBackends()) {
+    qp::QpResult r;
+    EXPECT_NO_THROW(r = qp::MakeQpSolver(backend)->Solve(p.qp)) << backend;
+    EXPECT_FALSE(r.ok()) << backend << ": " << qp::ToString(r.status);
+    EXPECT_TRUE(r.x.allFinite()) << backend;
+  }
+}
+
+TEST(AdaptiveQpOneJoint, RejectsBadArguments) {
+  const OneJointModel m(0.5, 2.0, 0.1, -2.0, 1.0);
+  const AdaptiveQp b(AdaptiveQpSettings{});
+  const Eigen::VectorXd one = Eigen::VectorXd::Zero(1);
+  EXPECT_THROW(b.Build(m, {}, {}, {1}, one, one), std::invalid_argument);
+  EXPECT_THROW(b.Build(m, {}, {}, {0, 0}, one, one), std::invalid_argument);
+  EXPECT_THROW(b.Build(m, {}, {}, {0}, Eigen::VectorXd::Zero(2), one), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ukemi::gains
