@@ -91,6 +91,12 @@ int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vect
   return best;
 }
 
+bool GroundLanding(const Eigen::Vector3d& n, const Eigen::Vector3d& point,
+                   const Eigen::Vector3d& ground_origin, const Eigen::Vector3d& up,
+                   double max_height) {
+  return n.dot(up) >= std::cos(M_PI / 6) && (point - ground_origin).dot(up) < max_height;
+}
+
 Eigen::MatrixXd InPlaneAxes(const PlanarSurface& s) {
   Eigen::MatrixXd axes(2, 3);
   axes << s.u.transpose(), s.v.transpose();

@@ -16,6 +16,13 @@ std::vector<PlanarSurface> PlanarSurfaces(const std::vector<SurfaceSpec>& surfac
 /// 30° of up (the ground when nothing else). Index into `surfaces`, −1 if none.
 int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vector3d& p_W);
 
+/// A landing on the ground rather than on an obstacle: the surface's normal `n` is within 30°
+/// of `up` and the landing point is less than `max_height` above the ground that supported the
+/// robot (`ground_origin`, a point of it): the ground, a mattress; not a box, a table, a wall.
+bool GroundLanding(const Eigen::Vector3d& n, const Eigen::Vector3d& point,
+                   const Eigen::Vector3d& ground_origin, const Eigen::Vector3d& up,
+                   double max_height);
+
 /// The surface's in-plane axes u, v as the rows of a 2 × 3 matrix (a task "in the surface
 /// frame", x/y only, §3.2.2).
 Eigen::MatrixXd InPlaneAxes(const PlanarSurface& s);

@@ -95,6 +95,10 @@ struct FallControllerConfig {
   // of Fig. 2.6 [m]. Chosen on front_fall, back_fall and back_fall_mattress (docs/controller.md).
   double front_shoulder_angle = 0.6, back_shoulder_min = 0.55, back_shoulder_max = 1.0;
   double line_clearance = 0.4, min_elbow_flexion = 0.3, buttock_offset = 0.05;
+  /// A hand's landing is "on the ground" (the robot file's ground_flexion applies) when its
+  /// surface faces up within 30° and its BIP is within this height of the ground that supported
+  /// the robot at detection: the ground itself, a mattress; not a box, a table or a wall [m].
+  double ground_landing_height = 0.15;
   /// After the first impact, the hands still in the air keep reshaping this long [s].
   double reshape_after_impact_s = 0.3;
   /// adaptive_mpc's preview (chapter 4): LMPC steps N and step T (§4.4: 15 and 15 ms), the
@@ -204,10 +208,11 @@ class FallController final : public ControlHook {
   std::string phase_ = "standing";
   double detection_time_ = 0, impact_time_ = 0, slow_since_ = -1;
   bool front_ = true;
-  std::vector<bool> support_at_detection_;  ///< Per contact body.
-  Eigen::VectorXd q_ref_, qd_ref_;          ///< The integrated references.
-  Eigen::VectorXd q_impact_;                ///< q_ref at the first impact.
-  std::vector<int> airborne_arm_joint_;     ///< Per joint: 1 left arm, 2 right arm, 0 neither.
+  Eigen::Vector3d support_origin_ = Eigen::Vector3d::Zero();  ///< The ground at detection.
+  std::vector<bool> support_at_detection_;                    ///< Per contact body.
+  Eigen::VectorXd q_ref_, qd_ref_;                            ///< The integrated references.
+  Eigen::VectorXd q_impact_;                                  ///< q_ref at the first impact.
+  std::vector<int> airborne_arm_joint_;  ///< Per joint: 1 left arm, 2 right arm, 0 neither.
   landing::LandingResult landing_;
   bool landing_valid_ = false;
   double landing_time_ = 0;

@@ -71,6 +71,7 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
   const int ground = SupportSurface(surfaces_, s.com);
   const Eigen::Vector3d g0 =
       ground >= 0 ? surfaces_[static_cast<size_t>(ground)].origin : Eigen::Vector3d::Zero();
+  support_origin_ = g0;
   knees_distance_ = std::make_unique<tasks::RelativeDistanceTask>(
       tasks::RelativeDistanceTask::Side{lk.frame, lk.point, g0, Eigen::Vector3d::UnitZ()},
       tasks::RelativeDistanceTask::Side{rk.frame, rk.point, g0, Eigen::Vector3d::UnitZ()});
@@ -212,8 +213,15 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     // Flexion is toward the limit farther from 0 (the elbow's range is one-sided).
     const double sign = std::abs(lo) > std::abs(hi) ? -1.0 : 1.0;
     const double range = std::max(std::abs(lo), std::abs(hi)) - 0.05;
-    const double flexion = reshaping::ElbowFlexion(!front_, delta, config_.line_clearance,
-                                                   config_.min_elbow_flexion, range);
+    double flexion = reshaping::ElbowFlexion(!front_, delta, config_.line_clearance,
+                                             config_.min_elbow_flexion, range);
+    // A front fall onto the ground ends with the arms carrying the upper body: the robot file
+    // may ask for a straighter elbow than Yoshikawa's π/2 (hrp4like's 47 N·m elbows cannot hold
+    // it at π/2 and are driven to their stops; docs/controller.md, Arm reshaping).
+    const bool on_ground =
+        !landing_valid_ || !hl.found ||
+        GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height);
+    if (front_ && on_ground) flexion = std::min(flexion, robot_.ground_elbow_flexion[k]);
     posture_->set_target(j, sign * flexion);
   }
 }

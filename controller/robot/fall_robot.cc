@@ -1,6 +1,7 @@
 #include "controller/robot/fall_robot.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -167,7 +168,18 @@ FallRobot ReadFallRobot(const std::string& path, const RobotModel& model) {
     } else if (key == "elbow") {
       const int side = rd.Side(t, 1);
       r.elbow[side] = rd.Joint(t, 2);
-      rd.End(t, 3);
+      if (t.size() > 3) {
+        if (t[3].text != "ground_flexion")
+          rd.Fail(t[3], "expected 'ground_flexion' and an angle [rad], or the end of the line");
+        if (t.size() < 5) rd.FailEnd("expected the elbow's flexion on the ground [rad]");
+        const double f = rd.Number(t, 4);
+        if (!(f > 0 && f <= M_PI / 2))
+          rd.Fail(t[4], "expected a flexion in (0, pi/2] rad (pi/2 is Yoshikawa's optimum)");
+        r.ground_elbow_flexion[side] = f;
+        rd.End(t, 5);
+      } else {
+        rd.End(t, 3);
+      }
     } else if (key == "buttock") {
       r.buttock_frame = rd.Frame(t, 1);
       r.buttock_point = rd.Vector(t, 2);

@@ -5,6 +5,7 @@
 // arm joints (for the workspace polyhedra), the pre-impact posture offsets and the capsules for
 // self-collision avoidance. No value in controller/ names a link of a particular robot.
 #include <Eigen/Core>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -44,6 +45,10 @@ struct FallRobot {
   /// The elbow joints whose flexion the reshaping sets (Yoshikawa, §2.3); empty: left to
   /// `fall_posture`.
   std::string elbow[2];
+  /// The elbows' flexion when the hands land on the ground in a front fall, in place of
+  /// Yoshikawa's π/2 (`elbow SIDE JOINT ground_flexion F`): an elbow too weak to hold the upper
+  /// body at π/2 lands straighter [rad].
+  double ground_elbow_flexion[2] = {M_PI / 2, M_PI / 2};
   /// The buttock's point nearest the ground in a back fall (Fig. 2.6's P_b); empty frame: the
   /// back fall uses the front fall's fixed shoulder angle.
   std::string buttock_frame;

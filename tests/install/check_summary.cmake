@@ -19,7 +19,7 @@ endif()
 string(JSON n LENGTH "${json}" expectations)
 expect("expectation count" "${n}" "1")
 string(JSON text GET "${json}" expectations 0 text)
-expect("expectation" "${text}" "at rest by 3 s")
+expect("expectation" "${text}" "torques within limits")
 string(JSON ticks GET "${json}" metrics control_ticks)
 expect("control_ticks" "${ticks}" "601")  # t = 0, 5 ms, ..., 3 s
 string(JSON fall GET "${json}" metrics fall_detected_s)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "controller/fall/environment.h"
 #include "controller/fall/fall_controller.h"
@@ -68,6 +69,18 @@ TEST_F(Hrp4likeWorld, ReadsTheArmReshapingKeys) {
   EXPECT_EQ(r.elbow[1], "R_ELBOW_P");
   EXPECT_EQ(r.buttock_frame, "waist");
   EXPECT_TRUE(r.buttock_point.isApprox(Eigen::Vector3d(-0.06, 0, -0.09)));
+  EXPECT_DOUBLE_EQ(r.ground_elbow_flexion[0], 1.2);
+  EXPECT_DOUBLE_EQ(r.ground_elbow_flexion[1], 1.2);
+  // Without `ground_flexion`: Yoshikawa's optimum.
+  std::ifstream in(Hrp4likeFile());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = " ground_flexion 1.2";
+  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key))
+    text.erase(at, key.size());
+  const fall::FallRobot plain =
+      fall::ReadFallRobot(test::WriteTempFile("plain_elbows.txt", text), model());
+  EXPECT_DOUBLE_EQ(plain.ground_elbow_flexion[0], M_PI / 2);
+  EXPECT_DOUBLE_EQ(plain.ground_elbow_flexion[1], M_PI / 2);
 }
 
 TEST(FallWeights, EveryTaskNameSetsItsOwnWeight) {
@@ -106,6 +119,25 @@ TEST_F(Hrp4likeWorld, RobotFileErrorsPointAtTheText) {
     EXPECT_NE(e.Format().find(":1:12: error: the robot has no movable joint 'L_ELBOW'"),
               std::string::npos)
         << e.Format();
+  }
+  const std::pair<const char*, const char*> bad_flexion[] = {
+      {"elbow left L_ELBOW_P flexion 1.2\n",
+       ":1:22: error: expected 'ground_flexion' and an angle [rad], or the end of the line"},
+      {"elbow left L_ELBOW_P ground_flexion\n",
+       "error: expected the elbow's flexion on the ground [rad]"},
+      {"elbow left L_ELBOW_P ground_flexion 2\n",
+       ":1:37: error: expected a flexion in (0, pi/2] rad"},
+      {"elbow left L_ELBOW_P ground_flexion 0\n",
+       ":1:37: error: expected a flexion in (0, pi/2] rad"},
+      {"elbow left L_ELBOW_P ground_flexion 1 more\n", ":1:39: error: unexpected 'more'"}};
+  for (const auto& [text, want] : bad_flexion) {
+    const std::string file = test::WriteTempFile("bad_flexion.txt", text);
+    try {
+      fall::ReadFallRobot(file, model());
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(e.Format().find(want), std::string::npos) << e.Format();
+    }
   }
   const std::string bad_buttock =
       test::WriteTempFile("bad_buttock.txt", "buttock waist -0.06 0 -0.09 extra\n");
@@ -153,6 +185,27 @@ TEST(Environment, BoxFacesPointOutwardWithTheirRectangles) {
   }
   EXPECT_EQ(fall::SupportSurface(s, Eigen::Vector3d(1, 0, 0.9)), 1);  // Above the box: its top.
   EXPECT_EQ(fall::SupportSurface(s, Eigen::Vector3d(3, 0, 0.9)), 0);  // Elsewhere: the ground.
+}
+
+TEST(Environment, AGroundLandingIsTheGroundOrAMattressNotAnObstacle) {
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), ground(0, 0, 0);
+  EXPECT_TRUE(fall::GroundLanding(up, Eigen::Vector3d(1.4, 0.2, 0), ground, up, 0.15));
+  EXPECT_TRUE(
+      fall::GroundLanding(up, Eigen::Vector3d(1.4, 0.2, 0.12), ground, up, 0.15));  // Mattress.
+  EXPECT_FALSE(fall::GroundLanding(up, Eigen::Vector3d(0.9, 0.2, 0.2), ground, up, 0.15));  // Box.
+  EXPECT_FALSE(fall::GroundLanding(up, Eigen::Vector3d(0.9, 0.2, 0.72), ground, up, 0.15));
+  // A wall inclined 10° from vertical faces sideways, whatever its height.
+  const Eigen::Vector3d wall(-std::cos(10 * M_PI / 180), 0, std::sin(10 * M_PI / 180));
+  EXPECT_FALSE(fall::GroundLanding(wall, Eigen::Vector3d(0.7, 0, 0.05), ground, up, 0.15));
+  // Standing on a stage 0.5 m high: its top is the ground, the floor below is not higher.
+  EXPECT_TRUE(
+      fall::GroundLanding(up, Eigen::Vector3d(1, 0, 0.5), Eigen::Vector3d(0, 0, 0.5), up, 0.15));
+  // A slope of 25° still faces up; one of 35° does not.
+  const auto tilted = [](double deg) {
+    return Eigen::Vector3d(std::sin(deg * M_PI / 180), 0, std::cos(deg * M_PI / 180));
+  };
+  EXPECT_TRUE(fall::GroundLanding(tilted(25), Eigen::Vector3d(1, 0, 0), ground, up, 0.15));
+  EXPECT_FALSE(fall::GroundLanding(tilted(35), Eigen::Vector3d(1, 0, 0), ground, up, 0.15));
 }
 
 TEST(QpBackends, TheGrammarOffersExactlyTheBuiltBackends) {
