@@ -219,7 +219,7 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     // may ask for a straighter elbow than Yoshikawa's π/2 (hrp4like's 47 N·m elbows cannot hold
     // it at π/2 and are driven to their stops; docs/controller.md, Arm reshaping).
     const bool on_ground =
-        !landing_valid_ || !hl.found ||
+        landing_valid_ && hl.found &&
         GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height);
     if (front_ && on_ground) flexion = std::min(flexion, robot_.ground_elbow_flexion[k]);
     posture_->set_target(j, sign * flexion);

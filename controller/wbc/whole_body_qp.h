@@ -8,7 +8,8 @@
 //     along the normal: they may lift off);
 //   - joint position limits as damped velocity constraints, joint velocity limits (bounds on q̈
 //     that stay feasible whatever the current state);
-//   - self-collision avoidance between capsules (damped distance constraint).
+//   - self-collision avoidance between capsules (damped distance constraint; below the safety
+//     distance it only forbids getting closer, so it stays feasible).
 // Builds a qp::QpProblem; solving is the caller's (any backend of controller/qp).
 #include <Eigen/Core>
 #include <string>

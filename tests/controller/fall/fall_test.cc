@@ -251,6 +251,29 @@ TEST_F(Hrp4likeWorld, WholeBodyQpAtTheStandingStateIsFeasibleAndConsistent) {
   EXPECT_LT((m.ComJacobian() * qdd).z() + m.ComJdotV().z(), 0);
 }
 
+TEST_F(Hrp4likeWorld, SelfCollisionRowsNeverAskCapsulesToSeparateWithinOnePeriod) {
+  const RobotModel& m = model();  // At rest: v = 0.
+  wbc::WbcSettings settings;
+  // Capsules on the torso and the left forearm, at distance d (the forearm's capsule sized so).
+  const auto row_lower = [&](double d) {
+    wbc::Capsule torso{"torso", Eigen::Vector3d(0, 0, 0.05), Eigen::Vector3d(0, 0, 0.25), 0.12};
+    wbc::Capsule arm{"L_forearm", Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -0.2), 0.01};
+    arm.radius += wbc::CapsuleDistance(m, torso, arm) - d;
+    EXPECT_NEAR(wbc::CapsuleDistance(m, torso, arm), d, 1e-12);
+    tasks::PostureTask posture(m, m.joint_q());
+    const wbc::WbcProblem p =
+        wbc::WholeBodyQp(settings).Build(m, {&posture}, {}, {wbc::CollisionPair{torso, arm}});
+    EXPECT_EQ(p.qp.C.rows(), p.num_inequalities);
+    return p.qp.c_lower(p.qp.C.rows() - 1);  // The collision row is the last inequality.
+  };
+  // Inside the interaction distance and beyond the safety one: approach at a damped speed,
+  // ξ (d − d_s)/(d_i − d_s), i.e. a negative bound on d̈ at v = 0 (−ξ·0.5/Δt at mid-way).
+  const double mid = 0.5 * (settings.collision_interaction + settings.collision_safety);
+  EXPECT_NEAR(row_lower(mid), -0.5 * settings.collision_damping / settings.dt, 1e-9);
+  // At and inside the safety distance, and overlapping: no approach, and no separation asked.
+  for (double d : {settings.collision_safety, 0.01, -0.03}) EXPECT_NEAR(row_lower(d), 0, 1e-9) << d;
+}
+
 TEST_F(Hrp4likeWorld, ControllerDetectsATiltAndCommandsFiniteReferences) {
   fall::FallControllerConfig config;
   fall::FallController c(config, fall::ReadFallRobot(Hrp4likeFile(), model()),
