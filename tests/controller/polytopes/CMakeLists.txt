@@ -2,7 +2,7 @@
 # enumeration (no robot), and the limb force map of Eq. 4.6 on a closed-form 2-link arm and on
 # hrp4like and JVRC-1 (needs a World for the model) against a direct KKT solve. Test names are
 # prefixed "polytopes." (ctest -R polytopes).
-add_executable(polytope_tests polytope_test.cc)
+add_executable(polytope_tests polytope_test.cc intersect_test.cc)
 target_link_libraries(polytope_tests PRIVATE ukemi_controller_polytopes GTest::gtest_main
                       ukemi_warnings)
 target_include_directories(polytope_tests PRIVATE ${UKEMI_SOURCE_DIR})
