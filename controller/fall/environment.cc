@@ -5,6 +5,11 @@
 
 namespace ukemi::fall {
 
+namespace {
+// A surface that faces up: its normal within 30° of up (a ground, a top; not a wall).
+const double kFacesUp = std::cos(M_PI / 6);
+}  // namespace
+
 std::vector<PlanarSurface> PlanarSurfaces(const std::vector<SurfaceSpec>& surfaces) {
   std::vector<PlanarSurface> out;
   for (const SurfaceSpec& s : surfaces) {
@@ -70,7 +75,7 @@ int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vect
   double best_height = -INFINITY;
   for (size_t i = 0; i < surfaces.size(); ++i) {
     const PlanarSurface& s = surfaces[i];
-    if (s.normal.z() < std::cos(M_PI / 6)) continue;
+    if (s.normal.z() < kFacesUp) continue;
     const double d = s.SignedDistance(p_W);
     if (d < -0.05) continue;  // The point is below it.
     // The point's projection must lie on the surface.
@@ -94,7 +99,7 @@ int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vect
 bool GroundLanding(const Eigen::Vector3d& n, const Eigen::Vector3d& point,
                    const Eigen::Vector3d& ground_origin, const Eigen::Vector3d& up,
                    double max_height) {
-  return n.dot(up) >= std::cos(M_PI / 6) && (point - ground_origin).dot(up) < max_height;
+  return n.dot(up) >= kFacesUp && (point - ground_origin).dot(up) < max_height;
 }
 
 Eigen::MatrixXd InPlaneAxes(const PlanarSurface& s) {

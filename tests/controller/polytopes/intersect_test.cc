@@ -6,9 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -21,11 +19,8 @@ namespace ukemi::polytopes {
 namespace {
 
 using testing::BruteForceVertices;
-using testing::Corners;
 using testing::ExpectConsistent;
-using testing::ExpectHasRow;
 using testing::ExpectSameVertices;
-using testing::kInf;
 using testing::Scale;
 
 TEST(Intersect, IsTheSameBitForBitInEveryCall) {

@@ -16,18 +16,15 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
-#include "tests/controller/polytopes/brute_force.h"
 #include "tests/controller/polytopes/checks.h"
 
 namespace ukemi::polytopes {
 namespace {
 
-using testing::BruteForceVertices;
 using testing::Corners;
 using testing::ExpectConsistent;
 using testing::ExpectHasRow;
