@@ -145,11 +145,19 @@ void GoldfarbIdnaniSolver::AddToActiveSet(int row, int8_t side, double multiplie
   const int free = n_ - q_;
   if (options_.householder_add && free > 2) {
     // One Householder reflection P = I − τvvᵀ with P d(q..n) = β e₁, applied as J2 ← J2 P.
+    // With v = [1; essential] = (d2 − β e₁)/(d2₀ − β), the product J2 v that the update
+    // J2 ← J2 − τ (J2 v) vᵀ needs is (z − β J2 e₁)/(d2₀ − β), z = J2 d2 being the step
+    // direction StepDirections has just computed (every caller adds right after it, with J
+    // unchanged): one matrix-vector product of the three an addition costs is saved.
     double tau, beta;
-    essential_.resize(free - 1);
-    d_.tail(free).makeHouseholder(essential_, tau, beta);
-    workspace_.resize(n_);
-    J_.rightCols(free).applyHouseholderOnTheRight(essential_, tau, workspace_.data());
+    householder_.resize(free);
+    auto essential = householder_.tail(free - 1);
+    d_.tail(free).makeHouseholder(essential, tau, beta);
+    if (tau != 0) {
+      householder_[0] = 1;
+      workspace_.noalias() = (tau / (d_[q_] - beta)) * (z_ - beta * J_.col(q_));  // τ J2 v.
+      J_.rightCols(free).noalias() -= workspace_ * householder_.transpose();
+    }
     d_[q_] = beta;
     d_.tail(free - 1).setZero();
   } else {
@@ -199,12 +207,40 @@ void GoldfarbIdnaniSolver::UpdateMultipliers(double t) {
   for (int k = q_eq_; k < q_; ++k) u_[k] = std::max(u_[k] - t * r_[k], 0.0);
 }
 
+bool GoldfarbIdnaniSolver::FactorH(const QpProblem& p) {
+  // H = [H11 0; 0 D] with D diagonal, D being the trailing rows with nothing left of the
+  // diagonal (the lower triangle is what a Cholesky factorization reads). The adaptive QP has
+  // that shape (its K and B columns only carry ‖K‖², ‖B‖²): the factor and its inverse are then
+  // computed for H11 only, (k/n)³ of the work, and L = blockdiag(L11, √D).
+  int k = n_;
+  while (k > 0 && (p.H.row(k - 1).head(k - 1).array() == 0).all()) --k;
+  dense_ = k;
+  const auto tail = p.H.diagonal().tail(n_ - k);
+  if (!(tail.size() == 0 || tail.minCoeff() > 0)) return false;
+  tail_sqrt_ = tail.cwiseSqrt();
+  double min_pivot = tail.size() > 0 ? tail_sqrt_.minCoeff() : kInf;
+  if (k > 0) {
+    llt_.compute(p.H.topLeftCorner(k, k));
+    if (llt_.info() != Eigen::Success) return false;
+    min_pivot = std::min(min_pivot, llt_.matrixLLT().diagonal().minCoeff());
+  }
+  // Reject a numerically singular H: Eigen's LLT succeeds on a PSD matrix with round-off
+  // pivots, which would make J = L⁻ᵀ meaningless.
+  return min_pivot > 0 && min_pivot * min_pivot >= 1e-14 * p.H.diagonal().cwiseAbs().maxCoeff();
+}
+
 void GoldfarbIdnaniSolver::Start(const QpProblem& p) {
   // J = L⁻ᵀ, the unconstrained minimum x = −H⁻¹g, empty active set.
-  upper_ = llt_.matrixLLT().transpose();  // Lᵀ in its upper triangle.
-  J_.resize(n_, n_);
-  InvertUpperTriangular(upper_, J_);
-  x_ = -llt_.solve(p.g);
+  const int k = dense_, t = n_ - dense_;
+  J_.setZero(n_, n_);
+  x_.resize(n_);
+  if (k > 0) {
+    upper_ = llt_.matrixLLT().transpose();  // L11ᵀ in its upper triangle.
+    InvertUpperTriangular(upper_, J_.topLeftCorner(k, k));
+    x_.head(k) = -llt_.solve(p.g.head(k));
+  }
+  J_.diagonal().tail(t) = tail_sqrt_.cwiseInverse();
+  x_.tail(t) = -p.g.tail(t).cwiseQuotient(p.H.diagonal().tail(t));
   q_ = 0;
   q_eq_ = 0;
 }
@@ -510,17 +546,7 @@ QpResult GoldfarbIdnaniSolver::SolveOrThrow(const QpProblem& p) {
   // (The checks that need lo_, up_, row_norm_ come first: CanRestoreEqualities uses them.)
   if (!SetUpRows(p)) return finish(QpStatus::kInfeasible);
   bool restore = CanRestoreEqualities(p);
-  if (!restore) llt_.compute(p.H);
-  if (!restore && llt_.info() != Eigen::Success) return finish(QpStatus::kInvalidProblem);
-  if (!restore) {
-    // Reject a numerically singular H: Eigen's LLT succeeds on a PSD matrix with round-off
-    // pivots, which would make J = L⁻ᵀ meaningless.
-    const auto diag = llt_.matrixLLT().diagonal();
-    if (!(diag.minCoeff() > 0) ||
-        diag.minCoeff() * diag.minCoeff() < 1e-14 * p.H.diagonal().cwiseAbs().maxCoeff()) {
-      return finish(QpStatus::kInvalidProblem);
-    }
-  }
+  if (!restore && !FactorH(p)) return finish(QpStatus::kInvalidProblem);
 
   max_iterations_ = options_.max_iterations > 0 ? options_.max_iterations : 10 * (n_ + rows) + 100;
   R_.resize(n_, n_);

@@ -71,6 +71,7 @@ class GoldfarbIdnaniSolver final : public QpSolver {
 
   // The steps of the method; they work on the members below.
   QpResult SolveOrThrow(const QpProblem& p);
+  bool FactorH(const QpProblem& p);  // llt_, dense_, tail_sqrt_; false: H not positive definite.
   void Start(const QpProblem& p);
   bool SetUpRows(const QpProblem& p);  // lo_, up_, norms, tolerances; false: infeasible.
   QpStatus AddEqualities(const QpProblem& p);
@@ -93,9 +94,11 @@ class GoldfarbIdnaniSolver final : public QpSolver {
   int n_ = 0, m_eq_ = 0, m_in_ = 0, m_bounds_ = 0, iterations_ = 0, max_iterations_ = 0;
   int q_ = 0;  // Active constraints: positions [0, q_eq_) equalities, [q_eq_, q_) inequalities.
   int q_eq_ = 0;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;  // Of H's leading dense block H11 (dense_ × dense_).
+  int dense_ = 0;
+  Eigen::VectorXd tail_sqrt_;  // √ of H's trailing diagonal block.
   Eigen::MatrixXd J_, R_, upper_;
-  Eigen::VectorXd essential_, workspace_;
+  Eigen::VectorXd householder_, workspace_;  // v = [1; essential] of the last reflection, J2 v.
   Eigen::VectorXd x_, u_, d_, z_, r_, lo_, up_, row_norm_, inv_norm_, tolerance_, cx_;
   double d2_norm2_ = 0;  // |d.tail(n − q)|², = zᵀa.
   std::vector<Active> active_;

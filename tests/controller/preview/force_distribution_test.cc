@@ -230,9 +230,11 @@ TEST(Fdqp, DegenerateDistributionsSolveWithTheActiveSetBackend) {
   // Two vertices per contact: the optimum sits at a vertex of a low-dimensional feasible set
   // with many α ≥ 0 active and dependent. Before GoldfarbIdnaniSolver::Options::
   // degenerate_tolerance existed, round-off there made the active-set method call such problems
-  // infeasible (Ipopt and alglib solved them; so did the wall_push scene's FDQPs).
+  // infeasible (Ipopt and alglib solved them; so did the wall_push scene's FDQPs). Since the
+  // solver factors a block-diagonal H by blocks, fewer of them fail without it: the first of
+  // these seeds that does is 261 (it was among the first 40 before).
   int solved_by_ipopt = 0, failed_without = 0;
-  for (uint64_t seed = 0; seed < 40; ++seed) {
+  for (uint64_t seed = 0; seed < 300; ++seed) {
     const FdqpInput in = SymmetricInput(2, 2, seed);
     FdqpLayout layout;
     bool valid = false;
