@@ -232,6 +232,34 @@ TEST(QpSweepTest, RandomShapesAgreeWithIpopt) {
   }
 }
 
+// H = blockdiag(H11, D), D diagonal (the adaptive QP's K, B and λ columns): the solver factors
+// H11 alone. Random problems with a dense block of every size from 0 (H diagonal) to n − 1,
+// against Ipopt; and a non-positive entry of D is an invalid problem, not a factorization of
+// the dense block alone.
+TEST(GoldfarbIdnaniTest, BlockDiagonalHessiansAgreeWithIpopt) {
+  for (int dense : {0, 1, 7, 25, 39}) {
+    QpProblem p = testing::RandomProblem({40, 8, 30, true, true, 0, 0.3, 3.0, 0.3}, 7 + dense);
+    const Eigen::VectorXd diagonal = p.H.diagonal();
+    p.H.bottomRows(40 - dense).setZero();
+    p.H.rightCols(40 - dense).setZero();
+    p.H.diagonal().tail(40 - dense) = diagonal.tail(40 - dense);
+    const testing::IpoptReference ref = testing::SolveWithIpopt(p);
+    ASSERT_TRUE(ref.solved) << dense;
+    GoldfarbIdnaniSolver solver;
+    const QpResult r = solver.Solve(p);
+    ASSERT_TRUE(r.ok()) << dense << " " << ToString(r.status);
+    EXPECT_LE(ConstraintViolation(p, r.x), 1e-8) << dense;
+    EXPECT_NEAR(r.objective, ref.objective, 1e-6 * std::max(1.0, std::abs(ref.objective)))
+        << dense;
+    if (dense < 40) {
+      p.H(39, 39) = 0;
+      EXPECT_EQ(solver.Solve(p).status, QpStatus::kInvalidProblem) << dense;
+      p.H(39, 39) = -1;
+      EXPECT_EQ(solver.Solve(p).status, QpStatus::kInvalidProblem) << dense;
+    }
+  }
+}
+
 TEST(GoldfarbIdnaniTest, GivensAndHouseholderAdditionsAgree) {
   GoldfarbIdnaniSolver::Options givens_options;
   givens_options.householder_add = false;
