@@ -134,26 +134,27 @@ Eigen::Vector3d SimbodyRobotModel::Com() const {
 }
 
 Eigen::MatrixXd SimbodyRobotModel::ComJacobian() const {
-  // J_com = Σ m_b J_b(com_b) / M over the robot's bodies.
-  SimTK::Array_<SimTK::MobilizedBodyIndex> bodies;
-  SimTK::Array_<SimTK::Vec3> stations;
-  std::vector<double> masses;
-  for (const auto& mbx : mobods_) {
-    const SimTK::MassProperties& mp = matter_.getMobilizedBody(mbx).getBodyMassProperties(*state_);
-    bodies.push_back(mbx);
-    stations.push_back(mp.getMassCenter());
-    masses.push_back(mp.getMass());
-  }
-  SimTK::Matrix JS;
-  matter_.calcStationJacobian(*state_, bodies, stations, JS);
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(3, JS.ncol());
+  // J_com = Σ m_b J_b(com_b) / M over the robot's bodies. Row r is J_comᵀ e_r: the generalized
+  // force of the forces (m_b / M) e_r at the bodies' mass centres, one Jacobian-transpose product
+  // (O(n)) per row; calcStationJacobian over all bodies costs one per body and row (3 × nb).
   double m = 0;
-  for (size_t b = 0; b < masses.size(); ++b) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < JS.ncol(); ++c) J(r, c) += masses[b] * JS(static_cast<int>(3 * b) + r, c);
-    m += masses[b];
+  for (const auto& mbx : mobods_) m += matter_.getMobilizedBody(mbx).getBodyMassProperties(*state_).getMass();
+  SimTK::Vector_<SimTK::SpatialVec> forces(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector row;
+  Eigen::MatrixXd J(3, matter_.getNumMobilities());
+  for (int r = 0; r < 3; ++r) {
+    for (const auto& mbx : mobods_) {
+      const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(mbx);
+      const SimTK::MassProperties& mp = mb.getBodyMassProperties(*state_);
+      SimTK::Vec3 f(0);
+      f[r] = mp.getMass() / m;
+      const SimTK::Vec3 r_W = mb.getBodyRotation(*state_) * mp.getMassCenter();
+      forces[mbx] = SimTK::SpatialVec(r_W % f, f);
+    }
+    matter_.multiplyBySystemJacobianTranspose(*state_, forces, row);
+    for (int c = 0; c < row.size(); ++c) J(r, c) = row[c];
   }
-  return J / m;
+  return J;
 }
 
 Eigen::Vector3d SimbodyRobotModel::ComJdotV() const {
