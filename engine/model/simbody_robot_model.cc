@@ -137,19 +137,24 @@ Eigen::MatrixXd SimbodyRobotModel::ComJacobian() const {
   // J_com = Σ m_b J_b(com_b) / M over the robot's bodies. Row r is J_comᵀ e_r: the generalized
   // force of the forces (m_b / M) e_r at the bodies' mass centres, one Jacobian-transpose product
   // (O(n)) per row; calcStationJacobian over all bodies costs one per body and row (3 × nb).
+  std::vector<double> masses;
+  std::vector<SimTK::Vec3> com_W;  // Each body's mass centre from its origin, in Ground.
   double m = 0;
-  for (const auto& mbx : mobods_) m += matter_.getMobilizedBody(mbx).getBodyMassProperties(*state_).getMass();
+  for (const auto& mbx : mobods_) {
+    const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(mbx);
+    const SimTK::MassProperties& mp = mb.getBodyMassProperties(*state_);
+    masses.push_back(mp.getMass());
+    com_W.push_back(mb.getBodyRotation(*state_) * mp.getMassCenter());
+    m += mp.getMass();
+  }
   SimTK::Vector_<SimTK::SpatialVec> forces(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
   SimTK::Vector row;
   Eigen::MatrixXd J(3, matter_.getNumMobilities());
   for (int r = 0; r < 3; ++r) {
-    for (const auto& mbx : mobods_) {
-      const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(mbx);
-      const SimTK::MassProperties& mp = mb.getBodyMassProperties(*state_);
+    for (size_t b = 0; b < mobods_.size(); ++b) {
       SimTK::Vec3 f(0);
-      f[r] = mp.getMass() / m;
-      const SimTK::Vec3 r_W = mb.getBodyRotation(*state_) * mp.getMassCenter();
-      forces[mbx] = SimTK::SpatialVec(r_W % f, f);
+      f[r] = masses[b] / m;
+      forces[mobods_[b]] = SimTK::SpatialVec(com_W[b] % f, f);
     }
     matter_.multiplyBySystemJacobianTranspose(*state_, forces, row);
     for (int c = 0; c < row.size(); ++c) J(r, c) = row[c];

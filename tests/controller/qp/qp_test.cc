@@ -233,8 +233,8 @@ TEST(QpSweepTest, RandomShapesAgreeWithIpopt) {
 }
 
 // H = blockdiag(H11, D), D diagonal (the adaptive QP's K, B and λ columns): the solver factors
-// H11 alone. Random problems with a dense block of every size from 0 (H diagonal) to n − 1,
-// against Ipopt; and a non-positive entry of D is an invalid problem, not a factorization of
+// H11 alone. Random problems of 40 variables with a dense block of 0 (H diagonal), 1, 7, 25 and
+// 39 rows, against Ipopt; and a non-positive entry of D is an invalid problem, not a factorization of
 // the dense block alone.
 TEST(GoldfarbIdnaniTest, BlockDiagonalHessiansAgreeWithIpopt) {
   for (int dense : {0, 1, 7, 25, 39}) {
@@ -251,12 +251,10 @@ TEST(GoldfarbIdnaniTest, BlockDiagonalHessiansAgreeWithIpopt) {
     EXPECT_LE(ConstraintViolation(p, r.x), 1e-8) << dense;
     EXPECT_NEAR(r.objective, ref.objective, 1e-6 * std::max(1.0, std::abs(ref.objective)))
         << dense;
-    if (dense < 40) {
-      p.H(39, 39) = 0;
-      EXPECT_EQ(solver.Solve(p).status, QpStatus::kInvalidProblem) << dense;
-      p.H(39, 39) = -1;
-      EXPECT_EQ(solver.Solve(p).status, QpStatus::kInvalidProblem) << dense;
-    }
+    p.H(39, 39) = 0;
+    EXPECT_EQ(solver.Solve(p).status, QpStatus::kInvalidProblem) << dense;
+    p.H(39, 39) = -1;
+    EXPECT_EQ(solver.Solve(p).status, QpStatus::kInvalidProblem) << dense;
   }
 }
 
