@@ -90,12 +90,12 @@ void FallController::ComplyLanded(const SensorReadings& s, const RobotModel& mod
                                   ServoCommand& cmd) {
   if (config_.gains == GainStrategy::kStiff) return;
   // A limb lands at an impact contact (> 1 N, on a body that was not a support at detection)
-  // whose nearest limb point it is (within 15 cm, as for the singularity measure); from then on
+  // that belongs to it (LimbOf, as for the singularity measure); from then on
   // its joints' reference is the configuration at its impact, q̇_ref = 0 (§3.3).
   const Eigen::VectorXd q = model.joint_q();
   for (const ContactSample& c : s.contacts) {
     if (!IsImpact(c)) continue;
-    const Limb* limb = NearestLimb(model, c.point_W);
+    const Limb* limb = LimbOf(s, model, c);
     if (!limb || landed_.count(limb->name)) continue;
     landed_.insert(limb->name);
     Soften(limb->name, s.t, "impact detected", cmd);

@@ -174,8 +174,11 @@ class FallController final : public ControlHook {
   static bool Loaded(const ContactSample& c);
   /// A loaded contact on a body that was not supporting the robot at detection.
   bool IsImpact(const ContactSample& c) const;
-  /// The landing limb whose impact point is nearest `p_W`, within 15 cm; nullptr if none.
-  const Limb* NearestLimb(const RobotModel& model, const Eigen::Vector3d& p_W) const;
+  /// The landing limb a contact belongs to: among the limbs whose chain holds the contact's
+  /// body, the one whose impact point is nearest; when no chain holds it (a finger, the torso),
+  /// the limb whose impact point is nearest the contact, within 15 cm; nullptr if none.
+  const Limb* LimbOf(const SensorReadings& s, const RobotModel& model,
+                     const ContactSample& c) const;
   void MeasureSingularity(const SensorReadings& s, const RobotModel& model);
   std::vector<wbc::SupportContact> SupportContacts(const SensorReadings& s,
                                                    const RobotModel& model) const;

@@ -30,17 +30,32 @@ detection::ImpactCue FallController::UpdateImpactCues(const SensorReadings& s, d
   return impact_cues_.Update(force, s.imu_specific_force, s.qd, size);
 }
 
-const Limb* FallController::NearestLimb(const RobotModel& model, const Eigen::Vector3d& p_W) const {
-  const Limb* nearest = nullptr;
-  double best = 0.15;
-  for (const auto& [name, limb] : robot_.limbs) {
-    const double d = (model.PointPosition(limb.frame, limb.point) - p_W).norm();
-    if (d < best) {
-      best = d;
-      nearest = &limb;
+const Limb* FallController::LimbOf(const SensorReadings& s, const RobotModel& model,
+                                   const ContactSample& c) const {
+  // The contact's body first: by proximity alone, side_fall's left foot landing on its inner
+  // edge was nearer the right sole's point (and became the right foot's impact), and table's
+  // thighs touching the table's edge were nearer the hands hanging beside them.
+  const std::string* body = s.contact_bodies && c.contact_body >= 0 &&
+                                    static_cast<size_t>(c.contact_body) < s.contact_bodies->size()
+                                ? &(*s.contact_bodies)[static_cast<size_t>(c.contact_body)]
+                                : nullptr;
+  const auto nearest = [&](bool by_body) -> const Limb* {
+    const Limb* best_limb = nullptr;
+    double best = by_body ? INFINITY : 0.15;
+    for (const auto& [name, limb] : robot_.limbs) {
+      if (by_body &&
+          (!body || std::find(limb.chain.begin(), limb.chain.end(), *body) == limb.chain.end()))
+        continue;
+      const double d = (model.PointPosition(limb.frame, limb.point) - c.point_W).norm();
+      if (d < best) {
+        best = d;
+        best_limb = &limb;
+      }
     }
-  }
-  return nearest;
+    return best_limb;
+  };
+  const Limb* owner = nearest(true);
+  return owner ? owner : nearest(false);
 }
 
 bool FallController::Loaded(const ContactSample& c) { return c.normal_force > kContactForce; }
@@ -61,7 +76,7 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
   std::vector<Eigen::Vector3d> forces;
   for (const ContactSample& c : s.contacts) {
     if (!IsImpact(c)) continue;
-    const Limb* nearest = NearestLimb(model, c.point_W);
+    const Limb* nearest = LimbOf(s, model, c);
     if (!nearest || nearest->chain.size() < 2) continue;
     if (!measured_.count(nearest->name)) {
       measured_.insert(nearest->name);

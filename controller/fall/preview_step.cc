@@ -57,7 +57,7 @@ std::vector<preview::PreviewContact> FallController::PreviewContacts(
     if (it == robot_.limbs.end()) continue;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
     for (const ContactSample& c : s.contacts)
-      if (Loaded(c) && NearestLimb(model, c.point_W) == &it->second) normal += c.normal_W;
+      if (Loaded(c) && LimbOf(s, model, c) == &it->second) normal += c.normal_W;
     if (normal.norm() < 1e-9) continue;  // Not in contact.
     preview::PreviewContact pc;
     pc.name = pl.fdqp;

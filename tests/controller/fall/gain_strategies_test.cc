@@ -188,5 +188,17 @@ TEST(GainStrategies, AdaptiveMpcPlansAtTheWallAndIsTheSameOnAnyThreadCount) {
   EXPECT_EQ(serial.recording.K, parallel.recording.K);
 }
 
+// A contact belongs to the limb whose chain holds the contact's body (FallController::LimbOf):
+// in side_fall the left foot steps down at 0.98 s on its inner edge, nearer the right sole's
+// impact point than its own; by proximity alone that was the right foot's impact, and the right
+// leg, which had carried the robot all along, went compliant.
+TEST(GainStrategies, AFootStepsDownAsItsOwnLimb) {
+  const DropRun run = Drop("adaptive", "side_fall", "1.1 s");
+  ASSERT_TRUE(run.r.simulated) << run.r.messages;
+  EXPECT_TRUE(HasEvent(run, "impact on left_foot"));
+  EXPECT_TRUE(HasEvent(run, "adaptive gains on left_foot"));
+  EXPECT_FALSE(HasEvent(run, "right_foot"));
+}
+
 }  // namespace
 }  // namespace ukemi
