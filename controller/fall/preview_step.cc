@@ -52,12 +52,15 @@ void FallController::InitPreview() {
 std::vector<preview::PreviewContact> FallController::PreviewContacts(
     const SensorReadings& s, const RobotModel& model) const {
   std::vector<preview::PreviewContact> out;
+  std::vector<const Limb*> owner(s.contacts.size(), nullptr);  // Each loaded contact's limb.
+  for (size_t i = 0; i < s.contacts.size(); ++i)
+    if (Loaded(s.contacts[i])) owner[i] = LimbOf(s, model, s.contacts[i]);
   for (const PreviewLimb& pl : kPreviewLimbs) {
     const auto it = robot_.limbs.find(pl.limb);
     if (it == robot_.limbs.end()) continue;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (const ContactSample& c : s.contacts)
-      if (Loaded(c) && LimbOf(s, model, c) == &it->second) normal += c.normal_W;
+    for (size_t i = 0; i < s.contacts.size(); ++i)
+      if (owner[i] == &it->second) normal += s.contacts[i].normal_W;
     if (normal.norm() < 1e-9) continue;  // Not in contact.
     preview::PreviewContact pc;
     pc.name = pl.fdqp;

@@ -15,6 +15,7 @@ endif()
 add_library(ukemi_controller_qp STATIC
   qp.cc
   goldfarb_idnani.cc
+  goldfarb_idnani_warm.cc
   alglib_backend.cc
   qp_io.cc
 )

@@ -213,7 +213,7 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
     // Closer than the safety distance the pair may not get closer (ḋ ≥ 0); it is not asked to
     // separate within one period. Bodies pressed together by a contact (an arm between the
     // torso and the ground, side_fall at rest) cannot, and asking made the QP infeasible with
-    // the torque limits at every tick (189 of side_fall's 284 solves under stiff).
+    // the torque limits at every tick (193 of side_fall's 284 solves under stiff).
     const double ddot_min = std::min(
         0.0, DampedSpeed(d, s.collision_interaction, s.collision_safety, s.collision_damping));
     Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
