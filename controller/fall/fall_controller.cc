@@ -112,6 +112,19 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
       airborne_arm_joint_[static_cast<size_t>(std::find(names.begin(), names.end(), j) -
                                               names.begin())] = side + 1;
     }
+  {
+    // The post-impact reshaping of the hands still in the air: their arms keep wider bands.
+    wbc::WbcSettings airborne = wbc_.settings();
+    const auto nj = static_cast<Eigen::Index>(airborne_arm_joint_.size());
+    airborne.joint_limit_interaction = Eigen::VectorXd::Constant(nj, airborne.limit_interaction);
+    airborne.joint_limit_safety = Eigen::VectorXd::Constant(nj, airborne.limit_safety);
+    for (Eigen::Index j = 0; j < nj; ++j)
+      if (airborne_arm_joint_[static_cast<size_t>(j)] != 0) {
+        airborne.joint_limit_interaction(j) = config_.airborne_limit_interaction;
+        airborne.joint_limit_safety(j) = config_.airborne_limit_safety;
+      }
+    wbc_airborne_ = std::make_unique<wbc::WholeBodyQp>(airborne);
+  }
   safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
   log_.qp_backend = solver_->name();
 
@@ -207,9 +220,9 @@ std::vector<const tasks::Task*> FallController::FallTasks() const {
 
 void FallController::SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
                                        const std::vector<const tasks::Task*>& tasks,
-                                       ServoCommand& cmd) {
+                                       ServoCommand& cmd, const wbc::WholeBodyQp* wbc) {
   const std::vector<wbc::SupportContact> contacts = SupportContacts(s, model);
-  const wbc::WbcProblem p = wbc_.Build(model, tasks, contacts, collisions_);
+  const wbc::WbcProblem p = (wbc ? *wbc : wbc_).Build(model, tasks, contacts, collisions_);
   const qp::QpResult r = solver_->Solve(p.qp);
 
   ++log_.qp_solves;
@@ -319,7 +332,7 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
         // what Fig. 2.4 / 2.6 are about, and the body keeps turning after the knees landed).
         // Only their arms move: every other joint keeps its reference from the impact (stiff).
         Reshape(s, model, direction_.Update(Signals(s)));
-        SolveAndIntegrate(s, model, FallTasks(), cmd);
+        SolveAndIntegrate(s, model, FallTasks(), cmd, wbc_airborne_.get());
         for (int j = 0; j < q_ref_.size(); ++j)
           if (const int arm = airborne_arm_joint_[static_cast<size_t>(j)];
               arm == 0 || !HandAirborne(arm - 1)) {

@@ -101,6 +101,10 @@ struct FallControllerConfig {
   double ground_landing_height = 0.15;
   /// After the first impact, the hands still in the air keep reshaping this long [s].
   double reshape_after_impact_s = 0.3;
+  /// Meanwhile their arms' joints keep this far from their stops (the damped band's safety and
+  /// interaction distances, WbcSettings) [rad]: a stiff arm in the air is thrown by the body's
+  /// later impacts (side_fall: 0.057 rad past its reference, the torque at its limit).
+  double airborne_limit_safety = 0.1, airborne_limit_interaction = 0.3;
   /// adaptive_mpc's preview (chapter 4): LMPC steps N and step T (§4.4: 15 and 15 ms), the
   /// ticks between two plans, the threads of the per-contact work (1: serial; Fig. 4.3).
   int preview_horizon = 15;
@@ -165,7 +169,8 @@ class FallController final : public ControlHook {
   bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
   /// The whole-body QP over `tasks`; its accelerations integrated into q_ref_, q̇_ref_.
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
-                         const std::vector<const tasks::Task*>& tasks, ServoCommand& cmd);
+                         const std::vector<const tasks::Task*>& tasks, ServoCommand& cmd,
+                         const wbc::WholeBodyQp* wbc = nullptr);
   /// The pre-impact tasks (posture, CoM, torso, hands, distances, arm directions).
   std::vector<const tasks::Task*> FallTasks() const;
   /// The impact cues of this tick (detection::ImpactCues; `size`: the cue's value).
@@ -197,6 +202,7 @@ class FallController final : public ControlHook {
   detection::ImpactCues impact_cues_;
   std::unique_ptr<qp::QpSolver> solver_;
   wbc::WholeBodyQp wbc_;
+  std::unique_ptr<wbc::WholeBodyQp> wbc_airborne_;  ///< After the impact: wider arm bands.
   std::vector<wbc::CollisionPair> collisions_;
 
   // Tasks (built at detection).

@@ -245,15 +245,17 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
   const Eigen::VectorXd q = model.joint_q(), qd = model.joint_qd();
   const Eigen::VectorXd &lo = model.joint_lower(), &hi = model.joint_upper(),
                         &vmax = model.joint_velocity_limit();
+  const bool per_joint =
+      s.joint_limit_interaction.size() == nj && s.joint_limit_safety.size() == nj;
   for (int j = 0; j < nj; ++j) {
     double speed_lo = std::isfinite(vmax(j)) ? -vmax(j) : -kInf;
     double speed_hi = std::isfinite(vmax(j)) ? vmax(j) : kInf;
-    if (std::isfinite(lo(j)) && q(j) - lo(j) < s.limit_interaction)
-      speed_lo = std::max(speed_lo, DampedSpeed(q(j) - lo(j), s.limit_interaction, s.limit_safety,
-                                                s.limit_damping));
-    if (std::isfinite(hi(j)) && hi(j) - q(j) < s.limit_interaction)
-      speed_hi = std::min(speed_hi, -DampedSpeed(hi(j) - q(j), s.limit_interaction, s.limit_safety,
-                                                 s.limit_damping));
+    const double di = per_joint ? s.joint_limit_interaction(j) : s.limit_interaction;
+    const double ds = per_joint ? s.joint_limit_safety(j) : s.limit_safety;
+    if (std::isfinite(lo(j)) && q(j) - lo(j) < di)
+      speed_lo = std::max(speed_lo, DampedSpeed(q(j) - lo(j), di, ds, s.limit_damping));
+    if (std::isfinite(hi(j)) && hi(j) - q(j) < di)
+      speed_hi = std::min(speed_hi, -DampedSpeed(hi(j) - q(j), di, ds, s.limit_damping));
     double a_lo = (speed_lo - qd(j)) / s.dt, a_hi = (speed_hi - qd(j)) / s.dt;
     if (a_lo > a_hi) a_lo = a_hi = 0.5 * (a_lo + a_hi);  // Both limits bind: stay feasible.
     qp.x_lower(off + j) = a_lo;

@@ -51,6 +51,8 @@ struct WbcSettings {
   // Damped joint limits: inside `interaction` of a limit the speed toward it is bounded by
   // ξ (d − d_s)/(d_i − d_s), reaching 0 at `safety`.
   double limit_interaction = 0.1, limit_safety = 0.02, limit_damping = 0.5;  // [rad], [rad], ξ
+  /// Per joint (size = joints; empty: the two scalars above for every joint), a band of its own.
+  Eigen::VectorXd joint_limit_interaction, joint_limit_safety;
   // Damped self-collision: same law on capsule distances [m].
   double collision_interaction = 0.08, collision_safety = 0.02, collision_damping = 0.5;
   bool torque_limits = true;

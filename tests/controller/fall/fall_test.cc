@@ -274,6 +274,35 @@ TEST_F(Hrp4likeWorld, SelfCollisionRowsNeverAskCapsulesToSeparateWithinOnePeriod
   for (double d : {settings.collision_safety, 0.01, -0.03}) EXPECT_NEAR(row_lower(d), 0, 1e-9) << d;
 }
 
+TEST_F(Hrp4likeWorld, AJointsOwnLimitBandBoundsOnlyThatJoint) {
+  const RobotModel& m = model();  // At rest: v = 0.
+  tasks::PostureTask posture(m, m.joint_q());
+  const wbc::WbcSettings plain;
+  const wbc::WbcProblem p0 = wbc::WholeBodyQp(plain).Build(m, {&posture}, {}, {});
+  // L_SHOULDER_R, d from its lower stop: a band of its own that d lies in, a third of the way
+  // from its safety distance: the speed toward the stop is bounded by ξ (d − d_s)/(d_i − d_s).
+  const auto& names = m.joint_names();
+  const auto j = std::find(names.begin(), names.end(), "L_SHOULDER_R") - names.begin();
+  const double d = m.joint_q()(j) - m.joint_lower()(j);
+  ASSERT_GT(d, plain.limit_interaction);  // The common band does not reach it.
+  wbc::WbcSettings own = plain;
+  const auto nj = static_cast<Eigen::Index>(names.size());
+  own.joint_limit_interaction = Eigen::VectorXd::Constant(nj, plain.limit_interaction);
+  own.joint_limit_safety = Eigen::VectorXd::Constant(nj, plain.limit_safety);
+  own.joint_limit_interaction(j) = d + 0.1;
+  own.joint_limit_safety(j) = d - 0.05;
+  const wbc::WbcProblem p1 = wbc::WholeBodyQp(own).Build(m, {&posture}, {}, {});
+  const Eigen::Index off = m.joint_velocity_offset();  // q̈ of the joints after the base.
+  EXPECT_NEAR(p1.qp.x_lower(off + j), -plain.limit_damping * (0.05 / 0.15) / plain.dt, 1e-9);
+  EXPECT_LT(p0.qp.x_lower(off + j), p1.qp.x_lower(off + j));
+  // Every other bound is the common band's.
+  for (Eigen::Index k = 0; k < p0.qp.x_lower.size(); ++k) {
+    if (k == off + j) continue;
+    EXPECT_EQ(p0.qp.x_lower(k), p1.qp.x_lower(k)) << k;
+    EXPECT_EQ(p0.qp.x_upper(k), p1.qp.x_upper(k)) << k;
+  }
+}
+
 TEST_F(Hrp4likeWorld, ControllerDetectsATiltAndCommandsFiniteReferences) {
   fall::FallControllerConfig config;
   fall::FallController c(config, fall::ReadFallRobot(Hrp4likeFile(), model()),
