@@ -37,6 +37,9 @@ struct ControllerSpec {
   /// thesis's Eq. 3.25).
   double gain_rate_weight = 0;
   bool impact_anticipation = true;
+  /// `pull up 0.2 m`: a hand landing on a raised surface (a box's or a table's top) is pulled up
+  /// (§2.3): its arm aims that high above the BIP [m]; 0: not (the arms keep Fig. 2.4's angle).
+  double pull_up_m = 0;
   SourceLocation where;
   /// `controller external NAME`: a controller the embedding program registered
   /// (ukemi::ControllerRegistry, docs/library.md); `strategy` is then "external". Empty for a
@@ -59,6 +62,7 @@ enum class ExpectationKind {
   kMaxContactForceBelow,  ///< expect max contact force on BODY < F
   kComHeightAboveAtEnd,   ///< expect com height > H at end
   kFirstImpactWithin,     ///< expect first impact within [T1, T2]
+  kHandsLandNearBip,      ///< expect hands land within D of bip
 };
 
 struct ExpectationSpec {

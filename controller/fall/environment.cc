@@ -96,10 +96,12 @@ int SupportSurface(const std::vector<PlanarSurface>& surfaces, const Eigen::Vect
   return best;
 }
 
+bool FacesUp(const Eigen::Vector3d& n, const Eigen::Vector3d& up) { return n.dot(up) >= kFacesUp; }
+
 bool GroundLanding(const Eigen::Vector3d& n, const Eigen::Vector3d& point,
                    const Eigen::Vector3d& ground_origin, const Eigen::Vector3d& up,
                    double max_height) {
-  return n.dot(up) >= kFacesUp && (point - ground_origin).dot(up) < max_height;
+  return FacesUp(n, up) && (point - ground_origin).dot(up) < max_height;
 }
 
 Eigen::MatrixXd InPlaneAxes(const PlanarSurface& s) {

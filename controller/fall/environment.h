@@ -23,6 +23,10 @@ bool GroundLanding(const Eigen::Vector3d& n, const Eigen::Vector3d& point,
                    const Eigen::Vector3d& ground_origin, const Eigen::Vector3d& up,
                    double max_height);
 
+/// A surface one lands on from above: its normal `n` is within 30° of `up` (the ground, a box's
+/// or a table's top; not a wall, not a box's side).
+bool FacesUp(const Eigen::Vector3d& n, const Eigen::Vector3d& up);
+
 /// The surface's in-plane axes u, v as the rows of a 2 × 3 matrix (a task "in the surface
 /// frame", x/y only, §3.2.2).
 Eigen::MatrixXd InPlaneAxes(const PlanarSurface& s);

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "controller/fall/environment.h"
+#include "controller/gains/adaptive_qp.h"
 #include "controller/qp/qp_io.h"
 #include "engine/model/robot_model.h"
 
@@ -89,12 +90,9 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
         c.joint_velocity_jump = std::numeric_limits<double>::infinity();
         return c;
       }()),
-      wbc_([&] {
-        wbc::WbcSettings s;
-        s.dt = config_.period_s;
-        s.lambda_weight = config_.weights.lambda;
-        return s;
-      }()) {
+      wbc_(LimitBands(model, false, false)),
+      wbc_airborne_(LimitBands(model, false, true)),
+      wbc_raised_(LimitBands(model, true, false)) {
   detector_ = detection::MakeDetector(config_.detector, config_.detector_threshold);
   if (!detector_)
     throw std::invalid_argument("FallController: unknown detector '" + config_.detector + "'");
@@ -112,19 +110,6 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
       airborne_arm_joint_[static_cast<size_t>(std::find(names.begin(), names.end(), j) -
                                               names.begin())] = side + 1;
     }
-  {
-    // The post-impact reshaping of the hands still in the air: their arms keep wider bands.
-    wbc::WbcSettings airborne = wbc_.settings();
-    const auto nj = static_cast<Eigen::Index>(airborne_arm_joint_.size());
-    airborne.joint_limit_interaction = Eigen::VectorXd::Constant(nj, airborne.limit_interaction);
-    airborne.joint_limit_safety = Eigen::VectorXd::Constant(nj, airborne.limit_safety);
-    for (Eigen::Index j = 0; j < nj; ++j)
-      if (airborne_arm_joint_[static_cast<size_t>(j)] != 0) {
-        airborne.joint_limit_interaction(j) = config_.airborne_limit_interaction;
-        airborne.joint_limit_safety(j) = config_.airborne_limit_safety;
-      }
-    wbc_airborne_ = std::make_unique<wbc::WholeBodyQp>(airborne);
-  }
   safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
   log_.qp_backend = solver_->name();
 
@@ -210,6 +195,31 @@ std::vector<wbc::SupportContact> FallController::SupportContacts(const SensorRea
     out.push_back(std::move(sc));
   }
   return out;
+}
+
+wbc::WbcSettings FallController::LimitBands(const RobotModel& model, bool trunk,
+                                            bool airborne) const {
+  wbc::WbcSettings s;
+  s.dt = config_.period_s;
+  s.lambda_weight = config_.weights.lambda;
+  const int nj = model.num_joints();
+  s.joint_limit_interaction = Eigen::VectorXd::Constant(nj, s.limit_interaction);
+  s.joint_limit_safety = Eigen::VectorXd::Constant(nj, s.limit_safety);
+  if (trunk)
+    for (int j : gains::SelectImpactJoints(model, {robot_.torso})) {
+      s.joint_limit_interaction(j) = config_.trunk_limit_interaction;
+      s.joint_limit_safety(j) = config_.trunk_limit_safety;
+    }
+  if (airborne) {
+    const std::vector<std::string>& names = model.joint_names();
+    for (const auto& arm : robot_.arm_joints)
+      for (const auto& joint : arm) {
+        const auto j = std::find(names.begin(), names.end(), joint) - names.begin();
+        s.joint_limit_interaction(j) = config_.airborne_limit_interaction;
+        s.joint_limit_safety(j) = config_.airborne_limit_safety;
+      }
+  }
+  return s;
 }
 
 std::vector<const tasks::Task*> FallController::FallTasks() const {
@@ -312,7 +322,8 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
       Reshape(s, model, dir);
       last_time_to_impact_ = PredictImpact(s, model);
       SoftenBeforeImpact(s.t, cmd);
-      SolveAndIntegrate(s, model, FallTasks(), cmd);
+      SolveAndIntegrate(s, model, FallTasks(), cmd,
+                        RaisedHand(0) || RaisedHand(1) ? &wbc_raised_ : &wbc_);
       break;
     }
     case Phase::kRest:
@@ -332,7 +343,7 @@ void FallController::Tick(const SensorReadings& s, const RobotModel& model, Serv
         // what Fig. 2.4 / 2.6 are about, and the body keeps turning after the knees landed).
         // Only their arms move: every other joint keeps its reference from the impact (stiff).
         Reshape(s, model, direction_.Update(Signals(s)));
-        SolveAndIntegrate(s, model, FallTasks(), cmd, wbc_airborne_.get());
+        SolveAndIntegrate(s, model, FallTasks(), cmd, &wbc_airborne_);
         for (int j = 0; j < q_ref_.size(); ++j)
           if (const int arm = airborne_arm_joint_[static_cast<size_t>(j)];
               arm == 0 || !HandAirborne(arm - 1)) {

@@ -105,6 +105,18 @@ struct FallControllerConfig {
   /// interaction distances, WbcSettings) [rad]: a stiff arm in the air is thrown by the body's
   /// later impacts (side_fall: 0.057 rad past its reference, the torque at its limit).
   double airborne_limit_safety = 0.1, airborne_limit_interaction = 0.3;
+  /// While a hand reaches for a raised surface (below), the torso's own joints (on the chain
+  /// from the torso to the root, which no gain strategy softens) keep this far from their stops
+  /// [rad]: the straight arms landing ahead of the shoulders load them stiff (table: the chest,
+  /// extended to 0.04 rad from its stop to raise the arms, was driven into it).
+  double trunk_limit_safety = 0.2, trunk_limit_interaction = 0.4;
+  /// §2.3 "hands pulled up" (`controller pull up H`), for a hand landing on a raised surface (it
+  /// faces up and the landing is not on the ground: a box, a table): the arm-direction target
+  /// aims from the shoulder at this height above the BIP along the surface's normal, so that the
+  /// hand comes down onto the BIP instead of meeting the surface's edge on the way, and the elbow
+  /// stretches to this flexion, so that the hand reaches the BIP before the body reaches the
+  /// edge [m], [rad]. 0: off (the default: on cluttered_boxes it lets a shank land first).
+  double raised_aim_height = 0, raised_elbow_flexion = 0.3;
   /// adaptive_mpc's preview (chapter 4): LMPC steps N and step T (§4.4: 15 and 15 ms), the
   /// ticks between two plans, the threads of the per-contact work (1: serial; Fig. 4.3).
   int preview_horizon = 15;
@@ -167,10 +179,14 @@ class FallController final : public ControlHook {
   void LogPreview(const SensorReadings& s, std::vector<double>& values) const;
   bool HandsInTheAir(double t) const;
   bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
+  bool RaisedHand(int side) const;    ///< Its landing is on a raised surface (a box, a table).
   /// The whole-body QP over `tasks`; its accelerations integrated into q_ref_, q̇_ref_.
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
                          const std::vector<const tasks::Task*>& tasks, ServoCommand& cmd,
                          const wbc::WholeBodyQp* wbc = nullptr);
+  /// The whole-body QP's settings with the trunk's (`trunk`) and the arms' (`airborne`) limit
+  /// bands.
+  wbc::WbcSettings LimitBands(const RobotModel& model, bool trunk, bool airborne) const;
   /// The pre-impact tasks (posture, CoM, torso, hands, distances, arm directions).
   std::vector<const tasks::Task*> FallTasks() const;
   /// The impact cues of this tick (detection::ImpactCues; `size`: the cue's value).
@@ -202,7 +218,8 @@ class FallController final : public ControlHook {
   detection::ImpactCues impact_cues_;
   std::unique_ptr<qp::QpSolver> solver_;
   wbc::WholeBodyQp wbc_;
-  std::unique_ptr<wbc::WholeBodyQp> wbc_airborne_;  ///< After the impact: wider arm bands.
+  wbc::WholeBodyQp wbc_airborne_;  ///< After the impact: the airborne arms' wider bands.
+  wbc::WholeBodyQp wbc_raised_;    ///< Reaching for a raised surface: the trunk's wider bands.
   std::vector<wbc::CollisionPair> collisions_;
 
   // Tasks (built at detection).

@@ -204,7 +204,18 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
       }
       delta = std::clamp(delta, config_.back_shoulder_min, config_.back_shoulder_max);
     }
-    arm_[k]->set_target(reshaping::ArmDirection(n, df, delta, config_.gravity));
+    const bool on_ground =
+        landing_valid_ && hl.found &&
+        GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height);
+    // §2.3 hands pulled up onto a raised surface: the arm aims at a point above the BIP, so the
+    // hand comes down onto it (§3.2.2's BIP) rather than into the surface's edge.
+    const bool raised = RaisedHand(k);
+    Eigen::Vector3d aim = reshaping::ArmDirection(n, df, delta, config_.gravity);
+    if (raised) {
+      const Eigen::Vector3d v = hl.bip + config_.raised_aim_height * n - O;
+      if (v.norm() > 1e-6) aim = v.normalized();
+    }
+    arm_[k]->set_target(aim);
     arm_[k]->weight = w.arm_direction;
     if (robot_.elbow[k].empty()) continue;
     const int j =
@@ -218,12 +229,19 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     // A front fall onto the ground ends with the arms carrying the upper body: the robot file
     // may ask for a straighter elbow than Yoshikawa's π/2 (hrp4like's 47 N·m elbows cannot hold
     // it at π/2 and are driven to their stops; docs/controller.md, Arm reshaping).
-    const bool on_ground =
-        landing_valid_ && hl.found &&
-        GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height);
+    if (raised) flexion = std::min(flexion, config_.raised_elbow_flexion);
     if (front_ && on_ground) flexion = std::min(flexion, robot_.ground_elbow_flexion[k]);
     posture_->set_target(j, sign * flexion);
   }
+}
+
+bool FallController::RaisedHand(int side) const {
+  const landing::HandLanding& hl = side == 0 ? landing_.left : landing_.right;
+  if (config_.raised_aim_height <= 0 || !front_ || !landing_valid_ || !hl.found) return false;
+  const Eigen::Vector3d up = -config_.gravity.normalized();
+  const Eigen::Vector3d& n = surfaces_[static_cast<size_t>(hl.surface)].normal;
+  return FacesUp(n, up) &&
+         !GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height);
 }
 
 bool FallController::HandsInTheAir(double t) const {

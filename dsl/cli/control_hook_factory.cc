@@ -54,6 +54,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.preview_threads = spec.mpc_threads;
   config.limit_horizon_s = spec.limit_horizon_s;
   config.gain_rate_weight = spec.gain_rate_weight;
+  config.raised_aim_height = spec.pull_up_m;
   for (const auto& [task, weight] : spec.task_weights) {
     if (fall::SetFallWeight(config.weights, task, weight)) continue;
     std::string names;

@@ -180,6 +180,36 @@ void FirstImpactWithin(const ExpectationSpec& e, const Metrics& m, ExpectationRe
                               : "no body touched a surface after t = 0";
 }
 
+void HandsLandNearBip(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  // Every hand the landing search aimed (§3.2.1) lands first on the surface it chose, its
+  // contact within the limit of its BIP; the measure is the largest distance.
+  r.limit = e.limit;
+  if (m.landings.empty()) {
+    r.detail = "the landing search aimed no hand";
+    return;
+  }
+  double worst = 0;
+  std::vector<std::string> parts;
+  bool ok = true;
+  for (const Metrics::Landing& l : m.landings) {
+    if (!l.distance_m) {
+      parts.push_back(fmt::format("{} never touched anything", l.body));
+      ok = false;
+      continue;
+    }
+    // The choice names a face ("desk/top"), the contact the surface ("desk").
+    const std::string chosen = l.surface.substr(0, l.surface.find('/'));
+    const bool on_it = l.landed_surface.empty() || l.landed_surface == chosen;
+    worst = std::max(worst, *l.distance_m);
+    ok = ok && on_it && *l.distance_m <= e.limit;
+    parts.push_back(fmt::format("{} {:.3g} m from its BIP on {}{}", l.body, *l.distance_m,
+                                l.surface, on_it ? "" : ", but landed on " + l.landed_surface));
+  }
+  r.measured = worst;
+  r.passed = ok;
+  r.detail = fmt::format("{}", fmt::join(parts, "; "));
+}
+
 }  // namespace
 
 MetricOptions MetricOptionsFor(const Scenario& scenario) {
@@ -240,6 +270,10 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
       case ExpectationKind::kFirstImpactWithin:
         r.unit = "s";
         FirstImpactWithin(e, metrics, r);
+        break;
+      case ExpectationKind::kHandsLandNearBip:
+        r.unit = "m";
+        HandsLandNearBip(e, metrics, r);
         break;
     }
     results.push_back(std::move(r));

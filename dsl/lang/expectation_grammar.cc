@@ -62,6 +62,8 @@ std::vector<ExpectationForm> MakeForms() {
            D::kLength, false),
       Form(K::kFirstImpactWithin, "first impact within [0.44 s, 0.46 s]",
            "first impact within [ $L , $L2 ]", D::kDuration, false),
+      Form(K::kHandsLandNearBip, "hands land within 5 cm of bip", "hands land within $L of bip",
+           D::kLength, true),
   };
 }
 

@@ -350,6 +350,8 @@ std::vector<StatementSpec> MakeGrammar() {
       Clause("limits horizon", "limit_horizon",
              Quantity(kDuration, Range::kNonNegative, "the joint-limit horizon"),
              "limits horizon 50 ms"),
+      Clause("pull up", "pull_up",
+             Quantity(kLength, Range::kNonNegative, "the hands' pull-up height"), "pull up 0.2 m"),
       Clause("gain rate", "gain_rate",
              Of(ValueType::kNumber, "the gain-rate weight", Range::kNonNegative), "gain rate 1e-3"),
   };

@@ -163,6 +163,36 @@ TEST(EvaluateExpectationsTest, NoFallSingularityUsesTheMetricWhenPresent) {
   EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);
 }
 
+TEST(EvaluateExpectationsTest, HandsLandNearBipNeedsEveryAimedHandOnItsSurfaceAndNearItsBip) {
+  const Scenario s = MakeScenario(ExpectationKind::kHandsLandNearBip, 0.05, 0, "m");
+  const Recording rec = MakeRecording();
+  Metrics m = ComputeMetrics(rec);
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);  // No hand was aimed.
+  Metrics::Landing left;
+  left.body = "L_hand";
+  left.surface = "desk/top";
+  left.landed_surface = "desk";
+  left.distance_m = 0.019;
+  Metrics::Landing right = left;
+  right.body = "R_hand";
+  right.distance_m = 0.023;
+  m.landings = {left, right};
+  ExpectationResult r = EvaluateExpectations(s, rec, m)[0];
+  EXPECT_TRUE(r.passed) << r.detail;
+  EXPECT_DOUBLE_EQ(*r.measured, 0.023);  // The worse hand.
+  EXPECT_EQ(r.unit, "m");
+  m.landings[1].distance_m = 0.06;
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);
+  m.landings[1].distance_m = 0.02;
+  m.landings[1].landed_surface = "ground";  // Near its BIP, but not on the chosen surface.
+  r = EvaluateExpectations(s, rec, m)[0];
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("landed on ground"), std::string::npos) << r.detail;
+  m.landings[1].landed_surface = "desk";
+  m.landings[1].distance_m.reset();  // Never touched anything.
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);
+}
+
 TEST(EvaluateExpectationsTest, MaxContactForceBelow) {
   Recording rec = MakeRecording();
   rec.contact_normal_force[400 * 2 + 1] = 900.0;  // L_ANKLE_R_LINK at 0.4 s

@@ -111,6 +111,16 @@ TEST(Expect, ComHeightAtEnd) {
   EXPECT_EQ(e.unit, "m");
 }
 
+TEST(Expect, HandsLandNearBip) {
+  // It needs the fall controller's landing search: a strategy that detects falls.
+  const Scenario s = MustParse("controller stiff\nexpect hands land within 5 cm of bip\n");
+  ASSERT_EQ(s.expectations.size(), 1u);
+  const ExpectationSpec& e = s.expectations[0];
+  EXPECT_EQ(e.kind, ExpectationKind::kHandsLandNearBip);
+  EXPECT_DOUBLE_EQ(e.limit, 0.05);
+  EXPECT_EQ(e.unit, "m");
+}
+
 TEST(Expect, FirstImpactWithin) {
   const ExpectationSpec e = One("first impact within [0.44 s, 460 ms]");
   EXPECT_EQ(e.kind, ExpectationKind::kFirstImpactWithin);

@@ -372,6 +372,12 @@ TEST(Controller, LimitsHorizon) {
   EXPECT_EQ(MustParse("controller adaptive limits horizon 0 s\n").controller.limit_horizon_s, 0);
 }
 
+TEST(Controller, PullUp) {
+  EXPECT_DOUBLE_EQ(MustParse("controller stiff pull up 0.2 m\n").controller.pull_up_m, 0.2);
+  EXPECT_DOUBLE_EQ(MustParse("controller stiff pull up 15 cm\n").controller.pull_up_m, 0.15);
+  EXPECT_EQ(MustParse("controller stiff\n").controller.pull_up_m, 0);
+}
+
 TEST(Controller, GainRate) {
   EXPECT_EQ(MustParse("controller adaptive gain rate 1e-3\n").controller.gain_rate_weight, 1e-3);
   EXPECT_EQ(MustParse("controller adaptive\n").controller.gain_rate_weight, 0);

@@ -206,6 +206,12 @@ TEST(Environment, AGroundLandingIsTheGroundOrAMattressNotAnObstacle) {
   };
   EXPECT_TRUE(fall::GroundLanding(tilted(25), Eigen::Vector3d(1, 0, 0), ground, up, 0.15));
   EXPECT_FALSE(fall::GroundLanding(tilted(35), Eigen::Vector3d(1, 0, 0), ground, up, 0.15));
+  // What a hand is pulled up onto: a face within 30° of up, whatever its height.
+  EXPECT_TRUE(fall::FacesUp(up, up));
+  EXPECT_TRUE(fall::FacesUp(tilted(25), up));
+  EXPECT_FALSE(fall::FacesUp(tilted(35), up));
+  EXPECT_FALSE(fall::FacesUp(wall, up));
+  EXPECT_FALSE(fall::FacesUp(-up, up));  // A table's underside.
 }
 
 TEST(QpBackends, TheGrammarOffersExactlyTheBuiltBackends) {
