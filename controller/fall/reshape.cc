@@ -214,6 +214,13 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     if (raised) {
       const Eigen::Vector3d v = hl.bip + config_.raised_aim_height * n - O;
       if (v.norm() > 1e-6) aim = v.normalized();
+    } else if (landing_valid_ && hl.found && !on_ground) {
+      // §3.2.2: the wrist goes onto its BIP, which the hand-position task asks for in the
+      // surface's plane; the arm's direction turns sideways with it, or this task (weight 50
+      // against the hand's 30) holds the hand in the shoulder's sagittal plane instead. A
+      // ground BIP is on the shoulder's own circle (Fig. 3.2) unless the fall is sideways, where
+      // the arms reason in the torso's plane (above) and turning them crushes them.
+      aim = reshaping::AimBeside(aim, hl.bip - O, up.cross(df), R);
     }
     arm_[k]->set_target(aim);
     arm_[k]->weight = w.arm_direction;

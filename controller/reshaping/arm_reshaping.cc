@@ -28,6 +28,15 @@ Eigen::Vector3d ArmDirection(const Eigen::Vector3d& n_in, const Eigen::Vector3d&
   return -std::cos(delta) * n + std::sin(delta) * d;  // Fig. 2.4: δ from OP_g = −n toward d^f.
 }
 
+Eigen::Vector3d AimBeside(const Eigen::Vector3d& aim, const Eigen::Vector3d& shoulder_to_target,
+                          const Eigen::Vector3d& lateral, double reach) {
+  Eigen::Vector3d l = lateral - lateral.dot(aim) * aim;
+  if (l.norm() < 1e-9 || reach <= 0) return aim;
+  l.normalize();
+  const double y = std::clamp(shoulder_to_target.dot(l), -0.9 * reach, 0.9 * reach);
+  return (std::sqrt(reach * reach - y * y) * aim + y * l).normalized();
+}
+
 double ShoulderAngle(const Eigen::Vector3d& n_in, const Eigen::Vector3d& d_f,
                      const Eigen::Vector3d& shoulder_to_hand) {
   const Eigen::Vector3d n = n_in.normalized();

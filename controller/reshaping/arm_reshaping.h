@@ -23,6 +23,16 @@ namespace ukemi::reshaping {
 Eigen::Vector3d ArmDirection(const Eigen::Vector3d& n, const Eigen::Vector3d& d_f, double delta,
                              const Eigen::Vector3d& gravity = Eigen::Vector3d(0, 0, -9.81));
 
+/// §3.2.2 "wrists ... on the chosen BIPs": `aim` (a unit direction of ArmDirection, in the fall's
+/// sagittal plane) turned about the shoulder toward a target off that plane. `lateral` is the
+/// sagittal plane's normal (any vector not along `aim`; only its part orthogonal to `aim` is
+/// used), `shoulder_to_target` the target seen from the shoulder and `reach` the shoulder–hand
+/// distance [m]. A hand of that reach along the result has the target's lateral offset y (at most
+/// 0.9 reach either side) and the sagittal direction of `aim`: the result is
+/// √(reach² − y²)·aim + y·l, normalized. A target in the plane leaves `aim` unchanged.
+Eigen::Vector3d AimBeside(const Eigen::Vector3d& aim, const Eigen::Vector3d& shoulder_to_target,
+                          const Eigen::Vector3d& lateral, double reach);
+
 /// The signed shoulder angle δ of a shoulder-to-hand vector (Fig. 2.4): its angle from −n, with
 /// the sign of d^f·OP_h.
 double ShoulderAngle(const Eigen::Vector3d& n, const Eigen::Vector3d& d_f,

@@ -31,6 +31,25 @@ TEST(ArmDirection, OntoAWallTurnsTowardGravity) {
   EXPECT_NEAR(u.z(), -std::sin(0.6), 1e-12);
 }
 
+TEST(AimBeside, ReachesTheTargetsLateralOffsetAndKeepsTheSagittalDirection) {
+  const Eigen::Vector3d df = Eigen::Vector3d::UnitX(), lateral = kUp.cross(df);  // +y
+  const Eigen::Vector3d aim = ArmDirection(kUp, df, 0.6);
+  const double reach = 0.5;
+  // A target in the sagittal plane leaves the aim as it is.
+  EXPECT_TRUE(AimBeside(aim, Eigen::Vector3d(0.8, 0, -0.4), lateral, reach).isApprox(aim, 1e-12));
+  // 0.2 m to the right: a hand of that reach along the result is 0.2 m to the right, and the
+  // result seen in the sagittal plane is still the aim (δ = 0.6 rad from straight down).
+  const Eigen::Vector3d u = AimBeside(aim, Eigen::Vector3d(0.8, -0.2, -0.4), lateral, reach);
+  EXPECT_NEAR(u.norm(), 1, 1e-12);
+  EXPECT_NEAR(reach * u.y(), -0.2, 1e-12);
+  EXPECT_NEAR(std::atan2(u.x(), -u.z()), 0.6, 1e-12);
+  // Farther than the reach: 0.9 reach to that side, never sideways.
+  EXPECT_NEAR(reach * AimBeside(aim, Eigen::Vector3d(0, 3, 0), lateral, reach).y(), 0.45, 1e-12);
+  // A lateral axis not orthogonal to the aim only counts for its orthogonal part.
+  const Eigen::Vector3d v = AimBeside(aim, Eigen::Vector3d(0.8, -0.2, -0.4), lateral + aim, reach);
+  EXPECT_TRUE(v.isApprox(u, 1e-12));
+}
+
 TEST(ShoulderAngle, InvertsArmDirectionWithTheSignOfTheFall) {
   const Eigen::Vector3d df(0.6, 0.8, 0);
   for (double delta : {-0.8, -0.2, 0.0, 0.35, 1.2})
