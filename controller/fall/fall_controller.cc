@@ -105,23 +105,18 @@ FallController::FallController(FallControllerConfig config, FallRobot robot,
   InitCompliance(model);  // adaptive_mpc adds its series.
   airborne_arm_joint_.assign(model.joint_names().size(), 0);
   for (int side = 0; side < 2; ++side)
-    for (const auto& j : robot_.arm_joints[side]) {
-      const auto& names = model.joint_names();
-      airborne_arm_joint_[static_cast<size_t>(std::find(names.begin(), names.end(), j) -
-                                              names.begin())] = side + 1;
-    }
+    for (const auto& j : robot_.arm_joints[side])
+      airborne_arm_joint_[static_cast<size_t>(JointIndex(model, j))] = side + 1;
   safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
   log_.qp_backend = solver_->name();
 
   // Arm workspaces (§3.2.1): wrist points over the arm joints' ranges, in the torso frame,
   // sampled once from the initial configuration (deterministic seed).
-  const std::vector<std::string>& names = model.joint_names();
   const Eigen::VectorXd q0 = model.joint_q();
   const char* hands[2] = {"left_hand", "right_hand"};
   for (int side = 0; side < 2; ++side) {
     std::vector<int> idx;
-    for (const auto& j : robot_.arm_joints[side])
-      idx.push_back(static_cast<int>(std::find(names.begin(), names.end(), j) - names.begin()));
+    for (const auto& j : robot_.arm_joints[side]) idx.push_back(JointIndex(model, j));
     std::mt19937 rng(17 + side);
     std::uniform_real_distribution<double> unit(0, 1);
     std::vector<Eigen::Vector3d> points;
@@ -211,10 +206,9 @@ wbc::WbcSettings FallController::LimitBands(const RobotModel& model, bool trunk,
       s.joint_limit_safety(j) = config_.trunk_limit_safety;
     }
   if (airborne) {
-    const std::vector<std::string>& names = model.joint_names();
     for (const auto& arm : robot_.arm_joints)
       for (const auto& joint : arm) {
-        const auto j = std::find(names.begin(), names.end(), joint) - names.begin();
+        const int j = JointIndex(model, joint);
         s.joint_limit_interaction(j) = config_.airborne_limit_interaction;
         s.joint_limit_safety(j) = config_.airborne_limit_safety;
       }

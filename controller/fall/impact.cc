@@ -110,17 +110,15 @@ void FallController::MeasureSingularity(const SensorReadings& s, const RobotMode
   // points are Def. 1's business).
   if (new_limb && loop_limbs.size() >= 2 && !loop_motors.empty()) {
     std::vector<int> motors;
-    const auto& names = model.joint_names();
     for (const auto& j : loop_motors)
-      motors.push_back(model.joint_velocity_offset() +
-                       static_cast<int>(std::find(names.begin(), names.end(), j) - names.begin()));
+      motors.push_back(model.joint_velocity_offset() + JointIndex(model, j));
     const singularity::LoopSingularity loop =
         singularity::ClosedLoopSingularityAngle(jacobians, forces, motors);
     if (loop.valid) {
       min_angle = std::min(min_angle, loop.angle_deg);
       const int off = model.joint_velocity_offset();
       const std::string motor =
-          loop.argmin >= off ? names[static_cast<size_t>(loop.argmin - off)] : "?";
+          loop.argmin >= off ? model.joint_names()[static_cast<size_t>(loop.argmin - off)] : "?";
       log_.events.push_back({s.t, "impact: Eq. 2.1 loop angle " + std::to_string(loop.angle_deg) +
                                       " deg (" + motor + ")"});
     }

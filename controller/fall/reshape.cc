@@ -95,10 +95,9 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
                           : (front_ ? "front" : "back");
     // The pre-impact posture: the posture at detection plus the robot file's offsets (knees
     // bent to lower the CoM, §2.3), inside the joint limits; the CoM height task with it.
-    const std::vector<std::string>& names = model.joint_names();
     Eigen::VectorXd target = posture_->target();
     for (const auto& [joint, offset] : robot_.fall_posture) {
-      const int j = static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
+      const int j = JointIndex(model, joint);
       target(j) = std::clamp(target(j) + offset, model.joint_lower()(j) + 0.05,
                              model.joint_upper()(j) - 0.05);
     }
@@ -183,7 +182,6 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     if (fh.norm() > 1e-6) df = (front_ ? 1.0 : -1.0) * fh.normalized();
   }
   const char* hands[2] = {"left_hand", "right_hand"};
-  const std::vector<std::string>& names = model.joint_names();
   for (int k = 0; k < 2; ++k) {
     const landing::HandLanding& hl = k == 0 ? landing_.left : landing_.right;
     const Eigen::Vector3d n =
@@ -225,8 +223,7 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     arm_[k]->set_target(aim);
     arm_[k]->weight = w.arm_direction;
     if (robot_.elbow[k].empty()) continue;
-    const int j =
-        static_cast<int>(std::find(names.begin(), names.end(), robot_.elbow[k]) - names.begin());
+    const int j = JointIndex(model, robot_.elbow[k]);
     const double lo = model.joint_lower()(j), hi = model.joint_upper()(j);
     // Flexion is toward the limit farther from 0 (the elbow's range is one-sided).
     const double sign = std::abs(lo) > std::abs(hi) ? -1.0 : 1.0;

@@ -238,4 +238,10 @@ std::string FindFallRobotFile(const std::string& urdf_path,
   return "";
 }
 
+int JointIndex(const RobotModel& model, const std::string& joint) {
+  const std::vector<std::string>& names = model.joint_names();
+  const auto it = std::find(names.begin(), names.end(), joint);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
 }  // namespace ukemi::fall

@@ -66,6 +66,10 @@ inline constexpr const char* kFallRobotFile = "fall_controller.txt";
 /// (file:line:col, the line, a caret) for a bad file.
 FallRobot ReadFallRobot(const std::string& path, const RobotModel& model);
 
+/// The index of `joint` among the model's joints (the robot file's joints exist: ReadFallRobot
+/// checked them); −1 if the model has no such joint.
+int JointIndex(const RobotModel& model, const std::string& joint);
+
 /// The robot-side file for a URDF: beside it, one folder up, then
 /// <dir>/<urdf stem>/fall_controller.txt for each of `robot_dirs`; "" if none.
 std::string FindFallRobotFile(const std::string& urdf_path,

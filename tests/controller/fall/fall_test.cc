@@ -63,6 +63,19 @@ TEST_F(Hrp4likeWorld, ReadsTheRobotFile) {
   EXPECT_EQ(r.CollisionPairs().size(), r.avoid.size());
 }
 
+TEST_F(Hrp4likeWorld, JointIndexFindsTheRobotFilesJointsAmongTheModels) {
+  const fall::FallRobot r = fall::ReadFallRobot(Hrp4likeFile(), model());
+  const std::vector<std::string>& names = model().joint_names();
+  for (const auto& arm : r.arm_joints)
+    for (const auto& joint : arm) {
+      const int j = fall::JointIndex(model(), joint);
+      ASSERT_GE(j, 0) << joint;
+      EXPECT_EQ(names[static_cast<size_t>(j)], joint);
+    }
+  EXPECT_EQ(fall::JointIndex(model(), names.back()), static_cast<int>(names.size()) - 1);
+  EXPECT_EQ(fall::JointIndex(model(), "NO_SUCH_JOINT"), -1);
+}
+
 TEST_F(Hrp4likeWorld, ReadsTheArmReshapingKeys) {
   const fall::FallRobot r = fall::ReadFallRobot(Hrp4likeFile(), model());
   EXPECT_EQ(r.elbow[0], "L_ELBOW_P");
