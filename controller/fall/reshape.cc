@@ -217,7 +217,8 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
       // surface's plane; the arm's direction turns sideways with it, or this task (weight 50
       // against the hand's 30) holds the hand in the shoulder's sagittal plane instead. A
       // ground BIP is on the shoulder's own circle (Fig. 3.2) unless the fall is sideways, where
-      // the arms reason in the torso's plane (above) and turning them crushes them.
+      // the arms reason in the torso's plane (above): turning them there drove side_fall's
+      // chest, hip and wrist into their stops (docs/controller.md, Arm reshaping).
       aim = reshaping::AimBeside(aim, hl.bip - O, up.cross(df), R);
     }
     arm_[k]->set_target(aim);
