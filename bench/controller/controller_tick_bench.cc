@@ -10,15 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/median.h"
 #include "ukemi/ukemi.h"
 
 namespace {
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using ukemi::bench::Median;
 
 struct Figures {
   std::vector<double> tick_median, tick_max, qp_median, qp_max, wall, controller, steps;

@@ -11,11 +11,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "bench/common/median.h"
 #include "dsl/cli/control_hook_factory.h"
 #include "ukemi/ukemi.h"
 
@@ -73,11 +75,7 @@ class ReplayHook final : public ukemi::ControlHook {
   int mismatches_ = 0;
 };
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using ukemi::bench::Median;
 
 ukemi::LoadedScene Load(const std::string& scene, const std::string& strategy,
                         const std::vector<std::string>& sets = {}) {
@@ -101,12 +99,13 @@ ukemi::RunResult Run(const ukemi::LoadedScene& loaded, ukemi::RunOptions options
   return r;
 }
 
-/// The figures that must agree between the recorded run and its replay.
+/// The figures that must agree between the recorded run and its replay (9 significant digits).
 std::string Fingerprint(const ukemi::RunResult& r) {
   const ukemi::Metrics& m = r.report.metrics;
-  return fmt::format("imu {:.9g} first impact {:.9g} final com speed {:.9g} stops {}",
+  return fmt::format("imu {:.9g} first impact {:.9g} final com speed {:.9g} stops {} steps {}",
                      m.imu_peak_mps2.value_or(-1), m.first_impact_s.value_or(-1),
-                     m.final_com_speed_mps.value_or(-1), m.joint_limit_hits);
+                     m.final_com_speed_mps.value_or(-1), m.joint_limit_hits,
+                     r.recording.integrator_steps);
 }
 
 }  // namespace
@@ -156,10 +155,10 @@ int main(int argc, char** argv) {
                rtf_replay = sim / Median(wall_replay);
   fmt::print("{} under {} ({} ticks recorded; medians of {} runs)\n", scene, strategy, tape.size(),
              repeats);
-  fmt::print("recorded run: {}\n", Fingerprint(reference));
-  fmt::print(
-      "replayed run: {}  ({})\n", replayed,
-      replayed == Fingerprint(reference) && replay.mismatches() == 0 ? "identical" : "DIFFERENT");
+  const std::string recorded_fingerprint = Fingerprint(reference);
+  const bool same = replayed == recorded_fingerprint && replay.mismatches() == 0;
+  fmt::print("recorded run: {}\n", recorded_fingerprint);
+  fmt::print("replayed run: {}  ({})\n", replayed, same ? "identical" : "DIFFERENT");
   fmt::print("{:<34} {:>9} {:>9} {:>10} {:>16}\n", "run", "wall s", "rtf", "vs none",
              "integrator steps");
   fmt::print("{:<34} {:>9.4f} {:>9.2f} {:>10.2f} {:>16}\n", "none", Median(wall_none), rtf_none,
@@ -170,5 +169,5 @@ int main(int argc, char** argv) {
              Median(wall_replay), rtf_replay, rtf_replay / rtf_none, steps_replay);
   fmt::print("controller's own time: {:.4f} s, {:.0f} % of the {} run's wall time\n",
              Median(controller_s), 100 * Median(controller_s) / Median(wall_direct), strategy);
-  return replayed == Fingerprint(reference) && replay.mismatches() == 0 ? 0 : 1;
+  return same ? 0 : 1;
 }

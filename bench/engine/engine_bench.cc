@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/median.h"
 #include "bench/engine/drop_scenario.h"
 #include "bench/engine/mujoco_drop.h"
 #include "engine/world/world.h"
@@ -69,12 +70,7 @@ std::map<std::string, std::vector<Repetition>>& Repetitions() {
   return samples;
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using ukemi::bench::Median;
 
 std::string ImpactLabel(double first_impact_s) {
   if (first_impact_s < 0) return "no impact!";

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/median.h"
 #include "tests/sweep/synthetic_sweep.h"
 
 namespace {
@@ -35,11 +36,7 @@ double LoadAverage() {
   return getloadavg(load, 1) == 1 ? load[0] : -1;
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
+using ukemi::bench::Median;
 
 /// Wall seconds of `command`; exits the program if it ends with a code above `max_code`.
 double Time(const std::string& command, int max_code) {
