@@ -380,7 +380,7 @@ void FallController::Finish(ControllerLog& log) {
       l.surface = surfaces_[static_cast<size_t>(hl[k]->surface)].name;
       l.mpip = hl[k]->mpip;
       l.bip = hl[k]->bip;
-      l.chosen_at_s = landing_time_;
+      l.chosen_at_s = landing_time_[k];
       log_.landings.push_back(l);
     }
   }

@@ -180,6 +180,8 @@ class FallController final : public ControlHook {
   bool HandsInTheAir(double t) const;
   bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
   bool RaisedHand(int side) const;    ///< Its landing is on a raised surface (a box, a table).
+  /// The contact is on a hand limb's chain (hand, forearm, upper arm).
+  bool OnArm(const SensorReadings& s, const ContactSample& c) const;
   /// The whole-body QP over `tasks`; its accelerations integrated into q_ref_, q̇_ref_.
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
                          const std::vector<const tasks::Task*>& tasks, ServoCommand& cmd,
@@ -241,7 +243,7 @@ class FallController final : public ControlHook {
   std::vector<int> airborne_arm_joint_;  ///< Per joint: 1 left arm, 2 right arm, 0 neither.
   landing::LandingResult landing_;
   bool landing_valid_ = false;
-  double landing_time_ = 0;
+  double landing_time_[2] = {0, 0};  ///< When each hand's landing was last chosen.
   int tick_ = 0;
   std::set<std::string> measured_;  ///< Limbs whose impact singularity angle is measured.
   std::map<std::string, std::pair<double, Eigen::Vector3d>> limb_history_;  ///< Last (t, p).

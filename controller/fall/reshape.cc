@@ -113,10 +113,12 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   ReshapeArms(model, df);
 
   if (!config_.landing_search) return;
-  // §3.2.1 landing search with the current points.
+  // §3.2.1 landing search with the current points. The stick turns about the body's contacts
+  // ("a contact point (if any)"), not a landed arm's: pivoting on one hand, the other hand's
+  // stick would be its own arm, and its MPIP jumps ahead in the tick before it lands.
   std::vector<Eigen::Vector3d> contact_points;
   for (const ContactSample& c : s.contacts)
-    if (Loaded(c)) contact_points.push_back(c.point_W);
+    if (Loaded(c) && !OnArm(s, c)) contact_points.push_back(c.point_W);
   landing::LandingInput in;
   in.surfaces = surfaces_;
   in.safe_polygons = safe_polygons_;
@@ -139,9 +141,21 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   in.side = front_ ? landing::FallSide::kFront : landing::FallSide::kBack;
   in.workspace = &workspace_[0];
   in.right_workspace = &workspace_[1];
-  landing_ = landing::SearchLanding(in);
+  landing::LandingResult found = landing::SearchLanding(in);
+  // A hand that has landed keeps the landing it was reaching for (surface, MPIP, BIP), which
+  // the report compares with where it touched: the search goes on, from the new contacts, only
+  // for the hand still in the air (docs/controller.md, Landing search).
+  landing::HandLanding* result[2] = {&found.left, &found.right};
+  const landing::HandLanding* previous[2] = {&landing_.left, &landing_.right};
+  for (int k = 0; k < 2; ++k) {
+    if (landing_valid_ && measured_.count(k == 0 ? "left_hand" : "right_hand")) {
+      *result[k] = *previous[k];
+    } else {
+      landing_time_[k] = s.t;
+    }
+  }
+  landing_ = std::move(found);
   landing_valid_ = true;
-  landing_time_ = s.t;
   const landing::HandLanding* hl[2] = {&landing_.left, &landing_.right};
   for (int k = 0; k < 2; ++k) {
     if (!hl[k]->found) {
@@ -238,6 +252,18 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     if (front_ && on_ground) flexion = std::min(flexion, robot_.ground_elbow_flexion[k]);
     posture_->set_target(j, sign * flexion);
   }
+}
+
+bool FallController::OnArm(const SensorReadings& s, const ContactSample& c) const {
+  if (!s.contact_bodies || c.contact_body < 0 ||
+      static_cast<size_t>(c.contact_body) >= s.contact_bodies->size())
+    return false;
+  const std::string& body = (*s.contact_bodies)[static_cast<size_t>(c.contact_body)];
+  for (const char* hand : {"left_hand", "right_hand"}) {
+    const std::vector<std::string>& chain = robot_.limb(hand).chain;
+    if (std::find(chain.begin(), chain.end(), body) != chain.end()) return true;
+  }
+  return false;
 }
 
 bool FallController::RaisedHand(int side) const {

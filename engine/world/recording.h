@@ -56,7 +56,7 @@ struct ControllerLog {
   struct Landing {
     std::string limb, body, surface;  ///< E.g. "right_hand", "R_hand", "table/top".
     Eigen::Vector3d mpip = Eigen::Vector3d::Zero(), bip = Eigen::Vector3d::Zero();
-    double chosen_at_s = 0;  ///< Last time the choice was updated (before the impact).
+    double chosen_at_s = 0;  ///< Last time the choice was updated (before that limb landed).
   };
   std::vector<Landing> landings;
   std::string fall_type;  ///< "front", "back", "side" at detection (empty: none detected).

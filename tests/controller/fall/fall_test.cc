@@ -322,6 +322,77 @@ TEST_F(Hrp4likeWorld, AJointsOwnLimitBandBoundsOnlyThatJoint) {
   }
 }
 
+// §3.2.1 after the first hand lands: the landed hand keeps the landing it reached for (the
+// report compares it with where it touched), and its contact is not the stick's pivot (the
+// other hand's MPIP would jump to its own arm's length ahead of it).
+TEST_F(Hrp4likeWorld, ALandedHandKeepsItsLandingAndIsNotTheSticksPivot) {
+  const std::vector<std::string> bodies = {"R_hand"};
+  SensorReadings s;
+  s.q = model().joint_q();
+  s.qd = model().joint_qd();
+  s.com = model().Com();
+  s.contact_bodies = &bodies;
+  ServoCommand cmd0;
+  cmd0.q_ref = s.q;
+  cmd0.qd_ref = Eigen::VectorXd::Zero(s.q.size());
+  cmd0.K = Eigen::VectorXd::Constant(s.q.size(), 100);
+  cmd0.B = Eigen::VectorXd::Constant(s.q.size(), 10);
+  // Standing, then tilted 20° forward: the fall is detected and the search runs once.
+  auto fall = [&](fall::FallController& c, ServoCommand& cmd) {
+    s.t = 0;
+    s.imu_pose.R.setIdentity();
+    s.contacts.clear();
+    c.Tick(s, model(), cmd);
+    s.t = 0.005;
+    s.imu_pose.R = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    s.com_velocity = Eigen::Vector3d(0.5, 0, 0);
+    c.Tick(s, model(), cmd);
+    ASSERT_EQ(c.phase(), "falling");
+  };
+  const auto landing_of = [](const ControllerLog& log, const std::string& limb) {
+    for (const ControllerLog::Landing& l : log.landings)
+      if (l.limb == limb) return l;
+    ADD_FAILURE() << "no landing for " << limb;
+    return ControllerLog::Landing{};
+  };
+  fall::FallControllerConfig config;
+  const fall::FallRobot robot = fall::ReadFallRobot(Hrp4likeFile(), model());
+  const std::vector<PlanarSurface> ground = fall::PlanarSurfaces({SurfaceSpec{}});
+
+  fall::FallController before(config, robot, ground, model());
+  ServoCommand cmd = cmd0;
+  fall(before, cmd);
+  ControllerLog chosen;
+  before.Finish(chosen);
+  const ControllerLog::Landing left0 = landing_of(chosen, "left_hand");
+  const ControllerLog::Landing right0 = landing_of(chosen, "right_hand");
+
+  fall::FallController after(config, robot, ground, model());
+  cmd = cmd0;
+  fall(after, cmd);
+  // The right hand lands 1 m ahead of the feet, then the left hand's search runs again.
+  ContactSample hand;
+  hand.contact_body = 0;
+  hand.point_W = Eigen::Vector3d(1.0, -0.2, 0);
+  hand.normal_force = 200;
+  s.contacts = {hand};
+  for (double t : {0.010, 0.015}) {
+    s.t = t;
+    after.Tick(s, model(), cmd);
+    EXPECT_EQ(after.phase(), "impact");
+  }
+  ControllerLog log;
+  after.Finish(log);
+  const ControllerLog::Landing left = landing_of(log, "left_hand");
+  const ControllerLog::Landing right = landing_of(log, "right_hand");
+  EXPECT_EQ(right.bip, right0.bip);
+  EXPECT_EQ(right.chosen_at_s, right0.chosen_at_s);
+  EXPECT_GT(left.chosen_at_s, left0.chosen_at_s);  // Searched again after the landing...
+  // ... about the feet still: pivoting on the hand put it 1.29 m farther.
+  EXPECT_LT((left.bip - left0.bip).norm(), 0.05)
+      << left.bip.transpose() << " vs " << left0.bip.transpose();
+}
+
 TEST_F(Hrp4likeWorld, ControllerDetectsATiltAndCommandsFiniteReferences) {
   fall::FallControllerConfig config;
   fall::FallController c(config, fall::ReadFallRobot(Hrp4likeFile(), model()),
