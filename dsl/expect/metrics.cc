@@ -141,6 +141,7 @@ void ComputeController(const Recording& rec, Metrics& m) {
     out.body = l.body;
     out.surface = l.surface;
     out.bip = l.bip;
+    out.chosen_s = l.chosen_at_s;
     int body = -1;
     for (size_t k = 0; k < rec.contact_bodies.size(); ++k)
       if (rec.contact_bodies[k] == l.body) body = static_cast<int>(k);

@@ -47,6 +47,7 @@ struct Metrics {
   struct Landing {
     std::string limb, body, surface;
     Eigen::Vector3d bip = Eigen::Vector3d::Zero();
+    double chosen_s = 0;  ///< When the search last chose `bip` (before the hand landed).
     std::optional<Eigen::Vector3d> landed;  ///< First contact of `body` after the detection.
     std::optional<double> landed_s;
     std::string landed_surface;           ///< The surface that contact touched.

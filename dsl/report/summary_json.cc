@@ -63,6 +63,7 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
     e["body"] = l.body;
     e["surface"] = l.surface;
     e["bip"] = vec(l.bip);
+    e["chosen_s"] = l.chosen_s;
     e["landed"] = l.landed ? vec(*l.landed) : nlohmann::ordered_json(nullptr);
     e["landed_s"] = Optional(l.landed_s);
     e["landed_surface"] = l.landed_surface.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(l.landed_surface);

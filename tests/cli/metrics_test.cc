@@ -135,6 +135,41 @@ TEST(MetricsTest, NeverAtRestIsNull) {
   EXPECT_DOUBLE_EQ(*m.final_com_speed_mps, 0.05);
 }
 
+TEST(MetricsTest, ALandingIsTheHandsFirstContactAfterTheDetection) {
+  Recording r = MakeRecording(1001, 0.001);
+  r.contact_bodies.push_back("R_hand");
+  for (size_t s = 200; s < r.phase.size(); ++s) r.phase[s] = "falling";
+  // The hand brushes the ground before the detection (ignored), then lands at 0.3 s.
+  r.contacts_begin.assign(1, 0);
+  for (size_t s = 0; s < r.t.size(); ++s) {
+    if (s == 100 || s >= 300) {
+      ContactSample c;
+      c.contact_body = 2;
+      c.point_W = s == 100 ? Eigen::Vector3d(0.2, 0, 0) : Eigen::Vector3d(1.0, 0, 0);
+      c.normal_force = 50;
+      r.contacts.push_back(c);
+    }
+    r.contacts_begin.push_back(r.contacts.size());
+  }
+  r.first_contacts = {{"R_hand", "ground", 0.1, false}};
+  ControllerLog::Landing l;
+  l.limb = "right_hand";
+  l.body = "R_hand";
+  l.surface = "ground";
+  l.bip = Eigen::Vector3d(1.03, 0.04, 0);
+  l.chosen_at_s = 0.295;
+  r.controller.landings = {l};
+  const Metrics m = ComputeMetrics(r);
+  ASSERT_EQ(m.landings.size(), 1u);
+  const Metrics::Landing& out = m.landings[0];
+  ASSERT_TRUE(out.landed && out.landed_s && out.distance_m);
+  EXPECT_DOUBLE_EQ(*out.landed_s, 0.3);
+  EXPECT_EQ(*out.landed, Eigen::Vector3d(1.0, 0, 0));
+  EXPECT_NEAR(*out.distance_m, 0.05, 1e-12);
+  EXPECT_EQ(out.chosen_s, 0.295);
+  EXPECT_EQ(out.landed_surface, "ground");
+}
+
 TEST(MetricsTest, RealtimeFactorAndControlTicks) {
   const Metrics m = ComputeMetrics(MakeRecording());  // 1 s simulated in 0.1 s
   EXPECT_NEAR(*m.realtime_factor, 10.0, 1e-12);
