@@ -144,7 +144,7 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   landing::LandingResult found = landing::SearchLanding(in);
   // A hand that has landed keeps the landing it was reaching for (surface, MPIP, BIP), which
   // the report compares with where it touched: the search goes on, from the new contacts, only
-  // for the hand still in the air (docs/controller.md, Landing search).
+  // for the hand still in the air (docs/controller.md, What the thesis leaves open).
   landing::HandLanding* result[2] = {&found.left, &found.right};
   const landing::HandLanding* previous[2] = {&landing_.left, &landing_.right};
   for (int k = 0; k < 2; ++k) {
