@@ -197,6 +197,8 @@ class FallController final : public ControlHook {
   static bool Loaded(const ContactSample& c);
   /// A loaded contact on a body that was not supporting the robot at detection.
   bool IsImpact(const ContactSample& c) const;
+  /// The name of the contact's robot body; nullptr when it names none.
+  static const std::string* ContactBody(const SensorReadings& s, const ContactSample& c);
   /// The landing limb a contact belongs to: among the limbs whose chain holds the contact's
   /// body, the one whose impact point is nearest; when no chain holds it (a finger, the torso),
   /// the limb whose impact point is nearest the contact, within 15 cm; nullptr if none.

@@ -30,15 +30,19 @@ detection::ImpactCue FallController::UpdateImpactCues(const SensorReadings& s, d
   return impact_cues_.Update(force, s.imu_specific_force, s.qd, size);
 }
 
+const std::string* FallController::ContactBody(const SensorReadings& s, const ContactSample& c) {
+  return s.contact_bodies && c.contact_body >= 0 &&
+                 static_cast<size_t>(c.contact_body) < s.contact_bodies->size()
+             ? &(*s.contact_bodies)[static_cast<size_t>(c.contact_body)]
+             : nullptr;
+}
+
 const Limb* FallController::LimbOf(const SensorReadings& s, const RobotModel& model,
                                    const ContactSample& c) const {
   // The contact's body first: by proximity alone, side_fall's left foot landing on its inner
   // edge was nearer the right sole's point (and became the right foot's impact), and table's
   // thighs touching the table's edge were nearer the hands hanging beside them.
-  const std::string* body = s.contact_bodies && c.contact_body >= 0 &&
-                                    static_cast<size_t>(c.contact_body) < s.contact_bodies->size()
-                                ? &(*s.contact_bodies)[static_cast<size_t>(c.contact_body)]
-                                : nullptr;
+  const std::string* body = ContactBody(s, c);
   const auto nearest = [&](bool by_body) -> const Limb* {
     const Limb* best_limb = nullptr;
     double best = by_body ? INFINITY : 0.15;

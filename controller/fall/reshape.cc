@@ -255,13 +255,11 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
 }
 
 bool FallController::OnArm(const SensorReadings& s, const ContactSample& c) const {
-  if (!s.contact_bodies || c.contact_body < 0 ||
-      static_cast<size_t>(c.contact_body) >= s.contact_bodies->size())
-    return false;
-  const std::string& body = (*s.contact_bodies)[static_cast<size_t>(c.contact_body)];
+  const std::string* body = ContactBody(s, c);
+  if (!body) return false;
   for (const char* hand : {"left_hand", "right_hand"}) {
     const std::vector<std::string>& chain = robot_.limb(hand).chain;
-    if (std::find(chain.begin(), chain.end(), body) != chain.end()) return true;
+    if (std::find(chain.begin(), chain.end(), *body) != chain.end()) return true;
   }
   return false;
 }
