@@ -179,6 +179,7 @@ class FallController final : public ControlHook {
   void LogPreview(const SensorReadings& s, std::vector<double>& values) const;
   bool HandsInTheAir(double t) const;
   bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
+  bool HandLanded(int side) const;    ///< 0 left, 1 right: its impact has been measured.
   bool RaisedHand(int side) const;    ///< Its landing is on a raised surface (a box, a table).
   /// The contact is on a hand limb's chain (hand, forearm, upper arm).
   bool OnArm(const SensorReadings& s, const ContactSample& c) const;

@@ -148,7 +148,7 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   landing::HandLanding* result[2] = {&found.left, &found.right};
   const landing::HandLanding* previous[2] = {&landing_.left, &landing_.right};
   for (int k = 0; k < 2; ++k) {
-    if (landing_valid_ && measured_.count(k == 0 ? "left_hand" : "right_hand")) {
+    if (landing_valid_ && HandLanded(k)) {
       *result[k] = *previous[k];
     } else {
       landing_time_[k] = s.t;
@@ -281,7 +281,11 @@ bool FallController::HandsInTheAir(double t) const {
 
 bool FallController::HandAirborne(int side) const {
   const landing::HandLanding& hl = side == 0 ? landing_.left : landing_.right;
-  return landing_valid_ && hl.found && !measured_.count(side == 0 ? "left_hand" : "right_hand");
+  return landing_valid_ && hl.found && !HandLanded(side);
+}
+
+bool FallController::HandLanded(int side) const {
+  return measured_.count(side == 0 ? "left_hand" : "right_hand") > 0;
 }
 
 }  // namespace ukemi::fall
