@@ -99,6 +99,11 @@ struct FallControllerConfig {
   /// surface faces up within 30° and its BIP is within this height of the ground that supported
   /// the robot at detection: the ground itself, a mattress; not a box, a table or a wall [m].
   double ground_landing_height = 0.15;
+  /// Two hands landing on one bounded surface (a box, a table) keep their BIPs this far apart
+  /// across the body (landing::SeparateHands): the nearest points to two shoulders' MPIPs can
+  /// be a few centimetres apart, closer than two hands fit (cluttered_boxes: 2.8 cm, for
+  /// 8 cm-wide hands). 0.2 m, chosen on cluttered_boxes (docs/controller.md) [m].
+  double hands_apart = 0.2;
   /// After the first impact, the hands still in the air keep reshaping this long [s].
   double reshape_after_impact_s = 0.3;
   /// Meanwhile their arms' joints keep this far from their stops (the damped band's safety and
@@ -183,6 +188,9 @@ class FallController final : public ControlHook {
   bool RaisedHand(int side) const;    ///< Its landing is on a raised surface (a box, a table).
   /// The contact is on a hand limb's chain (hand, forearm, upper arm).
   bool OnArm(const SensorReadings& s, const ContactSample& c) const;
+  /// config_.hands_apart on the search's result (landing::SeparateHands); `left_of_body`: the
+  /// right shoulder to the left one, world.
+  void SeparateHands(landing::LandingResult& found, const Eigen::Vector3d& left_of_body) const;
   /// The whole-body QP over `tasks`; its accelerations integrated into q_ref_, q̇_ref_.
   void SolveAndIntegrate(const SensorReadings& s, const RobotModel& model,
                          const std::vector<const tasks::Task*>& tasks, ServoCommand& cmd,

@@ -154,6 +154,7 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
       landing_time_[k] = s.t;
     }
   }
+  SeparateHands(found, in.left_shoulder - in.right_shoulder);
   landing_ = std::move(found);
   landing_valid_ = true;
   const landing::HandLanding* hl[2] = {&landing_.left, &landing_.right};
@@ -251,6 +252,25 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     if (raised) flexion = std::min(flexion, config_.raised_elbow_flexion);
     if (front_ && on_ground) flexion = std::min(flexion, robot_.ground_elbow_flexion[k]);
     posture_->set_target(j, sign * flexion);
+  }
+}
+
+void FallController::SeparateHands(landing::LandingResult& found,
+                                   const Eigen::Vector3d& left_of_body) const {
+  // Two hands on one box or table: their BIPs apart across the body (config_.hands_apart); a
+  // hand that has landed keeps its BIP, the other one moves.
+  if (config_.hands_apart <= 0 || !found.left.found || !found.right.found ||
+      found.left.surface != found.right.surface) {
+    return;
+  }
+  const std::size_t i = static_cast<std::size_t>(found.left.surface);
+  const PlanarSurface& surface = surfaces_[i];
+  Eigen::Vector2d left = surface.ToPlane(found.left.bip), right = surface.ToPlane(found.right.bip);
+  const Eigen::Vector2d lateral = surface.ToPlane(surface.origin + left_of_body);
+  if (landing::SeparateHands(safe_polygons_[i], lateral, config_.hands_apart, left, right,
+                             HandLanded(0), HandLanded(1))) {
+    found.left.bip = surface.ToWorld(left);
+    found.right.bip = surface.ToWorld(right);
   }
 }
 

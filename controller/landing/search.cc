@@ -1,6 +1,9 @@
 #include "controller/landing/search.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ukemi::landing {
 
@@ -90,7 +93,41 @@ HandLanding Solve(const LandingInput& input, const StickModel& stick,
   return h;
 }
 
+// How far p, inside the convex polygon, can move along the unit d before leaving it.
+double MaxShift(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p,
+                const Eigen::Vector2d& d) {
+  if (polygon.size() < 3) return 0.0;  // A point (the centroid of a small surface): no room.
+  const double orientation = SignedArea2(polygon) >= 0 ? 1.0 : -1.0;
+  double t = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d e = polygon[(i + 1) % polygon.size()] - polygon[i];
+    const Eigen::Vector2d outward = orientation * Eigen::Vector2d(e.y(), -e.x());
+    const double rate = d.dot(outward);
+    if (rate <= 1e-12) continue;
+    t = std::min(t, std::max(0.0, -(p - polygon[i]).dot(outward) / rate));
+  }
+  return t;
+}
+
 }  // namespace
+
+bool SeparateHands(const std::vector<Eigen::Vector2d>& safe_polygon, Eigen::Vector2d lateral,
+                   double apart, Eigen::Vector2d& left, Eigen::Vector2d& right, bool left_fixed,
+                   bool right_fixed) {
+  if (safe_polygon.empty() || lateral.norm() < 1e-9) return false;
+  lateral.normalize();
+  const double need = apart - (left - right).dot(lateral);
+  if (need <= 0) return false;
+  const double room_left = left_fixed ? 0.0 : MaxShift(safe_polygon, left, lateral);
+  const double room_right = right_fixed ? 0.0 : MaxShift(safe_polygon, right, -lateral);
+  // Equal shifts, the least total displacement; a hand at the edge leaves the rest to the other.
+  double shift_left = std::min(need / 2, room_left);
+  const double shift_right = std::min(need - shift_left, room_right);
+  shift_left = std::min(need - shift_right, room_left);
+  left += shift_left * lateral;
+  right -= shift_right * lateral;
+  return shift_left > 0 || shift_right > 0;
+}
 
 std::vector<std::vector<Eigen::Vector2d>> SafePolygons(std::span<const PlanarSurface> surfaces,
                                                        double edge_margin) {

@@ -88,6 +88,18 @@ std::vector<LandingCandidate> HandCandidates(const LandingInput& input, const St
                                              const ShoulderCircle& circle,
                                              const Polyhedron* polyhedron);
 
+/// Two hands on one bounded surface (not in the thesis, which gives each hand the BIP nearest
+/// its own MPIP): their BIPs, (u, v) coordinates of the surface, moved apart along `lateral`
+/// (the body's left, in the surface's plane) until their distance along it is at least `apart`,
+/// each inside `safe_polygon`, by equal shifts unless one of them meets the polygon's edge,
+/// the other then moving the rest; a `fixed` hand (one that has landed) does not move. Returns
+/// false, the BIPs unchanged, when they already are that far apart, the polygon is unbounded
+/// (empty) or `lateral` is zero; a polygon too narrow for `apart` leaves them as far apart as
+/// it allows.
+bool SeparateHands(const std::vector<Eigen::Vector2d>& safe_polygon, Eigen::Vector2d lateral,
+                   double apart, Eigen::Vector2d& left, Eigen::Vector2d& right,
+                   bool left_fixed = false, bool right_fixed = false);
+
 /// One tick of the landing-point search (§3.2.1).
 LandingResult SearchLanding(const LandingInput& input);
 

@@ -226,5 +226,56 @@ TEST(SelectCandidate, RuleOnRawCandidates) {
   EXPECT_EQ(SelectCandidate(c), 1);  // Tie: lower index.
 }
 
+// A 0.4 × 0.6 safe polygon, u forward, v to the body's left (counter-clockwise).
+std::vector<Eigen::Vector2d> SafeRectangle() {
+  return {{-0.2, -0.3}, {0.2, -0.3}, {0.2, 0.3}, {-0.2, 0.3}};
+}
+
+TEST(SeparateHands, MovesCloseBipsApartEquallyAcrossTheBody) {
+  Eigen::Vector2d left(0.1, 0.02), right(0.05, -0.02);
+  ASSERT_TRUE(SeparateHands(SafeRectangle(), {0, 2}, 0.2, left, right));
+  EXPECT_TRUE(left.isApprox(Eigen::Vector2d(0.1, 0.1)));  // Along the lateral axis only.
+  EXPECT_TRUE(right.isApprox(Eigen::Vector2d(0.05, -0.1)));
+}
+
+TEST(SeparateHands, AHandAtTheEdgeOrLandedLeavesTheShiftToTheOther) {
+  Eigen::Vector2d left(0, 0.29), right(0, 0.25);
+  ASSERT_TRUE(SeparateHands(SafeRectangle(), {0, 1}, 0.2, left, right));
+  EXPECT_TRUE(left.isApprox(Eigen::Vector2d(0, 0.3)));
+  EXPECT_TRUE(right.isApprox(Eigen::Vector2d(0, 0.1)));
+  left = {0, 0.0};
+  right = {0, -0.05};
+  ASSERT_TRUE(SeparateHands(SafeRectangle(), {0, 1}, 0.2, left, right, false, true));
+  EXPECT_TRUE(left.isApprox(Eigen::Vector2d(0, 0.15)));
+  EXPECT_TRUE(right.isApprox(Eigen::Vector2d(0, -0.05)));
+}
+
+TEST(SeparateHands, CrossedHandsAreUncrossed) {
+  Eigen::Vector2d left(0, -0.05), right(0, 0.05);  // The left hand right of the right one.
+  ASSERT_TRUE(SeparateHands(SafeRectangle(), {0, 1}, 0.2, left, right));
+  EXPECT_NEAR((left - right).y(), 0.2, 1e-12);
+  EXPECT_NEAR(left.y() + right.y(), 0.0, 1e-12);
+}
+
+TEST(SeparateHands, ANarrowSurfaceGivesWhatItHas) {
+  Eigen::Vector2d left(0, 0.0), right(0, 0.0);
+  const std::vector<Eigen::Vector2d> narrow = {
+      {-0.2, -0.05}, {0.2, -0.05}, {0.2, 0.05}, {-0.2, 0.05}};
+  ASSERT_TRUE(SeparateHands(narrow, {0, 1}, 0.2, left, right));
+  EXPECT_TRUE(left.isApprox(Eigen::Vector2d(0, 0.05)));
+  EXPECT_TRUE(right.isApprox(Eigen::Vector2d(0, -0.05)));
+}
+
+TEST(SeparateHands, FarEnoughUnboundedOrNoAxisChangesNothing) {
+  Eigen::Vector2d left(0, 0.15), right(0, -0.1);
+  EXPECT_FALSE(SeparateHands(SafeRectangle(), {0, 1}, 0.2, left, right));
+  left = right = Eigen::Vector2d(0.1, 0);
+  EXPECT_FALSE(SeparateHands({}, {0, 1}, 0.2, left, right));  // The ground: each its own MPIP.
+  EXPECT_FALSE(SeparateHands(SafeRectangle(), {0, 0}, 0.2, left, right));
+  EXPECT_FALSE(SeparateHands({{0.1, 0}}, {0, 1}, 0.2, left, right));  // A point: no room.
+  EXPECT_TRUE(left.isApprox(Eigen::Vector2d(0.1, 0)));
+  EXPECT_TRUE(right.isApprox(Eigen::Vector2d(0.1, 0)));
+}
+
 }  // namespace
 }  // namespace ukemi::landing
