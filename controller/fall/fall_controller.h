@@ -101,8 +101,8 @@ struct FallControllerConfig {
   double ground_landing_height = 0.15;
   /// Two hands landing on one bounded surface (a box, a table) keep their BIPs this far apart
   /// across the body (landing::SeparateHands): the nearest points to two shoulders' MPIPs can
-  /// be a few centimetres apart, closer than two hands fit (cluttered_boxes: 2.8 cm, for
-  /// 8 cm-wide hands). 0.2 m, chosen on cluttered_boxes (docs/controller.md) [m].
+  /// be closer than two hands fit (cluttered_boxes: 2.8 cm across the body, for 8 cm-wide
+  /// hands). 0.2 m, chosen on cluttered_boxes (docs/controller.md) [m].
   double hands_apart = 0.2;
   /// After the first impact, the hands still in the air keep reshaping this long [s].
   double reshape_after_impact_s = 0.3;
