@@ -49,8 +49,8 @@ std::vector<Eigen::Vector3d> Representatives(const std::vector<Eigen::Vector3d>&
 
 const std::vector<std::string>& FallTaskNames() {
   static const std::vector<std::string> kNames = {
-      "posture", "torso_orientation", "hand_position", "hands_distance", "knees_distance",
-      "com",     "arm_direction",     "lambda"};
+      "posture", "torso_orientation", "hand_position",        "hands_distance", "knees_distance",
+      "com",     "arm_direction",     "raised_hand_position", "lambda"};
   return kNames;
 }
 
@@ -69,6 +69,8 @@ bool SetFallWeight(FallWeights& w, const std::string& task, double value) {
     w.com = value;
   else if (task == "arm_direction")
     w.arm_direction = value;
+  else if (task == "raised_hand_position")
+    w.raised_hand_position = value;
   else if (task == "lambda")
     w.lambda = value;
   else

@@ -46,6 +46,12 @@ struct FallWeights {
          knees_distance = 20, com = 10, arm_direction = 50, lambda = 1e-3;
   double posture_stiffness = 40, torso_stiffness = 60, hand_stiffness = 80, distance_stiffness = 40,
          com_stiffness = 20, arm_stiffness = 80;
+  /// A hand reaching for a raised surface's top (a box, a table) without the pull-up: its
+  /// hand-position weight, and the k_p of its hand-position and arm-direction tasks. Its BIP is
+  /// off the shoulder's circle and the window is short (cluttered_boxes: 0.33 s from the
+  /// detection to the first hand's landing): a critically damped task closes 95 % of its error
+  /// in 4.74/√k_p, 0.53 s at k_p 80, 0.27 s at 300 (docs/controller.md, Reaching a raised surface).
+  double raised_hand_position = 60, raised_stiffness = 300;
 };
 
 /// What the landing limbs' servos do around the impact (§2.4, §3.3; docs/controller.md).
@@ -158,6 +164,10 @@ class FallController final : public ControlHook {
   void Finish(ControllerLog& log) override;
 
   const landing::ArmWorkspace& workspace(int side) const { return workspace_[side]; }
+  /// The hand-position and arm-direction tasks of side 0 (left) or 1 (right), for inspection;
+  /// null before a fall is detected.
+  const tasks::PositionTask* hand_task(int side) const { return hand_[side].get(); }
+  const tasks::DirectionTask* arm_task(int side) const { return arm_[side].get(); }
 
  private:
   enum class Phase { kStanding, kFalling, kImpact, kRest };
@@ -183,9 +193,11 @@ class FallController final : public ControlHook {
   const tasks::Task* TrackPreview(double t);  ///< The CoM trajectory task at t; null: no plan.
   void LogPreview(const SensorReadings& s, std::vector<double>& values) const;
   bool HandsInTheAir(double t) const;
-  bool HandAirborne(int side) const;  ///< 0 left, 1 right: a landing to reach, not landed yet.
-  bool HandLanded(int side) const;    ///< 0 left, 1 right: its impact has been measured.
-  bool RaisedHand(int side) const;    ///< Its landing is on a raised surface (a box, a table).
+  bool HandAirborne(int side) const;   ///< 0 left, 1 right: a landing to reach, not landed yet.
+  bool HandLanded(int side) const;     ///< 0 left, 1 right: its impact has been measured.
+  bool OnRaisedTop(int side) const;    ///< Its landing is on a raised surface (a box, a table).
+  bool RaisedHand(int side) const;     ///< OnRaisedTop and pulled up (`controller pull up H`).
+  bool ReachesRaised(int side) const;  ///< OnRaisedTop, not pulled up: FallWeights' raised gains.
   /// The contact is on a hand limb's chain (hand, forearm, upper arm).
   bool OnArm(const SensorReadings& s, const ContactSample& c) const;
   /// config_.hands_apart on the search's result (landing::SeparateHands); `left_of_body`: the

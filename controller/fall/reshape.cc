@@ -161,12 +161,17 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   for (int k = 0; k < 2; ++k) {
     if (!hl[k]->found) {
       hand_[k]->weight = 0;
+      arm_[k]->stiffness = w.arm_stiffness;
       continue;
     }
     const PlanarSurface& surf = surfaces_[static_cast<size_t>(hl[k]->surface)];
     hand_[k]->set_axes(InPlaneAxes(surf));  // x/y in the surface frame only (§3.2.2).
     hand_[k]->set_target(hl[k]->bip);
-    hand_[k]->weight = w.hand_position;
+    // Reaching a raised top: the hand and its arm's direction converge faster (FallWeights).
+    const bool reach = ReachesRaised(k);
+    hand_[k]->weight = reach ? w.raised_hand_position : w.hand_position;
+    hand_[k]->stiffness = reach ? w.raised_stiffness : w.hand_stiffness;
+    arm_[k]->stiffness = reach ? w.raised_stiffness : w.arm_stiffness;
   }
   if (hl[0]->found && hl[1]->found) {
     // §3.2.2 relative distance: both wrists reach their surfaces together (Eq. 3.5–3.8).
@@ -284,13 +289,23 @@ bool FallController::OnArm(const SensorReadings& s, const ContactSample& c) cons
   return false;
 }
 
-bool FallController::RaisedHand(int side) const {
+bool FallController::OnRaisedTop(int side) const {
   const landing::HandLanding& hl = side == 0 ? landing_.left : landing_.right;
-  if (config_.raised_aim_height <= 0 || !front_ || !landing_valid_ || !hl.found) return false;
+  if (!landing_valid_ || !hl.found) return false;
   const Eigen::Vector3d up = -config_.gravity.normalized();
   const Eigen::Vector3d& n = surfaces_[static_cast<size_t>(hl.surface)].normal;
   return FacesUp(n, up) &&
          !GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height);
+}
+
+bool FallController::RaisedHand(int side) const {
+  return config_.raised_aim_height > 0 && front_ && OnRaisedTop(side);
+}
+
+bool FallController::ReachesRaised(int side) const {
+  // A pulled-up hand keeps the default gains: its arm aims above the BIP, and a stiff aim holds
+  // the hand up there while the forearms land on the edge (table, at k_p 150 or more).
+  return OnRaisedTop(side) && !RaisedHand(side);
 }
 
 bool FallController::HandsInTheAir(double t) const {

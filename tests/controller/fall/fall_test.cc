@@ -102,7 +102,7 @@ TEST(FallWeights, EveryTaskNameSetsItsOwnWeight) {
     ASSERT_TRUE(fall::SetFallWeight(w, name, 1234.5)) << name;
     const double all[] = {
         w.posture, w.torso_orientation, w.hand_position, w.hands_distance, w.knees_distance,
-        w.com,     w.arm_direction,     w.lambda};
+        w.com,     w.arm_direction,     w.raised_hand_position, w.lambda};
     EXPECT_EQ(std::count(std::begin(all), std::end(all), 1234.5), 1) << name;
   }
   fall::FallWeights w;
@@ -391,6 +391,64 @@ TEST_F(Hrp4likeWorld, ALandedHandKeepsItsLandingAndIsNotTheSticksPivot) {
   // ... about the feet still: pivoting on the hand put it 1.29 m farther.
   EXPECT_LT((left.bip - left0.bip).norm(), 0.05)
       << left.bip.transpose() << " vs " << left0.bip.transpose();
+}
+
+TEST_F(Hrp4likeWorld, HandsReachingARaisedTopConvergeFasterUnlessPulledUp) {
+  SensorReadings s;
+  s.q = model().joint_q();
+  s.qd = model().joint_qd();
+  s.com = model().Com();
+  ServoCommand cmd0;
+  cmd0.q_ref = s.q;
+  cmd0.qd_ref = Eigen::VectorXd::Zero(s.q.size());
+  cmd0.K = Eigen::VectorXd::Constant(s.q.size(), 100);
+  cmd0.B = Eigen::VectorXd::Constant(s.q.size(), 10);
+  SurfaceSpec ground, box;
+  ground.name = "ground";
+  box.name = "crate";
+  box.kind = SurfaceKind::kBox;  // Its top, 0.45 m high, under both shoulders' MPIPs.
+  box.position = Eigen::Vector3d(1.2, 0, 0.225);
+  box.size = Eigen::Vector3d(0.8, 1.2, 0.45);
+  const fall::FallRobot robot = fall::ReadFallRobot(Hrp4likeFile(), model());
+  // Standing, then tilted 20° forward: the fall is detected and the search runs once.
+  const auto falling = [&](fall::FallController& c) {
+    ServoCommand cmd = cmd0;
+    s.t = 0;
+    s.imu_pose.R.setIdentity();
+    c.Tick(s, model(), cmd);
+    s.t = 0.005;
+    s.imu_pose.R = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    s.com_velocity = Eigen::Vector3d(0.5, 0, 0);
+    c.Tick(s, model(), cmd);
+    ASSERT_EQ(c.phase(), "falling");
+    ControllerLog log;
+    c.Finish(log);
+    ASSERT_EQ(log.landings.size(), 2u);
+  };
+  fall::FallControllerConfig config;
+  const fall::FallWeights& w = config.weights;
+  ASSERT_NE(w.raised_stiffness, w.hand_stiffness);
+  ASSERT_NE(w.raised_stiffness, w.arm_stiffness);
+  ASSERT_NE(w.raised_hand_position, w.hand_position);
+  fall::FallController onto_box(config, robot, fall::PlanarSurfaces({ground, box}), model());
+  EXPECT_EQ(onto_box.hand_task(0), nullptr);  // No fall yet.
+  falling(onto_box);
+  fall::FallController onto_ground(config, robot, fall::PlanarSurfaces({ground}), model());
+  falling(onto_ground);
+  fall::FallControllerConfig pulled = config;
+  pulled.raised_aim_height = 0.2;
+  fall::FallController pulled_up(pulled, robot, fall::PlanarSurfaces({ground, box}), model());
+  falling(pulled_up);
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_EQ(onto_box.hand_task(side)->stiffness, w.raised_stiffness);
+    EXPECT_EQ(onto_box.hand_task(side)->weight, w.raised_hand_position);
+    EXPECT_EQ(onto_box.arm_task(side)->stiffness, w.raised_stiffness);
+    for (const fall::FallController* c : {&onto_ground, &pulled_up}) {
+      EXPECT_EQ(c->hand_task(side)->stiffness, w.hand_stiffness);
+      EXPECT_EQ(c->hand_task(side)->weight, w.hand_position);
+      EXPECT_EQ(c->arm_task(side)->stiffness, w.arm_stiffness);
+    }
+  }
 }
 
 TEST_F(Hrp4likeWorld, ControllerDetectsATiltAndCommandsFiniteReferences) {
