@@ -44,6 +44,34 @@ class Hrp4likeWorld : public ::testing::Test {
     delete robot_;
   }
   const RobotModel& model() const { return world_->model(); }
+  /// The model's state as sensor readings (standing, no contacts listed).
+  SensorReadings Standing() const {
+    SensorReadings s;
+    s.q = model().joint_q();
+    s.qd = model().joint_qd();
+    s.com = model().Com();
+    return s;
+  }
+  /// A command holding `s`'s posture (K 100, B 10).
+  static ServoCommand Holding(const SensorReadings& s) {
+    ServoCommand cmd;
+    cmd.q_ref = s.q;
+    cmd.qd_ref = Eigen::VectorXd::Zero(s.q.size());
+    cmd.K = Eigen::VectorXd::Constant(s.q.size(), 100);
+    cmd.B = Eigen::VectorXd::Constant(s.q.size(), 10);
+    return cmd;
+  }
+  /// Ticks `c` upright at t = 0, then with the IMU tilted 20° forward at 5 ms (tilt > 15°, §2.5):
+  /// the fall is detected and the landing search runs once.
+  void TiltForward(fall::FallController& c, SensorReadings& s, ServoCommand& cmd) const {
+    s.t = 0;
+    s.imu_pose.R.setIdentity();
+    c.Tick(s, model(), cmd);
+    s.t = 0.005;
+    s.imu_pose.R = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    s.com_velocity = Eigen::Vector3d(0.5, 0, 0);
+    c.Tick(s, model(), cmd);
+  }
 
   static RobotDescription* robot_;
   static World* world_;
@@ -327,26 +355,12 @@ TEST_F(Hrp4likeWorld, AJointsOwnLimitBandBoundsOnlyThatJoint) {
 // other hand's MPIP would jump to its own arm's length ahead of it).
 TEST_F(Hrp4likeWorld, ALandedHandKeepsItsLandingAndIsNotTheSticksPivot) {
   const std::vector<std::string> bodies = {"R_hand"};
-  SensorReadings s;
-  s.q = model().joint_q();
-  s.qd = model().joint_qd();
-  s.com = model().Com();
+  SensorReadings s = Standing();
   s.contact_bodies = &bodies;
-  ServoCommand cmd0;
-  cmd0.q_ref = s.q;
-  cmd0.qd_ref = Eigen::VectorXd::Zero(s.q.size());
-  cmd0.K = Eigen::VectorXd::Constant(s.q.size(), 100);
-  cmd0.B = Eigen::VectorXd::Constant(s.q.size(), 10);
-  // Standing, then tilted 20° forward: the fall is detected and the search runs once.
+  const ServoCommand cmd0 = Holding(s);
   auto fall = [&](fall::FallController& c, ServoCommand& cmd) {
-    s.t = 0;
-    s.imu_pose.R.setIdentity();
     s.contacts.clear();
-    c.Tick(s, model(), cmd);
-    s.t = 0.005;
-    s.imu_pose.R = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    s.com_velocity = Eigen::Vector3d(0.5, 0, 0);
-    c.Tick(s, model(), cmd);
+    TiltForward(c, s, cmd);
     ASSERT_EQ(c.phase(), "falling");
   };
   const auto landing_of = [](const ControllerLog& log, const std::string& limb) {
@@ -394,15 +408,7 @@ TEST_F(Hrp4likeWorld, ALandedHandKeepsItsLandingAndIsNotTheSticksPivot) {
 }
 
 TEST_F(Hrp4likeWorld, HandsReachingARaisedTopConvergeFasterUnlessPulledUp) {
-  SensorReadings s;
-  s.q = model().joint_q();
-  s.qd = model().joint_qd();
-  s.com = model().Com();
-  ServoCommand cmd0;
-  cmd0.q_ref = s.q;
-  cmd0.qd_ref = Eigen::VectorXd::Zero(s.q.size());
-  cmd0.K = Eigen::VectorXd::Constant(s.q.size(), 100);
-  cmd0.B = Eigen::VectorXd::Constant(s.q.size(), 10);
+  SensorReadings s = Standing();
   SurfaceSpec ground, box;
   ground.name = "ground";
   box.name = "crate";
@@ -410,16 +416,9 @@ TEST_F(Hrp4likeWorld, HandsReachingARaisedTopConvergeFasterUnlessPulledUp) {
   box.position = Eigen::Vector3d(1.2, 0, 0.225);
   box.size = Eigen::Vector3d(0.8, 1.2, 0.45);
   const fall::FallRobot robot = fall::ReadFallRobot(Hrp4likeFile(), model());
-  // Standing, then tilted 20° forward: the fall is detected and the search runs once.
   const auto falling = [&](fall::FallController& c) {
-    ServoCommand cmd = cmd0;
-    s.t = 0;
-    s.imu_pose.R.setIdentity();
-    c.Tick(s, model(), cmd);
-    s.t = 0.005;
-    s.imu_pose.R = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    s.com_velocity = Eigen::Vector3d(0.5, 0, 0);
-    c.Tick(s, model(), cmd);
+    ServoCommand cmd = Holding(s);
+    TiltForward(c, s, cmd);
     ASSERT_EQ(c.phase(), "falling");
     ControllerLog log;
     c.Finish(log);
@@ -458,15 +457,8 @@ TEST_F(Hrp4likeWorld, ControllerDetectsATiltAndCommandsFiniteReferences) {
   // Workspaces were built from the sampled arm configurations.
   EXPECT_FALSE(c.workspace(0).front.empty());
   EXPECT_FALSE(c.workspace(1).hull.empty());
-  SensorReadings s;
-  s.q = model().joint_q();
-  s.qd = model().joint_qd();
-  s.com = model().Com();
-  ServoCommand cmd;
-  cmd.q_ref = s.q;
-  cmd.qd_ref = Eigen::VectorXd::Zero(s.q.size());
-  cmd.K = Eigen::VectorXd::Constant(s.q.size(), 100);
-  cmd.B = Eigen::VectorXd::Constant(s.q.size(), 10);
+  SensorReadings s = Standing();
+  ServoCommand cmd = Holding(s);
   c.Tick(s, model(), cmd);
   EXPECT_EQ(c.phase(), "standing");
   EXPECT_EQ(cmd.q_ref, s.q);  // Standing: the posture is held.
