@@ -128,9 +128,9 @@ TEST(FallWeights, EveryTaskNameSetsItsOwnWeight) {
   for (const std::string& name : fall::FallTaskNames()) {
     fall::FallWeights w;
     ASSERT_TRUE(fall::SetFallWeight(w, name, 1234.5)) << name;
-    const double all[] = {
-        w.posture, w.torso_orientation, w.hand_position, w.hands_distance, w.knees_distance,
-        w.com,     w.arm_direction,     w.raised_hand_position, w.lambda};
+    const double all[] = {w.posture,        w.torso_orientation,    w.hand_position,
+                          w.hands_distance, w.knees_distance,       w.com,
+                          w.arm_direction,  w.raised_hand_position, w.lambda};
     EXPECT_EQ(std::count(std::begin(all), std::end(all), 1234.5), 1) << name;
   }
   fall::FallWeights w;
