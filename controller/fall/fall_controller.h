@@ -50,7 +50,7 @@ struct FallWeights {
   /// hand-position weight, and the k_p of its hand-position and arm-direction tasks. Its BIP is
   /// off the shoulder's circle and the window is short (cluttered_boxes: 0.33 s from the
   /// detection to the first hand's landing): a critically damped task closes 95 % of its error
-  /// in 4.74/√k_p, 0.53 s at k_p 80, 0.27 s at 300 (docs/controller.md, Reaching a raised surface).
+  /// in 4.74/√k_p, 0.53 s at k_p 80, 0.27 s at 300 (docs/controller.md, Reaching a raised top).
   double raised_hand_position = 60, raised_stiffness = 300;
 };
 
