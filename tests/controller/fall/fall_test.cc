@@ -137,6 +137,17 @@ TEST(FallWeights, EveryTaskNameSetsItsOwnWeight) {
   EXPECT_FALSE(fall::SetFallWeight(w, "elbow", 1));
 }
 
+TEST(FallWeights, EveryTaskNameIsDocumented) {
+  // `weight TASK W` in the language reference, and the defaults table in the controller's doc.
+  for (const char* doc : {"/docs/scenario-language.md", "/docs/controller.md"}) {
+    std::ifstream in(test::SourceDir() + doc);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ASSERT_FALSE(text.empty()) << doc;
+    for (const std::string& name : fall::FallTaskNames())
+      EXPECT_NE(text.find("`" + name + "`"), std::string::npos) << doc << ": " << name;
+  }
+}
+
 TEST_F(Hrp4likeWorld, RobotFileErrorsPointAtTheText) {
   const std::string path =
       test::WriteTempFile("bad_fall_controller.txt", "torso torso\nshoulder left L_shoulderr\n");
