@@ -25,7 +25,8 @@ struct ControllerSpec {
   double detect_threshold = 0.2617993877991494;
   std::string qp_backend = "goldfarb_idnani";  ///< A name of qp::QpBackends().
   bool landing_search = true;
-  std::map<std::string, double> task_weights;  ///< Task name → weight.
+  std::map<std::string, double> task_weights;    ///< Task name → weight.
+  std::map<std::string, double> task_stiffness;  ///< Task name → k_p [1/s²].
   int mpc_horizon = 15;
   double mpc_step_s = 0.015;
   int mpc_replan_ticks = 1;  ///< The preview is planned again every that many control ticks.

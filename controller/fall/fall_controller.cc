@@ -78,6 +78,28 @@ bool SetFallWeight(FallWeights& w, const std::string& task, double value) {
   return true;
 }
 
+bool SetFallStiffness(FallWeights& w, const std::string& task, double value) {
+  if (task == "posture")
+    w.posture_stiffness = value;
+  else if (task == "torso_orientation")
+    w.torso_stiffness = value;
+  else if (task == "hand_position")
+    w.hand_stiffness = value;
+  else if (task == "hands_distance")
+    w.hands_distance_stiffness = value;
+  else if (task == "knees_distance")
+    w.knees_distance_stiffness = value;
+  else if (task == "com")
+    w.com_stiffness = value;
+  else if (task == "arm_direction")
+    w.arm_stiffness = value;
+  else if (task == "raised_hand_position")
+    w.raised_stiffness = value;
+  else
+    return false;
+  return true;
+}
+
 FallController::FallController(FallControllerConfig config, FallRobot robot,
                                std::vector<PlanarSurface> surfaces, const RobotModel& model)
     : config_(std::move(config)),

@@ -44,8 +44,9 @@ namespace ukemi::fall {
 struct FallWeights {
   double posture = 5, torso_orientation = 100, hand_position = 30, hands_distance = 50,
          knees_distance = 20, com = 10, arm_direction = 50, lambda = 1e-3;
-  double posture_stiffness = 40, torso_stiffness = 60, hand_stiffness = 80, distance_stiffness = 40,
-         com_stiffness = 20, arm_stiffness = 80;
+  double posture_stiffness = 40, torso_stiffness = 60, hand_stiffness = 80,
+         hands_distance_stiffness = 40, knees_distance_stiffness = 40, com_stiffness = 20,
+         arm_stiffness = 80;
   /// A hand reaching for a raised surface's top (a box, a table) without the pull-up: its
   /// hand-position weight, and the k_p of its hand-position and arm-direction tasks. Its BIP is
   /// off the shoulder's circle and the window is short (cluttered_boxes: 0.33 s from the
@@ -151,6 +152,10 @@ struct FallControllerConfig {
 const std::vector<std::string>& FallTaskNames();
 /// Sets the weight of a named task; false for an unknown name.
 bool SetFallWeight(FallWeights& w, const std::string& task, double value);
+/// Sets the k_p of a named task (`stiffness TASK K`): a name of FallTaskNames() but `lambda`,
+/// which is no task; `raised_hand_position` sets raised_stiffness (that hand's position and arm
+/// direction). False for another name.
+bool SetFallStiffness(FallWeights& w, const std::string& task, double value);
 
 class FallController final : public ControlHook {
  public:

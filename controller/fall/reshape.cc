@@ -66,7 +66,7 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
       tasks::RelativeDistanceTask::Side{lh.frame, lh.point, {}, Eigen::Vector3d::UnitZ()},
       tasks::RelativeDistanceTask::Side{rh.frame, rh.point, {}, Eigen::Vector3d::UnitZ()});
   hands_distance_->weight = 0;
-  hands_distance_->stiffness = w.distance_stiffness;
+  hands_distance_->stiffness = w.hands_distance_stiffness;
   const Limb &lk = robot_.limb("left_knee"), &rk = robot_.limb("right_knee");
   const int ground = SupportSurface(surfaces_, s.com);
   const Eigen::Vector3d g0 =
@@ -76,7 +76,7 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
       tasks::RelativeDistanceTask::Side{lk.frame, lk.point, g0, Eigen::Vector3d::UnitZ()},
       tasks::RelativeDistanceTask::Side{rk.frame, rk.point, g0, Eigen::Vector3d::UnitZ()});
   knees_distance_->weight = 0;
-  knees_distance_->stiffness = w.distance_stiffness;
+  knees_distance_->stiffness = w.knees_distance_stiffness;
 }
 
 void FallController::Reshape(const SensorReadings& s, const RobotModel& model,

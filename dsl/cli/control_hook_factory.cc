@@ -9,6 +9,21 @@
 #include "engine/common/error.h"
 
 namespace ukemi {
+namespace {
+
+/// A `weight` or `stiffness` clause names no task that `set` accepts: the error lists those.
+InputError UnknownTask(const ControllerSpec& spec, const std::string& task, const std::string& what,
+                       bool (*set)(fall::FallWeights&, const std::string&, double)) {
+  std::string names;
+  for (const std::string& n : fall::FallTaskNames()) {
+    fall::FallWeights probe;
+    if (set(probe, n, 1)) names += (names.empty() ? "" : ", ") + n;
+  }
+  return InputError(spec.where, "no task named '" + task + "'" + what + " in the fall controller",
+                    "tasks: " + names);
+}
+
+}  // namespace
 
 std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const RobotModel& model,
                                              const std::vector<std::string>& robot_dirs) {
@@ -55,13 +70,12 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.limit_horizon_s = spec.limit_horizon_s;
   config.gain_rate_weight = spec.gain_rate_weight;
   config.raised_aim_height = spec.pull_up_m;
-  for (const auto& [task, weight] : spec.task_weights) {
-    if (fall::SetFallWeight(config.weights, task, weight)) continue;
-    std::string names;
-    for (const auto& n : fall::FallTaskNames()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(spec.where, "no task named '" + task + "' in the fall controller",
-                     "tasks: " + names);
-  }
+  for (const auto& [task, weight] : spec.task_weights)
+    if (!fall::SetFallWeight(config.weights, task, weight))
+      throw UnknownTask(spec, task, "", fall::SetFallWeight);
+  for (const auto& [task, k] : spec.task_stiffness)
+    if (!fall::SetFallStiffness(config.weights, task, k))
+      throw UnknownTask(spec, task, " with a stiffness", fall::SetFallStiffness);
   if (const char* dump = std::getenv("UKEMI_QP_DUMP_DIR")) config.qp_dump_dir = dump;
   return std::make_unique<fall::FallController>(config, fall::ReadFallRobot(file, model),
                                                 fall::PlanarSurfaces(scenario.world.surfaces),

@@ -391,7 +391,7 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   if (const bool* on = s.Get<bool>("anticipation")) c.impact_anticipation = *on;
   for (const Property& p : s.props)
     if (const WeightValue* w = std::get_if<WeightValue>(&p.value.data))
-      c.task_weights[w->task] = w->weight;
+      (p.key == "stiffness" ? c.task_stiffness : c.task_weights)[w->task] = w->weight;
   if (const double* n = s.Get<double>("mpc_horizon")) c.mpc_horizon = static_cast<int>(*n);
   c.mpc_step_s = Si(s, "mpc_step", c.mpc_step_s);
   if (const double* n = s.Get<double>("mpc_replan")) c.mpc_replan_ticks = static_cast<int>(*n);

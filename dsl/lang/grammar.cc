@@ -313,7 +313,7 @@ std::vector<StatementSpec> MakeGrammar() {
       Statement(StatementKind::kController, "controller", true,
                 "controller STRATEGY|external NAME [period 5 ms] "
                 "[detect tilt > 15 deg | com > 0.05 m | capture > 0.02 m | freefall [< 0.3 g]] "
-                "[landing on|off] [weight TASK W] [qp goldfarb_idnani|alglib] "
+                "[landing on|off] [weight TASK W] [stiffness TASK K] [qp goldfarb_idnani|alglib] "
                 "[mpc horizon 15 step 15 ms] [mpc replan 1] [mpc threads 4] [anticipation on|off]");
   SetPositional(controller,
                 Positional("strategy", Of(ValueType::kName, "the strategy"), "STRATEGY"), false);
@@ -321,6 +321,10 @@ std::vector<StatementSpec> MakeGrammar() {
       Clause("weight", "weight", Of(ValueType::kWeight, "a task weight", Range::kNonNegative),
              "weight TASK 10");
   weight.repeatable = true;
+  ClauseSpec stiffness =
+      Clause("stiffness", "stiffness", Of(ValueType::kWeight, "a task stiffness", Range::kPositive),
+             "stiffness TASK 80");
+  stiffness.repeatable = true;
   ValueSpec horizon = Of(ValueType::kInteger, "the MPC horizon", Range::kPositive);
   controller.clauses = {
       Clause("external", "external", Of(ValueType::kName, "the external controller's name"),
@@ -332,6 +336,7 @@ std::vector<StatementSpec> MakeGrammar() {
              "detect tilt > 15 deg"),
       Clause("landing", "landing", Of(ValueType::kSwitch, "landing"), "landing on|off"),
       weight,
+      stiffness,
       // The backends of controller/qp (qp::QpBackends(); tests/controller/fall checks the lists
       // agree).
       Clause("qp", "qp", Choice({"goldfarb_idnani", "alglib"}, "QP backend"), "qp goldfarb_idnani"),

@@ -176,6 +176,27 @@ TEST_F(CliTest, ExternalControllerIsUnknownToTheToolWithAnExactDiagnostic) {
   }
 }
 
+TEST_F(CliTest, UnknownTaskOfAWeightOrAStiffnessExitsTwoListingTheTasks) {
+  struct Case {
+    std::string clause, error, tasks;
+  };
+  const std::string tasks =
+      "posture, torso_orientation, hand_position, hands_distance, knees_distance, com, "
+      "arm_direction, raised_hand_position";
+  for (const Case& c :
+       {Case{"weight elbow 3", "no task named 'elbow'", tasks + ", lambda"},
+        Case{"stiffness lambda 3", "no task named 'lambda' with a stiffness", tasks}}) {
+    SCOPED_TRACE(c.clause);
+    const fs::path scene = DropSceneWith("controller stiff " + c.clause + "\n");
+    const Result r = Ukemi({"run", scene.string(), "--out", (dir_ / "out").string()});
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("error: " + c.error + " in the fall controller\n"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("hint: tasks: " + c.tasks + "\n"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+  }
+}
+
 TEST_F(CliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(Ukemi({}).code, 2);
   EXPECT_EQ(Ukemi({"frobnicate"}).code, 2);

@@ -290,6 +290,14 @@ t.fall:6:12: error: expected 3 components (x, y, z), got 2
              ^~~~~~
 )");
 }
+TEST(CheckDiagnostic, TaskStiffnessMustBePositive) {
+  const dsl_test::Parsed p = dsl_test::Parse(kRobotLine + "controller stiff stiffness posture 0\n");
+  EXPECT_FALSE(p.scenario.has_value());
+  EXPECT_EQ(p.text(), R"(t.fall:2:28: error: a task stiffness must be positive, got 'posture 0'
+  controller stiff stiffness posture 0
+                             ^~~~~~~~~
+)");
+}
 TEST(CheckDiagnostic, NegativeDetectionThresholdAndGains) {
   const dsl_test::Parsed p = dsl_test::Parse(
       kRobotLine + "controller detect tilt > -5 deg\njoint R_KNEE_P gains K -1 B 2\n");

@@ -170,6 +170,8 @@ std::vector<Case> Cases() {
        [](const Scenario& s) { EXPECT_FALSE(s.controller.landing_search); }},
       {"controller.weight", "posture 2",
        [](const Scenario& s) { EXPECT_EQ(s.controller.task_weights.at("posture"), 2); }},
+      {"controller.stiffness", "com 30",
+       [](const Scenario& s) { EXPECT_EQ(s.controller.task_stiffness.at("com"), 30); }},
       {"controller.mpc_horizon", "10",
        [](const Scenario& s) { EXPECT_EQ(s.controller.mpc_horizon, 10); }},
       {"controller.mpc_step", "10 ms",

@@ -372,6 +372,20 @@ TEST(Controller, LimitsHorizon) {
   EXPECT_EQ(MustParse("controller adaptive limits horizon 0 s\n").controller.limit_horizon_s, 0);
 }
 
+TEST(Controller, Stiffness) {
+  const ControllerSpec c =
+      MustParse(
+          "controller stiff stiffness hand_position 300 weight com 10 stiffness posture 50 "
+          "stiffness posture 60\n")
+          .controller;
+  EXPECT_EQ(c.task_stiffness.size(), 2u);
+  EXPECT_EQ(c.task_stiffness.at("hand_position"), 300);
+  EXPECT_EQ(c.task_stiffness.at("posture"), 60);  // The last one holds.
+  EXPECT_EQ(c.task_weights.size(), 1u);           // Weights and stiffnesses kept apart.
+  EXPECT_EQ(c.task_weights.at("com"), 10);
+  EXPECT_TRUE(MustParse("controller stiff\n").controller.task_stiffness.empty());
+}
+
 TEST(Controller, PullUp) {
   EXPECT_DOUBLE_EQ(MustParse("controller stiff pull up 0.2 m\n").controller.pull_up_m, 0.2);
   EXPECT_DOUBLE_EQ(MustParse("controller stiff pull up 15 cm\n").controller.pull_up_m, 0.15);

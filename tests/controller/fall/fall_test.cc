@@ -137,6 +137,20 @@ TEST(FallWeights, EveryTaskNameSetsItsOwnWeight) {
   EXPECT_FALSE(fall::SetFallWeight(w, "elbow", 1));
 }
 
+TEST(FallWeights, EveryTaskButLambdaSetsItsOwnStiffness) {
+  for (const std::string& name : fall::FallTaskNames()) {
+    fall::FallWeights w;
+    const bool set = fall::SetFallStiffness(w, name, 1234.5);
+    EXPECT_EQ(set, name != "lambda") << name;
+    const double all[] = {
+        w.posture_stiffness,        w.torso_stiffness, w.hand_stiffness, w.hands_distance_stiffness,
+        w.knees_distance_stiffness, w.com_stiffness,   w.arm_stiffness,  w.raised_stiffness};
+    EXPECT_EQ(std::count(std::begin(all), std::end(all), 1234.5), set ? 1 : 0) << name;
+  }
+  fall::FallWeights w;
+  EXPECT_FALSE(fall::SetFallStiffness(w, "elbow", 1));
+}
+
 TEST(FallWeights, EveryTaskNameIsDocumented) {
   // `weight TASK W` in the language reference, and the defaults table in the controller's doc.
   for (const char* doc : {"/docs/scenario-language.md", "/docs/controller.md"}) {
