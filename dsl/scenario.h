@@ -27,6 +27,13 @@ struct ControllerSpec {
   bool landing_search = true;
   std::map<std::string, double> task_weights;    ///< Task name → weight.
   std::map<std::string, double> task_stiffness;  ///< Task name → k_p [1/s²].
+  /// Where a `weight` or `stiffness` clause is written (TASK and its value) and that line: the
+  /// run's diagnostic for a task the strategy does not have points there.
+  struct TaskClause {
+    SourceLocation where;
+    std::string source_line;
+  };
+  std::map<std::string, TaskClause> weight_clauses, stiffness_clauses;  ///< By task name.
   int mpc_horizon = 15;
   double mpc_step_s = 0.015;
   int mpc_replan_ticks = 1;  ///< The preview is planned again every that many control ticks.

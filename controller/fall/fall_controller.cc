@@ -45,58 +45,53 @@ std::vector<Eigen::Vector3d> Representatives(const std::vector<Eigen::Vector3d>&
   return {points[a], points[b], points[c]};
 }
 
+/// The names `weight TASK W` and `stiffness TASK K` accept, and the FallWeights fields they set.
+struct TaskFields {
+  const char* name;
+  double FallWeights::*weight;
+  double FallWeights::*stiffness;  ///< Null: no stiffness.
+};
+constexpr TaskFields kTaskFields[] = {
+    {"posture", &FallWeights::posture, &FallWeights::posture_stiffness},
+    {"torso_orientation", &FallWeights::torso_orientation, &FallWeights::torso_stiffness},
+    {"hand_position", &FallWeights::hand_position, &FallWeights::hand_stiffness},
+    {"hands_distance", &FallWeights::hands_distance, &FallWeights::hands_distance_stiffness},
+    {"knees_distance", &FallWeights::knees_distance, &FallWeights::knees_distance_stiffness},
+    {"com", &FallWeights::com, &FallWeights::com_stiffness},
+    {"arm_direction", &FallWeights::arm_direction, &FallWeights::arm_stiffness},
+    // A hand reaching a raised top: its position's weight, its position's and arm's k_p.
+    {"raised_hand_position", &FallWeights::raised_hand_position, &FallWeights::raised_stiffness},
+    {"lambda", &FallWeights::lambda, nullptr},  // Not a task: the contact forces' regularization.
+};
+
+const TaskFields* FindTask(const std::string& name) {
+  for (const TaskFields& t : kTaskFields)
+    if (name == t.name) return &t;
+  return nullptr;
+}
+
 }  // namespace
 
 const std::vector<std::string>& FallTaskNames() {
-  static const std::vector<std::string> kNames = {
-      "posture", "torso_orientation", "hand_position",        "hands_distance", "knees_distance",
-      "com",     "arm_direction",     "raised_hand_position", "lambda"};
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> names;
+    for (const TaskFields& t : kTaskFields) names.emplace_back(t.name);
+    return names;
+  }();
   return kNames;
 }
 
 bool SetFallWeight(FallWeights& w, const std::string& task, double value) {
-  if (task == "posture")
-    w.posture = value;
-  else if (task == "torso_orientation")
-    w.torso_orientation = value;
-  else if (task == "hand_position")
-    w.hand_position = value;
-  else if (task == "hands_distance")
-    w.hands_distance = value;
-  else if (task == "knees_distance")
-    w.knees_distance = value;
-  else if (task == "com")
-    w.com = value;
-  else if (task == "arm_direction")
-    w.arm_direction = value;
-  else if (task == "raised_hand_position")
-    w.raised_hand_position = value;
-  else if (task == "lambda")
-    w.lambda = value;
-  else
-    return false;
+  const TaskFields* t = FindTask(task);
+  if (!t) return false;
+  w.*(t->weight) = value;
   return true;
 }
 
 bool SetFallStiffness(FallWeights& w, const std::string& task, double value) {
-  if (task == "posture")
-    w.posture_stiffness = value;
-  else if (task == "torso_orientation")
-    w.torso_stiffness = value;
-  else if (task == "hand_position")
-    w.hand_stiffness = value;
-  else if (task == "hands_distance")
-    w.hands_distance_stiffness = value;
-  else if (task == "knees_distance")
-    w.knees_distance_stiffness = value;
-  else if (task == "com")
-    w.com_stiffness = value;
-  else if (task == "arm_direction")
-    w.arm_stiffness = value;
-  else if (task == "raised_hand_position")
-    w.raised_stiffness = value;
-  else
-    return false;
+  const TaskFields* t = FindTask(task);
+  if (!t || !t->stiffness) return false;
+  w.*(t->stiffness) = value;
   return true;
 }
 

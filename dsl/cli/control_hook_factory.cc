@@ -11,16 +11,21 @@
 namespace ukemi {
 namespace {
 
-/// A `weight` or `stiffness` clause names no task that `set` accepts: the error lists those.
+/// A `weight` or `stiffness` clause (`clauses`: where they are written) names no task that `set`
+/// accepts: the error points at the clause and lists those tasks.
 InputError UnknownTask(const ControllerSpec& spec, const std::string& task, const std::string& what,
+                       const std::map<std::string, ControllerSpec::TaskClause>& clauses,
                        bool (*set)(fall::FallWeights&, const std::string&, double)) {
   std::string names;
   for (const std::string& n : fall::FallTaskNames()) {
     fall::FallWeights probe;
     if (set(probe, n, 1)) names += (names.empty() ? "" : ", ") + n;
   }
-  return InputError(spec.where, "no task named '" + task + "'" + what + " in the fall controller",
-                    "tasks: " + names);
+  const auto clause = clauses.find(task);
+  return InputError(clause != clauses.end() ? clause->second.where : spec.where,
+                    "no task named '" + task + "'" + what + " in the fall controller",
+                    "tasks: " + names,
+                    clause != clauses.end() ? clause->second.source_line : std::string());
 }
 
 }  // namespace
@@ -72,10 +77,11 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.raised_aim_height = spec.pull_up_m;
   for (const auto& [task, weight] : spec.task_weights)
     if (!fall::SetFallWeight(config.weights, task, weight))
-      throw UnknownTask(spec, task, "", fall::SetFallWeight);
+      throw UnknownTask(spec, task, "", spec.weight_clauses, fall::SetFallWeight);
   for (const auto& [task, k] : spec.task_stiffness)
     if (!fall::SetFallStiffness(config.weights, task, k))
-      throw UnknownTask(spec, task, " with a stiffness", fall::SetFallStiffness);
+      throw UnknownTask(spec, task, " with a stiffness", spec.stiffness_clauses,
+                        fall::SetFallStiffness);
   if (const char* dump = std::getenv("UKEMI_QP_DUMP_DIR")) config.qp_dump_dir = dump;
   return std::make_unique<fall::FallController>(config, fall::ReadFallRobot(file, model),
                                                 fall::PlanarSurfaces(scenario.world.surfaces),

@@ -390,8 +390,12 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   if (const std::string* qp = s.Get<std::string>("qp")) c.qp_backend = *qp;
   if (const bool* on = s.Get<bool>("anticipation")) c.impact_anticipation = *on;
   for (const Property& p : s.props)
-    if (const WeightValue* w = std::get_if<WeightValue>(&p.value.data))
-      (p.key == "stiffness" ? c.task_stiffness : c.task_weights)[w->task] = w->weight;
+    if (const WeightValue* w = std::get_if<WeightValue>(&p.value.data)) {
+      const bool stiffness = p.key == "stiffness";
+      (stiffness ? c.task_stiffness : c.task_weights)[w->task] = w->weight;
+      (stiffness ? c.stiffness_clauses : c.weight_clauses)[w->task] = {
+          p.value.where, reporter_.sources().Line(p.value.where.file, p.value.where.line)};
+    }
   if (const double* n = s.Get<double>("mpc_horizon")) c.mpc_horizon = static_cast<int>(*n);
   c.mpc_step_s = Si(s, "mpc_step", c.mpc_step_s);
   if (const double* n = s.Get<double>("mpc_replan")) c.mpc_replan_ticks = static_cast<int>(*n);

@@ -1,13 +1,14 @@
 // The built `ukemi` binary end to end: exit codes (DESIGN.md §3), output files and their keys,
 // diagnostics on stderr.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <tinyxml.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tests/common/process_output.h"
@@ -176,7 +177,7 @@ TEST_F(CliTest, ExternalControllerIsUnknownToTheToolWithAnExactDiagnostic) {
   }
 }
 
-TEST_F(CliTest, UnknownTaskOfAWeightOrAStiffnessExitsTwoListingTheTasks) {
+TEST_F(CliTest, UnknownTaskOfAWeightOrAStiffnessExitsTwoAtTheClause) {
   struct Case {
     std::string clause, error, tasks;
   };
@@ -187,12 +188,19 @@ TEST_F(CliTest, UnknownTaskOfAWeightOrAStiffnessExitsTwoListingTheTasks) {
        {Case{"weight elbow 3", "no task named 'elbow'", tasks + ", lambda"},
         Case{"stiffness lambda 3", "no task named 'lambda' with a stiffness", tasks}}) {
     SCOPED_TRACE(c.clause);
-    const fs::path scene = DropSceneWith("controller stiff " + c.clause + "\n");
+    const std::string line = "controller stiff " + c.clause;
+    const fs::path scene = DropSceneWith(line + "\n");
+    const std::string text = ReadWholeFile(scene);
+    const long number = std::count(text.begin(), text.end(), '\n');  // The last line's.
     const Result r = Ukemi({"run", scene.string(), "--out", (dir_ / "out").string()});
     EXPECT_EQ(r.code, 2) << r.out << r.err;
-    EXPECT_NE(r.err.find("error: " + c.error + " in the fall controller\n"), std::string::npos)
-        << r.err;
-    EXPECT_NE(r.err.find("hint: tasks: " + c.tasks + "\n"), std::string::npos) << r.err;
+    // At the clause's TASK, its line, a caret under TASK and its value, the accepted tasks.
+    const size_t task = line.find(' ', line.find(c.clause)) + 1;
+    EXPECT_EQ(r.err, scene.string() + ":" + std::to_string(number) + ":" +
+                         std::to_string(task + 1) + ": error: " + c.error +
+                         " in the fall controller\n  " + line + "\n  " + std::string(task, ' ') +
+                         "^" + std::string(line.size() - task - 1, '~') +
+                         "\n  hint: tasks: " + c.tasks + "\n");
     EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
   }
 }

@@ -383,6 +383,13 @@ TEST(Controller, Stiffness) {
   EXPECT_EQ(c.task_stiffness.at("posture"), 60);  // The last one holds.
   EXPECT_EQ(c.task_weights.size(), 1u);           // Weights and stiffnesses kept apart.
   EXPECT_EQ(c.task_weights.at("com"), 10);
+  // Where each is written, for the run's diagnostic of a task the strategy lacks.
+  EXPECT_EQ(c.stiffness_clauses.at("posture").where.line, 2);
+  EXPECT_EQ(c.stiffness_clauses.at("posture").where.column, 91);
+  EXPECT_EQ(c.stiffness_clauses.at("posture").where.length, 10);  // "posture 60"
+  EXPECT_EQ(c.weight_clauses.at("com").where.column, 53);
+  EXPECT_EQ(c.weight_clauses.count("posture"), 0u);
+  EXPECT_NE(c.weight_clauses.at("com").source_line.find("weight com 10"), std::string::npos);
   EXPECT_TRUE(MustParse("controller stiff\n").controller.task_stiffness.empty());
 }
 
