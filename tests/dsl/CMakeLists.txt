@@ -2,6 +2,7 @@
 # `--set`, robot names, the scenes, and a bounded robustness run over mutated inputs.
 add_executable(dsl_tests
   check_diagnostics_test.cc
+  controller_statement_test.cc
   docs_test.cc
   expectations_test.cc
   includes_test.cc
