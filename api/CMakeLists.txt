@@ -1,6 +1,12 @@
 # The public C++ API (include/ukemi/, docs/library.md): load a scenario, check it, simulate it
 # with a built-in strategy, an external controller or a caller's ControlHook, write the
-# standard outputs. The `ukemi` tool (dsl/cli) is a client of it. Exported as ukemi::ukemi.
+# standard outputs. The `ukemi` tool (cli/) is a client of it. Exported as ukemi::ukemi.
+# Strategy name → built-in controller (api/simulate.cc).
+add_library(ukemi_builtin_controllers control_hook_factory.cc)
+target_include_directories(ukemi_builtin_controllers PUBLIC ${UKEMI_SOURCE_DIR})
+target_link_libraries(ukemi_builtin_controllers
+  PUBLIC ukemi_controller ukemi_engine PRIVATE ukemi_controller_fall ukemi_warnings)
+
 include(GNUInstallDirs)
 configure_file(${UKEMI_SOURCE_DIR}/include/ukemi/version.h.in
                ${CMAKE_BINARY_DIR}/include/ukemi/version.h @ONLY)
@@ -20,7 +26,7 @@ target_include_directories(ukemi_api PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ukemi>)
 target_compile_definitions(ukemi_api PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
 target_link_libraries(ukemi_api
-  PUBLIC ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang ukemi_controller ukemi_engine
+  PUBLIC ukemi_report ukemi_expect ukemi_dsl ukemi_controller ukemi_engine
   PRIVATE ukemi_builtin_controllers ukemi_warnings fmt::fmt)
 if(TARGET ukemi_render)
   target_link_libraries(ukemi_api PRIVATE ukemi_render)

@@ -1,9 +1,9 @@
 #pragma once
-// LoadScene with the language's own ParseOptions, for the `ukemi` tool (dsl/cli/scene_runner.cc):
+// LoadScene with the language's own ParseOptions, for the `ukemi` tool (cli/scene_runner.cc):
 // every ParseOptions field reaches the parser as given. Not installed.
 #include <string>
 
-#include "dsl/lang/parse.h"
+#include "dsl/parse.h"
 #include "ukemi/loaded_scene.h"
 
 namespace ukemi {

@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "api/load_scene_internal.h"
-#include "dsl/lang/parse.h"
+#include "dsl/parse.h"
 #include "engine/common/error.h"
 #include "ukemi/data_dirs.h"
 

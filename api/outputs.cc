@@ -5,10 +5,10 @@
 #include <exception>
 #include <filesystem>
 
-#include "dsl/report/console_summary.h"
-#include "dsl/report/junit_xml.h"
-#include "dsl/report/summary_json.h"
-#include "dsl/report/timeseries_csv.h"
+#include "report/console_summary.h"
+#include "report/junit_xml.h"
+#include "report/summary_json.h"
+#include "report/timeseries_csv.h"
 #ifdef UKEMI_HAVE_RENDER
 #include "engine/render/video.h"
 #endif

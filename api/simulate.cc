@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <memory>
 
-#include "dsl/cli/control_hook_factory.h"
-#include "dsl/expect/evaluate_expectations.h"
-#include "ukemi/data_dirs.h"
-#include "dsl/lang/parse.h"
-#include "dsl/lang/suggest.h"
+#include "api/control_hook_factory.h"
+#include "dsl/parse.h"
+#include "dsl/suggest.h"
 #include "engine/world/world.h"
+#include "expect/evaluate_expectations.h"
+#include "ukemi/data_dirs.h"
 
 namespace ukemi {
 

@@ -13,7 +13,7 @@ set(UKEMI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ukemi)
 set(UKEMI_INSTALL_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/ukemi)
 
 # The libraries behind ukemi::ukemi, exported as ukemi::<name without the ukemi_ prefix>.
-set(_ukemi_libs ukemi_builtin_controllers ukemi_dsl_report ukemi_dsl_expect ukemi_dsl_lang
+set(_ukemi_libs ukemi_builtin_controllers ukemi_report ukemi_expect ukemi_dsl
     ukemi_controller ukemi_controller_fall ukemi_controller_wbc ukemi_controller_tasks
     ukemi_controller_detection ukemi_controller_landing ukemi_controller_singularity
     ukemi_controller_reshaping ukemi_controller_adaptive ukemi_controller_preview
@@ -54,9 +54,9 @@ set(UKEMI_PUBLIC_DATA_HEADERS
   engine/render/video_spec.h
   dsl/scenario.h
   dsl/variation.h
-  dsl/expect/expectation_result.h
-  dsl/expect/metrics.h
-  dsl/report/run_report.h
+  expect/expectation_result.h
+  expect/metrics.h
+  report/run_report.h
 )
 install(DIRECTORY ${UKEMI_SOURCE_DIR}/include/ukemi DESTINATION ${UKEMI_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")

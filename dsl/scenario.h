@@ -1,7 +1,7 @@
 #pragma once
 // A scenario after parsing and checking: the world to build, the controller to run and the
 // expectations to check, each with its source location. Produced by ParseScenarioFile()
-// (dsl/lang/), consumed by the runner (dsl/cli/), the expectations (dsl/expect/) and reports.
+// (dsl/), consumed by the runner (cli/), the expectations (expect/) and reports.
 #include <map>
 #include <optional>
 #include <string>
@@ -87,7 +87,7 @@ struct ExpectationSpec {
 };
 
 /// A name the scenario uses on its robot, and where it was written: ResolveScenario
-/// (dsl/lang/parse.h) checks it against the loaded robot, with a did-you-mean hint.
+/// (dsl/parse.h) checks it against the loaded robot, with a did-you-mean hint.
 struct RobotNameRef {
   enum class Kind {
     kBody,            ///< A body or a merged link (first contact, max contact force).

@@ -1,7 +1,7 @@
 #pragma once
 // One `vary` line (or `--vary`) after checking: the `--set` key it changes and how to compute
 // its i-th value (docs/scenario-language.md "vary"). Values are generated on demand
-// (VariationValueAt, dsl/sweep/variation_value.h), so a line of a million samples costs nothing
+// (VariationValueAt, sweep/variation_value.h), so a line of a million samples costs nothing
 // until a run needs one of them.
 #include <array>
 #include <cstddef>

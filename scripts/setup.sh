@@ -18,6 +18,7 @@ PACKAGES=(
   ffmpeg libmujoco-dev
   dpkg-dev file
   zlib1g-dev parallel slurm-wlm munge
+  jq universal-ctags
 )
 
 missing=()

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "api/control_hook_factory.h"
 #include "bench/common/median.h"
-#include "dsl/cli/control_hook_factory.h"
 #include "ukemi/ukemi.h"
 
 namespace {

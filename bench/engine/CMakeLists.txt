@@ -31,7 +31,7 @@ endif()
 # accuracy on reference scenes), printed as Markdown.
 add_executable(engine_study engine_study.cc drop_scenario.cc mujoco_drop.cc sphere_urdf.cc)
 target_include_directories(engine_study SYSTEM PRIVATE ${UKEMI_MUJOCO_INCLUDE_DIR})
-target_link_libraries(engine_study PRIVATE ukemi_engine ukemi_dsl_lang ukemi_dsl_expect ukemi_warnings
+target_link_libraries(engine_study PRIVATE ukemi_engine ukemi_dsl ukemi_expect ukemi_warnings
                       ${UKEMI_MUJOCO_LIBRARY})
 target_compile_definitions(engine_study PRIVATE UKEMI_BENCH_SOURCE_DIR="${UKEMI_SOURCE_DIR}"
   UKEMI_BENCH_SHARED_DIR="${UKEMI_SHARED_DIR}")

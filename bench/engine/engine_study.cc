@@ -15,9 +15,9 @@
 
 #include "bench/engine/drop_scenario.h"
 #include "bench/engine/mujoco_drop.h"
-#include "dsl/expect/metrics.h"
-#include "dsl/lang/parse.h"
+#include "dsl/parse.h"
 #include "engine/world/world.h"
+#include "expect/metrics.h"
 
 namespace ukemi::bench {
 namespace {

@@ -7,5 +7,5 @@ add_executable(sweep_bench sweep_bench.cc)
 target_include_directories(sweep_bench PRIVATE ${UKEMI_SOURCE_DIR})
 target_compile_definitions(sweep_bench PRIVATE
   UKEMI_EXE="$<TARGET_FILE:ukemi>" UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
-target_link_libraries(sweep_bench PRIVATE ukemi_dsl_sweep fmt::fmt ukemi_warnings)
+target_link_libraries(sweep_bench PRIVATE ukemi_sweep fmt::fmt ukemi_warnings)
 add_dependencies(sweep_bench ukemi)

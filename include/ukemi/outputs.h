@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "dsl/report/run_report.h"
+#include "report/run_report.h"
 #include "ukemi/run_result.h"
 
 namespace ukemi {

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "dsl/report/run_report.h"
 #include "dsl/scenario.h"
 #include "engine/common/diagnostic.h"
 #include "engine/common/error.h"
 #include "engine/robot/robot_description.h"
 #include "engine/world/recording.h"
+#include "report/run_report.h"
 
 namespace ukemi {
 

@@ -1,18 +1,4 @@
-# Expectations, metrics, report writers (unit tests on hand-built recordings) and the `ukemi`
-# tool end to end (runs the built binary).
-add_executable(ukemi_cli_unit_tests
-  metrics_test.cc
-  evaluate_expectations_test.cc
-  summary_json_test.cc
-  timeseries_csv_test.cc
-  junit_xml_test.cc
-  atomic_write_test.cc
-  console_summary_test.cc
-)
-target_link_libraries(ukemi_cli_unit_tests
-  PRIVATE ukemi_dsl_report ukemi_dsl_expect PkgConfig::TINYXML GTest::gtest_main ukemi_warnings)
-gtest_discover_tests(ukemi_cli_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
-
+# The `ukemi` tool end to end (runs the built binary).
 if(TARGET ukemi)
   add_executable(ukemi_cli_e2e_tests cli_e2e_test.cc)
   target_include_directories(ukemi_cli_e2e_tests PRIVATE ${UKEMI_SOURCE_DIR})
@@ -26,7 +12,7 @@ if(TARGET ukemi)
 endif()
 
 # `run --plots` and `compare --plots` end to end (the built binary), and the plot and table
-# helpers on hand-built recordings (dsl/plot/run_plots.h, dsl/report/compare_table.h).
+# helpers on hand-built recordings (plot/run_plots.h, report/compare_table.h).
 if(TARGET ukemi)
   find_package(ZLIB REQUIRED)
   add_executable(ukemi_plots_cli_tests plots_cli_test.cc)
@@ -35,7 +21,7 @@ if(TARGET ukemi)
     UKEMI_EXE="$<TARGET_FILE:ukemi>"
     UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
   target_link_libraries(ukemi_plots_cli_tests
-    PRIVATE ukemi_plot ukemi_dsl_report ukemi_dsl_expect ZLIB::ZLIB GTest::gtest_main
+    PRIVATE ukemi_plot ukemi_report ukemi_expect ZLIB::ZLIB GTest::gtest_main
       ukemi_warnings)
   add_dependencies(ukemi_plots_cli_tests ukemi)
   gtest_discover_tests(ukemi_plots_cli_tests DISCOVERY_TIMEOUT 60

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "dsl/plot/run_plots.h"
-#include "dsl/report/compare_table.h"
-#include "tests/cli/report_fixtures.h"
+#include "plot/run_plots.h"
+#include "report/compare_table.h"
 #include "tests/common/process_output.h"
+#include "tests/common/report_fixtures.h"
 #include "tests/plot/png_check.h"
 
 namespace ukemi {

@@ -1,4 +1,4 @@
-# Tests of the scenario language (dsl/lang): one per construct, exact diagnostics, includes,
+# Tests of the scenario language (dsl/): one per construct, exact diagnostics, includes,
 # `--set`, robot names, the scenes, and a bounded robustness run over mutated inputs.
 add_executable(dsl_tests
   check_diagnostics_test.cc
@@ -18,7 +18,7 @@ add_executable(dsl_tests
   vary_diagnostics_test.cc
   vary_test.cc
 )
-target_link_libraries(dsl_tests PRIVATE ukemi_dsl_lang GTest::gtest_main ukemi_warnings)
+target_link_libraries(dsl_tests PRIVATE ukemi_dsl GTest::gtest_main ukemi_warnings)
 target_compile_definitions(dsl_tests PRIVATE
   UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}" UKEMI_SHARED_DIR="${UKEMI_SHARED_DIR}")
 gtest_discover_tests(dsl_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "unit;dsl")
@@ -28,5 +28,5 @@ if(UKEMI_FUZZ)
   add_executable(fuzz_parser fuzz_parser.cc)
   target_compile_options(fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_parser PRIVATE ukemi_dsl_lang ukemi_warnings)
+  target_link_libraries(fuzz_parser PRIVATE ukemi_dsl ukemi_warnings)
 endif()

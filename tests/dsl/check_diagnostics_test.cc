@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "controller/strategies.h"
-#include "dsl/lang/suggest.h"
+#include "dsl/suggest.h"
 #include "tests/dsl/dsl_test_util.h"
 
 namespace ukemi {

@@ -1,14 +1,14 @@
 // docs/scenario-language.md documents every statement, clause, `--set` key, expectation, unit
-// and material preset of the language (the tables in dsl/lang are the source of truth).
+// and material preset of the language (the tables in dsl/ are the source of truth).
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "dsl/lang/expectation_grammar.h"
-#include "dsl/lang/grammar.h"
-#include "dsl/lang/materials.h"
-#include "dsl/lang/units.h"
+#include "dsl/expectation_grammar.h"
+#include "dsl/grammar.h"
+#include "dsl/materials.h"
+#include "dsl/units.h"
 
 namespace ukemi {
 namespace {

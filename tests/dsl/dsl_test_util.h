@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "dsl/lang/parse.h"
+#include "dsl/parse.h"
 
 namespace ukemi::dsl_test {
 

@@ -1,8 +1,8 @@
 // `expect` lines: each form fills an ExpectationSpec with its text, location and SI limits.
 #include <gtest/gtest.h>
 
-#include "dsl/lang/lexer.h"
-#include "dsl/lang/parser.h"
+#include "dsl/lexer.h"
+#include "dsl/parser.h"
 #include "tests/dsl/dsl_test_util.h"
 
 namespace ukemi {

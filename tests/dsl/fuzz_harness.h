@@ -4,8 +4,8 @@
 // a MemoryLoader that holds no file, so that no include or robot path reaches the file system.
 #include <string>
 
-#include "dsl/lang/scenario_reader.h"
-#include "dsl/lang/source_loader.h"
+#include "dsl/scenario_reader.h"
+#include "dsl/source_loader.h"
 
 namespace ukemi::dsl_test {
 

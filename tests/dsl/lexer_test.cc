@@ -1,5 +1,5 @@
 // Tokens and their locations (file:line:column, 1-based, and length).
-#include "dsl/lang/lexer.h"
+#include "dsl/lexer.h"
 
 #include <gtest/gtest.h>
 

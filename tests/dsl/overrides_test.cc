@@ -5,7 +5,7 @@
 #include <functional>
 #include <numbers>
 
-#include "dsl/lang/materials.h"
+#include "dsl/materials.h"
 #include "tests/dsl/dsl_test_util.h"
 
 namespace ukemi {

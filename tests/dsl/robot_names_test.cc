@@ -1,6 +1,6 @@
 // Names a scenario uses on its robot: checked against a robot built by hand (CheckRobotNames),
 // then through ResolveScenario with the real robots (LoadUrdf, LoadPosture).
-#include "dsl/lang/robot_names.h"
+#include "dsl/robot_names.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dsl/lang/materials.h"
+#include "dsl/materials.h"
 #include "engine/robot/robot_description.h"
 #include "tests/dsl/dsl_test_util.h"
 

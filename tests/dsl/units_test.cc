@@ -1,11 +1,11 @@
 // Units: SI conversions and how expected dimensions are named in messages.
-#include "dsl/lang/units.h"
+#include "dsl/units.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "dsl/lang/suggest.h"
+#include "dsl/suggest.h"
 
 namespace ukemi {
 namespace {

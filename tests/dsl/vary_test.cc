@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "dsl/lang/lexer.h"
+#include "dsl/lexer.h"
 #include "tests/dsl/dsl_test_util.h"
 
 namespace ukemi {

@@ -1,4 +1,4 @@
-# Tests of dsl/plot: the PNG is valid (chunks, CRCs, IHDR) and of the stated size, and known data
+# Tests of plot/: the PNG is valid (chunks, CRCs, IHDR) and of the stated size, and known data
 # land on the computed pixels.
 find_package(ZLIB REQUIRED)
 add_executable(plot_tests plot_test.cc)

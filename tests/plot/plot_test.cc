@@ -1,7 +1,7 @@
-// dsl/plot: the written file is a valid PNG of the stated size (signature, chunk CRCs, IHDR, the
+// plot/: the written file is a valid PNG of the stated size (signature, chunk CRCs, IHDR, the
 // decompressed image data), and known series, reference lines and regions land on the pixels the
 // frame's mapping gives.
-#include "dsl/plot/plot.h"
+#include "plot/plot.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "dsl/sweep/png_writer.h"
+#include "image/png_writer.h"
 
 namespace ukemi::plot {
 namespace {

@@ -1,4 +1,4 @@
-# Sweeps (dsl/sweep, `ukemi sweep` / `ukemi merge`): unit tests of the plan and the merge, then
+# Sweeps (sweep/, `ukemi sweep` / `ukemi merge`): unit tests of the plan and the merge, then
 # the tool end to end (a 12-run sweep of small_push, unsharded vs 4 shards through GNU
 # parallel, resume after SIGINT), then the same sweep as a Slurm array job on a single-node
 # cluster the script starts and stops (root only). Labels: sweep; the end-to-end ones also
@@ -6,7 +6,7 @@
 find_package(ZLIB REQUIRED)
 add_executable(sweep_unit_tests sweep_plan_test.cc sweep_merge_test.cc)
 target_link_libraries(sweep_unit_tests
-  PRIVATE ukemi_dsl_sweep ZLIB::ZLIB fmt::fmt GTest::gtest_main ukemi_warnings)
+  PRIVATE ukemi_sweep ZLIB::ZLIB fmt::fmt GTest::gtest_main ukemi_warnings)
 # gtest_add_tests (not _discover_): the test names are known at configure time, so that every
 # label sticks (gtest_discover_tests keeps only the first of a list).
 gtest_add_tests(TARGET sweep_unit_tests TEST_LIST _sweep_unit)

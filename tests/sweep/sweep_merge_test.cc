@@ -1,4 +1,4 @@
-// Merging a sweep's run folders (dsl/sweep): collecting shards, refusing mixed sweeps, missing
+// Merging a sweep's run folders (sweep/): collecting shards, refusing mixed sweeps, missing
 // runs, sweep.csv / junit.xml text, push boundaries, and the PNG maps' bytes.
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "dsl/sweep/png_writer.h"
-#include "dsl/sweep/push_boundary.h"
-#include "dsl/sweep/sweep_maps.h"
-#include "dsl/sweep/sweep_outputs.h"
+#include "image/png_writer.h"
+#include "sweep/push_boundary.h"
+#include "sweep/sweep_maps.h"
+#include "sweep/sweep_outputs.h"
 #include "tests/sweep/synthetic_sweep.h"
 
 namespace ukemi {

@@ -1,13 +1,13 @@
-// The runs of a sweep (dsl/sweep/sweep_plan.h): product order, zipped uniform lines, derived
+// The runs of a sweep (sweep/sweep_plan.h): product order, zipped uniform lines, derived
 // push keys folded into one force, generated values, and the sweep identity.
-#include "dsl/sweep/sweep_plan.h"
+#include "sweep/sweep_plan.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-#include "dsl/sweep/shard.h"
+#include "sweep/shard.h"
 
 namespace ukemi {
 namespace {

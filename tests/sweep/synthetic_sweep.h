@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "dsl/report/atomic_write.h"
-#include "dsl/sweep/run_record.h"
+#include "report/atomic_write.h"
+#include "sweep/run_record.h"
 
 namespace ukemi::sweep_test {
 

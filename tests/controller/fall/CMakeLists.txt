@@ -1,6 +1,6 @@
 # The fall controller on hrp4like: robot file, environment, whole-body QP, phases.
 add_executable(fall_tests fall_test.cc fall_weights_test.cc)
-target_link_libraries(fall_tests PRIVATE ukemi_controller_fall ukemi_dsl_lang ukemi_engine ukemi_warnings
+target_link_libraries(fall_tests PRIVATE ukemi_controller_fall ukemi_dsl ukemi_engine ukemi_warnings
                       GTest::gtest_main)
 target_include_directories(fall_tests PRIVATE ${UKEMI_SOURCE_DIR})
 target_compile_definitions(fall_tests PRIVATE

@@ -14,7 +14,7 @@
 #include "controller/robot/fall_robot.h"
 #include "controller/tasks/tasks.h"
 #include "controller/wbc/whole_body_qp.h"
-#include "dsl/lang/grammar.h"
+#include "dsl/grammar.h"
 #include "engine/common/error.h"
 #include "engine/model/robot_model.h"
 #include "engine/robot/urdf_loader.h"

@@ -1,0 +1,42 @@
+#pragma once
+// The flags of `ukemi run`, `check` and `compare` (docs/cli.md), as parsed by main.cc, and the
+// helpers the three commands share.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/parse.h"
+
+namespace ukemi {
+
+struct CommandOptions {
+  std::vector<std::string> scenes;       ///< SCENE... (compare: exactly one).
+  std::string out;                       ///< --out DIR; empty: results/<scenario>/.
+  std::optional<std::string> strategy;   ///< --strategy S (run, check).
+  std::vector<std::string> strategies;   ///< --strategies a,b,... (compare).
+  std::vector<std::string> sets;         ///< --set KEY=VALUE, as written.
+  std::string video;                     ///< --video FILE.mp4
+  std::vector<std::string> snapshots;    ///< --snapshot T, as written ("0.8s").
+  std::string junit;                     ///< --junit FILE (run).
+  bool plots = false;                    ///< --plots (run, compare): PNG plots (docs/plots.md).
+  bool quiet = false;
+  int jobs = 1;
+  std::vector<std::string> variations;   ///< --vary 'KEY ...' (sweep, check, run).
+  std::uint64_t max_runs = 1000000;      ///< --max-runs N
+  bool no_timeseries = false;            ///< --no-timeseries (sweep)
+  std::string shard;                     ///< --shard K/N (sweep), as written.
+  std::string metric = "imu_peak_mps2";  ///< --metric NAME (sweep, merge): the map's metric.
+};
+
+/// ParseOptions for these flags (overrides, strategy, RobotSearchDirs()). Returns nullopt and
+/// sets `error` for a --set without '=' or with an empty key.
+std::optional<ParseOptions> MakeParseOptions(const CommandOptions& options, std::string& error);
+
+/// Prints `text` (already newline-terminated) to stderr, if not empty.
+void PrintToStderr(const std::string& text);
+
+/// Prints "ukemi: error: MESSAGE" to stderr.
+void PrintUsageError(const std::string& message);
+
+}  // namespace ukemi

@@ -1,0 +1,130 @@
+// The `ukemi` tool (docs/cli.md): run, check, compare and sweep scenario files; merge sweeps.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+
+#include "controller/strategies.h"
+#include "cli/check_command.h"
+#include "cli/command_options.h"
+#include "cli/compare_command.h"
+#include "cli/gains1d_command.h"
+#include "cli/merge_command.h"
+#include "cli/run_command.h"
+#include "cli/sweep_command.h"
+
+namespace {
+
+std::string StrategiesHelp() {
+  std::string text = "Strategies:\n";
+  for (const std::string& s : ukemi::KnownStrategies())
+    text += "  " + ukemi::DescribeStrategy(s) + "\n";
+  return text;
+}
+
+void AddCommon(CLI::App& cmd, ukemi::CommandOptions& o) {
+  cmd.add_option("--set", o.sets, "Override a scenario setting after reading the file")
+      ->type_name("KEY=VALUE")
+      ->take_all();
+  cmd.add_flag("-q,--quiet", o.quiet, "No progress bar; tables only for failures");
+  cmd.add_option("-j,--jobs", o.jobs, "Scenes (or strategies) simulated in parallel")
+      ->check(CLI::PositiveNumber)
+      ->default_val(1);
+  cmd.add_option("--vary", o.variations, "Add a sweep dimension: 'KEY from A to B step S'")
+      ->type_name("'KEY ...'");
+  cmd.add_option("--max-runs", o.max_runs, "Allow a sweep of more runs than 1000000")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ukemi: simulate humanoid falls from scenario files and check expectations"};
+  app.require_subcommand(1);
+  app.footer(StrategiesHelp() +
+             "Exit codes: 0 all expectations held, 1 an expectation failed, 2 invalid input,\n"
+             "3 runtime failure, 130 interrupted. See docs/cli.md and docs/outputs.md.");
+  ukemi::CommandOptions run, check, compare, sweep, merge;
+
+  CLI::App* run_cmd = app.add_subcommand("run", "Simulate, check expectations, write outputs");
+  run_cmd->add_option("scenes", run.scenes, "Scenario files")->required()->type_name("SCENE");
+  run_cmd->add_option("-o,--out", run.out, "Output folder (default results/<scenario>/)");
+  run_cmd->add_option("-s,--strategy", run.strategy, "Replace the scenario's controller strategy");
+  run_cmd->add_option("--video", run.video, "Render an MP4 of the run")->type_name("FILE.mp4");
+  run_cmd->add_option("--snapshot", run.snapshots, "Render a PNG at this time into the output folder")
+      ->type_name("T");
+  run_cmd->add_option("--junit", run.junit, "Write one JUnit XML file for all scenes")
+      ->type_name("FILE");
+  run_cmd->add_flag("--plots", run.plots, "Write PNG plots into the output folder (docs/plots.md)");
+  AddCommon(*run_cmd, run);
+
+  CLI::App* check_cmd = app.add_subcommand("check", "Parse and validate without simulating");
+  check_cmd->add_option("scenes", check.scenes, "Scenario files")->required()->type_name("SCENE");
+  check_cmd->add_option("-s,--strategy", check.strategy, "Replace the scenario's strategy");
+  AddCommon(*check_cmd, check);
+
+  CLI::App* compare_cmd =
+      app.add_subcommand("compare", "Run one scenario under several strategies, side by side");
+  compare_cmd->add_option("scene", compare.scenes, "Scenario file")->required()->expected(1)
+      ->type_name("SCENE");
+  compare_cmd->add_option("--strategies", compare.strategies, "Comma-separated strategies")
+      ->required()
+      ->delimiter(',')
+      ->type_name("a,b,...");
+  compare_cmd->add_option("-o,--out", compare.out, "Output folder (default results/<scenario>/)");
+  compare_cmd->add_option("--video", compare.video, "Render the runs side by side into an MP4")
+      ->type_name("FILE.mp4");
+  compare_cmd->add_flag("--plots", compare.plots,
+                        "Write PNG plots overlaying the strategies (docs/plots.md)");
+  AddCommon(*compare_cmd, compare);
+
+  CLI::App* sweep_cmd =
+      app.add_subcommand("sweep", "Run every variation of a scenario's vary lines");
+  sweep_cmd->add_option("scene", sweep.scenes, "Scenario file")->required()->expected(1)
+      ->type_name("SCENE");
+  sweep_cmd->add_option("-o,--out", sweep.out, "Output folder (default results/<scenario>/)");
+  sweep_cmd->add_option("-s,--strategy", sweep.strategy, "Replace the scenario's strategy");
+  sweep_cmd->add_option("--shard", sweep.shard, "Run only the K-th of N slices (0 <= K < N)")
+      ->type_name("K/N");
+  sweep_cmd->add_flag("--no-timeseries", sweep.no_timeseries,
+                      "Keep no timeseries.csv per run (about 2 MB per simulated second each)");
+  sweep_cmd->add_option("--metric", sweep.metric, "Metric of the map (default imu_peak_mps2)");
+  AddCommon(*sweep_cmd, sweep);
+
+  CLI::App* merge_cmd =
+      app.add_subcommand("merge", "Combine the shards of one sweep into sweep.csv and maps");
+  merge_cmd->add_option("dirs", merge.scenes, "Sweep output folders")->required()
+      ->type_name("DIR");
+  merge_cmd->add_option("-o,--out", merge.out, "Where to write (default the first DIR)");
+  merge_cmd->add_option("--metric", merge.metric, "Metric of the map (default imu_peak_mps2)");
+  merge_cmd->add_flag("-q,--quiet", merge.quiet, "Do not list the files written");
+
+  ukemi::Gains1dOptions gains1d;
+  CLI::App* gains1d_cmd = ukemi::AddGains1dCommand(app, gains1d);
+
+  const std::string command = argc > 1 ? argv[1] : "";
+  if (argc > 1 && argv[1][0] != '-' && command != "run" && command != "check" &&
+      command != "compare" && command != "sweep" && command != "merge" && command != "gains1d") {
+    std::fprintf(stderr,
+                 "ukemi: error: unknown command '%s' (commands: run, check, compare, sweep, "
+                 "merge, gains1d)\n"
+                 "Run with --help for more information.\n",
+                 argv[1]);
+    return static_cast<int>(ukemi::ExitCode::kInvalidInput);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : static_cast<int>(ukemi::ExitCode::kInvalidInput);
+  }
+  ukemi::ExitCode code = ukemi::ExitCode::kInvalidInput;
+  if (*run_cmd) code = ukemi::RunCommand(run);
+  else if (*check_cmd) code = ukemi::CheckCommand(check);
+  else if (*compare_cmd) code = ukemi::CompareCommand(compare);
+  else if (*sweep_cmd) code = ukemi::SweepCommand(sweep);
+  else if (*merge_cmd) code = ukemi::MergeCommand(merge);
+  else if (*gains1d_cmd) code = ukemi::Gains1dCommand(gains1d);
+  std::fflush(stdout);
+  return static_cast<int>(code);
+}

@@ -1,9 +1,0 @@
-#include "dsl/report/run_report.h"
-
-#include "dsl/expect/evaluate_expectations.h"
-
-namespace ukemi {
-
-bool RunReport::passed() const { return complete && input_error.empty() && AllPassed(expectations); }
-
-}  // namespace ukemi

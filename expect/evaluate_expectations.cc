@@ -1,0 +1,289 @@
+#include "expect/evaluate_expectations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace ukemi {
+namespace {
+
+constexpr double kDegPerRad = 57.29577951308232;
+/// Fall-singularity margin (thesis Def. 1; DESIGN.md §6: angles ≥ 10°) when none is written.
+constexpr double kDefaultSingularityMarginDeg = 10.0;
+
+std::string BodyName(const std::string& name, const RobotDescription* robot) {
+  if (robot == nullptr) return name;
+  const int b = robot->FindBody(name);
+  if (b < 0 || b >= static_cast<int>(robot->bodies.size())) return name;
+  return robot->bodies[static_cast<size_t>(b)].name;
+}
+
+std::string Seconds(double t) { return fmt::format("{:.4g} s", t); }
+
+void NoJointLimitHit(const Metrics& m, ExpectationResult& r) {
+  r.measured = m.joint_limit_hits;
+  r.limit = 0;
+  r.passed = m.joint_limit_hits == 0;
+  r.detail = r.passed ? "no joint reached a mechanical stop"
+                      : fmt::format("{} joint(s) reached a stop: {}", m.joint_limit_hits,
+                                    fmt::join(m.joints_at_limit, ", "));
+}
+
+void ImuPeakBelow(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  r.measured = m.imu_peak_mps2;
+  if (!m.imu_peak_mps2) {
+    r.detail = "the run recorded no IMU sample";
+    return;
+  }
+  r.passed = *m.imu_peak_mps2 < e.limit;
+  r.detail = fmt::format("IMU peak {:.4g} m/s^2 ({:.3g} g)", *m.imu_peak_mps2,
+                         *m.imu_peak_mps2 / 9.80665);
+}
+
+void TorquesWithinLimits(const Metrics& m, ExpectationResult& r) {
+  r.limit = 1.0;
+  r.measured = m.max_torque_ratio;
+  if (!m.max_torque_ratio) {
+    r.passed = true;
+    r.detail = "no joint has a torque limit";
+    return;
+  }
+  r.passed = *m.max_torque_ratio <= 1.0 + kTorqueRatioTolerance;
+  r.detail = fmt::format("largest |tau|/tau_max {:.4g}", *m.max_torque_ratio);
+}
+
+void FallDetectedWithin(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  r.measured = m.fall_detected_s;
+  r.passed = m.fall_detected_s && *m.fall_detected_s <= e.limit;
+  r.detail = m.fall_detected_s ? "fall detected at " + Seconds(*m.fall_detected_s)
+                               : "no fall was detected";
+}
+
+void NoFallDetected(const Metrics& m, ExpectationResult& r) {
+  r.measured = m.fall_detected_s;
+  r.passed = !m.fall_detected_s;
+  r.detail = m.fall_detected_s ? "fall detected at " + Seconds(*m.fall_detected_s)
+                               : "no fall was detected";
+}
+
+void FirstContactOn(const ExpectationSpec& e, const Metrics& m, const RobotDescription* robot,
+                    ExpectationResult& r) {
+  r.measured = m.first_impact_s;
+  if (m.first_impact_bodies.empty()) {
+    r.detail = "no body touched a surface after t = 0";
+    return;
+  }
+  std::vector<std::string> allowed;
+  for (const std::string& b : e.bodies) {
+    allowed.push_back(b);
+    allowed.push_back(BodyName(b, robot));
+  }
+  std::vector<std::string> others;
+  for (const std::string& b : m.first_impact_bodies)
+    if (std::find(allowed.begin(), allowed.end(), b) == allowed.end()) others.push_back(b);
+  r.passed = others.empty();
+  r.detail = fmt::format("first contact at {} on {{{}}}", Seconds(*m.first_impact_s),
+                         fmt::join(m.first_impact_bodies, ", "));
+  if (!r.passed) r.detail += fmt::format("; not expected: {}", fmt::join(others, ", "));
+}
+
+void AtRestBy(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  r.measured = m.rest_time_s;
+  r.passed = m.rest_time_s && *m.rest_time_s <= e.limit;
+  r.detail = m.rest_time_s
+                 ? "CoM speed below 1 cm/s from " + Seconds(*m.rest_time_s) + " on"
+                 : fmt::format("never at rest (final CoM speed {:.3g} m/s)",
+                               m.final_com_speed_mps.value_or(0.0));
+}
+
+void AtRestAfterImpact(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  if (!m.first_impact_s) {
+    r.detail = "no impact in this run";
+    return;
+  }
+  if (!m.rest_time_s) {
+    r.detail = fmt::format("never at rest after the impact at {} (final CoM speed {:.3g} m/s)",
+                           Seconds(*m.first_impact_s), m.final_com_speed_mps.value_or(0.0));
+    return;
+  }
+  r.measured = *m.rest_time_s - *m.first_impact_s;
+  r.passed = *r.measured <= e.limit;
+  r.detail = "CoM speed below 1 cm/s " + Seconds(*r.measured) + " after the first impact (at " +
+             Seconds(*m.first_impact_s) + ")";
+}
+
+void NoFallSingularity(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  double margin = kDefaultSingularityMarginDeg;
+  if (e.limit > 0) margin = e.unit == "rad" ? e.limit * kDegPerRad : e.limit;
+  r.unit = "deg";
+  r.limit = margin;
+  r.measured = m.min_singularity_angle_deg;
+  if (!m.min_singularity_angle_deg) {
+    r.detail = "the singularity angle was not computed for this run";
+    return;
+  }
+  r.passed = *m.min_singularity_angle_deg >= margin;
+  r.detail = fmt::format("smallest angle to a fall singularity {:.3g} deg",
+                         *m.min_singularity_angle_deg);
+}
+
+void MaxContactForceBelow(const ExpectationSpec& e, const Recording& rec,
+                          const RobotDescription* robot, ExpectationResult& r) {
+  r.limit = e.limit;
+  const std::string written = e.bodies.empty() ? std::string() : e.bodies.front();
+  const std::string body = BodyName(written, robot);
+  auto it = std::find(rec.contact_bodies.begin(), rec.contact_bodies.end(), written);
+  if (it == rec.contact_bodies.end())
+    it = std::find(rec.contact_bodies.begin(), rec.contact_bodies.end(), body);
+  if (it == rec.contact_bodies.end()) {
+    r.detail = "body '" + written + "' carries no collision geometry";
+    return;
+  }
+  const size_t k = static_cast<size_t>(it - rec.contact_bodies.begin());
+  const size_t nc = rec.contact_bodies.size();
+  double peak = 0;
+  double at = 0;
+  for (size_t s = 0; s < rec.num_samples() && s * nc + k < rec.contact_normal_force.size(); ++s) {
+    const double f = std::abs(rec.contact_normal_force[s * nc + k]);
+    if (f > peak) {
+      peak = f;
+      at = rec.t[s];
+    }
+  }
+  r.measured = peak;
+  r.passed = peak < e.limit;
+  r.detail = fmt::format("peak normal force on {} {:.4g} N at {}", *it, peak, Seconds(at));
+}
+
+void ComHeightAboveAtEnd(const ExpectationSpec& e, const Recording& rec, ExpectationResult& r) {
+  r.limit = e.limit;
+  if (rec.com.empty()) {
+    r.detail = "the run recorded no sample";
+    return;
+  }
+  r.measured = rec.com.back().z();
+  r.passed = rec.com.back().z() > e.limit;
+  r.detail = fmt::format("final CoM height {:.4g} m", rec.com.back().z());
+}
+
+void FirstImpactWithin(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit_low = e.limit;
+  r.limit = e.limit2;
+  r.measured = m.first_impact_s;
+  r.passed = m.first_impact_s && *m.first_impact_s >= e.limit && *m.first_impact_s <= e.limit2;
+  r.detail = m.first_impact_s ? "first impact at " + Seconds(*m.first_impact_s)
+                              : "no body touched a surface after t = 0";
+}
+
+void HandsLandNearBip(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  // Every hand the landing search aimed (§3.2.1) lands first on the surface it chose, its
+  // contact within the limit of its BIP; the measure is the largest distance.
+  r.limit = e.limit;
+  if (m.landings.empty()) {
+    r.detail = "the landing search aimed no hand";
+    return;
+  }
+  double worst = 0;
+  std::vector<std::string> parts;
+  bool ok = true;
+  for (const Metrics::Landing& l : m.landings) {
+    if (!l.distance_m) {
+      parts.push_back(fmt::format("{} never touched anything", l.body));
+      ok = false;
+      continue;
+    }
+    // The choice names a face ("desk/top"), the contact the surface ("desk").
+    const std::string chosen = l.surface.substr(0, l.surface.find('/'));
+    const bool on_it = l.landed_surface.empty() || l.landed_surface == chosen;
+    worst = std::max(worst, *l.distance_m);
+    ok = ok && on_it && *l.distance_m <= e.limit;
+    parts.push_back(fmt::format("{} {:.3g} m from its BIP on {}{}", l.body, *l.distance_m,
+                                l.surface, on_it ? "" : ", but landed on " + l.landed_surface));
+  }
+  r.measured = worst;
+  r.passed = ok;
+  r.detail = fmt::format("{}", fmt::join(parts, "; "));
+}
+
+}  // namespace
+
+MetricOptions MetricOptionsFor(const Scenario& scenario) {
+  MetricOptions options;
+  options.record_period_s = scenario.world.sim.record_period_s;
+  return options;
+}
+
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
+                                                    const Recording& recording,
+                                                    const RobotDescription* robot) {
+  return EvaluateExpectations(scenario, recording,
+                              ComputeMetrics(recording, MetricOptionsFor(scenario)), robot);
+}
+
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
+                                                    const Recording& recording,
+                                                    const Metrics& metrics,
+                                                    const RobotDescription* robot) {
+  std::vector<ExpectationResult> results;
+  for (const ExpectationSpec& e : scenario.expectations) {
+    ExpectationResult r;
+    r.kind = e.kind;
+    r.text = e.text;
+    r.file = e.where.file.empty() ? scenario.file : e.where.file;
+    r.line = e.where.line;
+    r.unit = e.unit;
+    switch (e.kind) {
+      case ExpectationKind::kNoJointLimitHit: r.unit.clear(); NoJointLimitHit(metrics, r); break;
+      case ExpectationKind::kImuPeakBelow: r.unit = "m/s^2"; ImuPeakBelow(e, metrics, r); break;
+      case ExpectationKind::kTorquesWithinLimits:
+        r.unit.clear();
+        TorquesWithinLimits(metrics, r);
+        break;
+      case ExpectationKind::kFallDetectedWithin:
+        r.unit = "s";
+        FallDetectedWithin(e, metrics, r);
+        break;
+      case ExpectationKind::kNoFallDetected: r.unit = "s"; NoFallDetected(metrics, r); break;
+      case ExpectationKind::kFirstContactOn:
+        r.unit = "s";
+        FirstContactOn(e, metrics, robot, r);
+        break;
+      case ExpectationKind::kAtRestBy: r.unit = "s"; AtRestBy(e, metrics, r); break;
+      case ExpectationKind::kAtRestAfterImpact:
+        r.unit = "s";
+        AtRestAfterImpact(e, metrics, r);
+        break;
+      case ExpectationKind::kNoFallSingularity: NoFallSingularity(e, metrics, r); break;
+      case ExpectationKind::kMaxContactForceBelow:
+        r.unit = "N";
+        MaxContactForceBelow(e, recording, robot, r);
+        break;
+      case ExpectationKind::kComHeightAboveAtEnd:
+        r.unit = "m";
+        ComHeightAboveAtEnd(e, recording, r);
+        break;
+      case ExpectationKind::kFirstImpactWithin:
+        r.unit = "s";
+        FirstImpactWithin(e, metrics, r);
+        break;
+      case ExpectationKind::kHandsLandNearBip:
+        r.unit = "m";
+        HandsLandNearBip(e, metrics, r);
+        break;
+    }
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+bool AllPassed(const std::vector<ExpectationResult>& results) {
+  return std::all_of(results.begin(), results.end(),
+                     [](const ExpectationResult& r) { return r.passed; });
+}
+
+}  // namespace ukemi

@@ -1,0 +1,252 @@
+// Each expectation kind, passing and failing, with the value it reports as measured.
+#include "expect/evaluate_expectations.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/common/recording_fixtures.h"
+
+namespace ukemi {
+namespace {
+
+using testing::MakeRecording;
+using testing::MakeScenario;
+
+ExpectationResult EvaluateOne(const Scenario& s, const Recording& r,
+                              const RobotDescription* robot = nullptr) {
+  const std::vector<ExpectationResult> results = EvaluateExpectations(s, r, robot);
+  EXPECT_EQ(results.size(), 1u);
+  return results.at(0);
+}
+
+TEST(EvaluateExpectationsTest, CarriesTextFileAndLine) {
+  const Scenario s = MakeScenario(ExpectationKind::kNoJointLimitHit, 0, 0, "", {}, 12,
+                                  "no joint limit hit");
+  const ExpectationResult r = EvaluateOne(s, MakeRecording());
+  EXPECT_EQ(r.text, "no joint limit hit");
+  EXPECT_EQ(r.file, "scenes/test.fall");
+  EXPECT_EQ(r.line, 12);
+}
+
+TEST(EvaluateExpectationsTest, NoJointLimitHit) {
+  const Scenario s = MakeScenario(ExpectationKind::kNoJointLimitHit);
+  Recording rec = MakeRecording();
+  ExpectationResult r = EvaluateOne(s, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_EQ(*r.measured, 0);
+  rec.stop_hits = {{"R_KNEE_P", 0.45, 0.01, true}, {"R_KNEE_P", 0.5, 0.01, true}};
+  r = EvaluateOne(s, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(*r.measured, 1);
+  EXPECT_NE(r.detail.find("R_KNEE_P"), std::string::npos);
+}
+
+TEST(EvaluateExpectationsTest, ImuPeakBelow) {
+  Recording rec = MakeRecording();
+  rec.imu_specific_force[10] = Eigen::Vector3d(0, 0, 50);
+  ExpectationResult r = EvaluateOne(MakeScenario(ExpectationKind::kImuPeakBelow, 78.45), rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 50);
+  EXPECT_DOUBLE_EQ(*r.limit, 78.45);
+  EXPECT_EQ(r.unit, "m/s^2");
+  r = EvaluateOne(MakeScenario(ExpectationKind::kImuPeakBelow, 50.0), rec);
+  EXPECT_FALSE(r.passed);  // strictly below
+}
+
+TEST(EvaluateExpectationsTest, TorquesWithinLimitsToleratesSaturationExactlyAtTheLimit) {
+  const Scenario s = MakeScenario(ExpectationKind::kTorquesWithinLimits);
+  Recording rec = MakeRecording();
+  rec.tau[0] = 100.0 * (1 + 1e-12);
+  ExpectationResult r = EvaluateOne(s, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.limit, 1.0);
+  EXPECT_NEAR(*r.measured, 1.0, 1e-9);
+  rec.tau[0] = -100.001;
+  r = EvaluateOne(s, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NEAR(*r.measured, 1.00001, 1e-12);
+}
+
+TEST(EvaluateExpectationsTest, FallDetectedWithinAndNoFallDetected) {
+  Recording rec = MakeRecording();
+  const Scenario within = MakeScenario(ExpectationKind::kFallDetectedWithin, 0.6, 0, "s");
+  const Scenario none = MakeScenario(ExpectationKind::kNoFallDetected);
+  EXPECT_FALSE(EvaluateOne(within, rec).passed);
+  EXPECT_FALSE(EvaluateOne(within, rec).measured);
+  EXPECT_TRUE(EvaluateOne(none, rec).passed);
+  for (size_t s = 550; s < rec.num_samples(); ++s) rec.phase[s] = "falling";
+  ExpectationResult r = EvaluateOne(within, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.55);
+  EXPECT_FALSE(EvaluateOne(none, rec).passed);
+  EXPECT_FALSE(EvaluateOne(MakeScenario(ExpectationKind::kFallDetectedWithin, 0.5), rec).passed);
+}
+
+TEST(EvaluateExpectationsTest, FirstContactOnPassesForASubsetOfTheNamedBodies) {
+  Recording rec = MakeRecording();
+  const Scenario feet = MakeScenario(ExpectationKind::kFirstContactOn, 0, 0, "",
+                                     {"R_ANKLE_R_LINK", "L_ANKLE_R_LINK"});
+  EXPECT_FALSE(EvaluateOne(feet, rec).passed);  // no impact at all
+  rec.first_contacts = {{"R_ANKLE_R_LINK", "ground", 0.452, false},
+                        {"BODY", "ground", 0.9, false}};
+  ExpectationResult r = EvaluateOne(feet, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.452);
+  rec.first_contacts.push_back({"BODY", "ground", 0.4525, false});
+  r = EvaluateOne(feet, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("BODY"), std::string::npos);
+}
+
+TEST(EvaluateExpectationsTest, FirstContactOnMapsMergedLinksToTheirBody) {
+  RobotDescription robot;
+  BodyDescription body;
+  body.name = "R_ANKLE_R_LINK";
+  body.merged_links = {"r_sole"};
+  robot.bodies.push_back(body);
+  NamedFrame sole{"r_sole", 0, Pose{}};
+  robot.frames.push_back(sole);
+  Recording rec = MakeRecording();
+  rec.first_contacts = {{"R_ANKLE_R_LINK", "ground", 0.452, false}};
+  const Scenario s = MakeScenario(ExpectationKind::kFirstContactOn, 0, 0, "", {"r_sole"});
+  EXPECT_FALSE(EvaluateOne(s, rec).passed);  // without the robot the names are compared as is
+  EXPECT_TRUE(EvaluateOne(s, rec, &robot).passed);
+}
+
+TEST(EvaluateExpectationsTest, AtRestBy) {
+  Recording rec = MakeRecording();
+  for (size_t s = 0; s < rec.num_samples(); ++s)
+    rec.com_velocity[s] = Eigen::Vector3d(0, 0, std::max(0.0, 1.0 - rec.t[s]));
+  ExpectationResult r = EvaluateOne(MakeScenario(ExpectationKind::kAtRestBy, 1.0, 0, "s"), rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_NEAR(*r.measured, 0.991, 1e-12);
+  EXPECT_FALSE(EvaluateOne(MakeScenario(ExpectationKind::kAtRestBy, 0.9, 0, "s"), rec).passed);
+  rec.com_velocity.back() = Eigen::Vector3d(1, 0, 0);
+  r = EvaluateOne(MakeScenario(ExpectationKind::kAtRestBy, 1.0, 0, "s"), rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.measured);
+}
+
+TEST(EvaluateExpectationsTest, AtRestAfterImpactCountsFromTheFirstImpact) {
+  Recording rec = MakeRecording();
+  for (size_t s = 0; s < rec.num_samples(); ++s)
+    rec.com_velocity[s] = Eigen::Vector3d(0, 0, std::max(0.0, 1.0 - rec.t[s]));
+  const Scenario within = MakeScenario(ExpectationKind::kAtRestAfterImpact, 0.6, 0, "s");
+  ExpectationResult r = EvaluateOne(within, rec);
+  EXPECT_FALSE(r.passed);  // no impact: nothing to come to rest from
+  EXPECT_FALSE(r.measured);
+  EXPECT_NE(r.detail.find("no impact"), std::string::npos);
+  rec.first_contacts = {{"R_ANKLE_R_LINK", "ground", 0.452, false}};
+  r = EvaluateOne(within, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_NEAR(*r.measured, 0.991 - 0.452, 1e-9);
+  EXPECT_DOUBLE_EQ(*r.limit, 0.6);
+  EXPECT_EQ(r.unit, "s");
+  EXPECT_FALSE(
+      EvaluateOne(MakeScenario(ExpectationKind::kAtRestAfterImpact, 0.5, 0, "s"), rec).passed);
+  rec.com_velocity.back() = Eigen::Vector3d(1, 0, 0);  // moving at the end: never at rest
+  r = EvaluateOne(within, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("never at rest"), std::string::npos);
+}
+
+TEST(EvaluateExpectationsTest, NoFallSingularityUsesTheMetricWhenPresent) {
+  const Scenario s = MakeScenario(ExpectationKind::kNoFallSingularity);
+  const Recording rec = MakeRecording();
+  Metrics m = ComputeMetrics(rec);
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);  // not computed → cannot hold
+  m.min_singularity_angle_deg = 12.0;
+  ExpectationResult r = EvaluateExpectations(s, rec, m)[0];
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.limit, 10.0);
+  EXPECT_EQ(r.unit, "deg");
+  m.min_singularity_angle_deg = 8.0;
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);
+}
+
+TEST(EvaluateExpectationsTest, HandsLandNearBipNeedsEveryAimedHandOnItsSurfaceAndNearItsBip) {
+  const Scenario s = MakeScenario(ExpectationKind::kHandsLandNearBip, 0.05, 0, "m");
+  const Recording rec = MakeRecording();
+  Metrics m = ComputeMetrics(rec);
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);  // No hand was aimed.
+  Metrics::Landing left;
+  left.body = "L_hand";
+  left.surface = "desk/top";
+  left.landed_surface = "desk";
+  left.distance_m = 0.019;
+  Metrics::Landing right = left;
+  right.body = "R_hand";
+  right.distance_m = 0.023;
+  m.landings = {left, right};
+  ExpectationResult r = EvaluateExpectations(s, rec, m)[0];
+  EXPECT_TRUE(r.passed) << r.detail;
+  EXPECT_DOUBLE_EQ(*r.measured, 0.023);  // The worse hand.
+  EXPECT_EQ(r.unit, "m");
+  m.landings[1].distance_m = 0.06;
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);
+  m.landings[1].distance_m = 0.02;
+  m.landings[1].landed_surface = "ground";  // Near its BIP, but not on the chosen surface.
+  r = EvaluateExpectations(s, rec, m)[0];
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("landed on ground"), std::string::npos) << r.detail;
+  m.landings[1].landed_surface = "desk";
+  m.landings[1].distance_m.reset();  // Never touched anything.
+  EXPECT_FALSE(EvaluateExpectations(s, rec, m)[0].passed);
+}
+
+TEST(EvaluateExpectationsTest, MaxContactForceBelow) {
+  Recording rec = MakeRecording();
+  rec.contact_normal_force[400 * 2 + 1] = 900.0;  // L_ANKLE_R_LINK at 0.4 s
+  ExpectationResult r = EvaluateOne(
+      MakeScenario(ExpectationKind::kMaxContactForceBelow, 1000, 0, "N", {"L_ANKLE_R_LINK"}), rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 900.0);
+  EXPECT_EQ(r.unit, "N");
+  r = EvaluateOne(
+      MakeScenario(ExpectationKind::kMaxContactForceBelow, 500, 0, "N", {"R_ANKLE_R_LINK"}), rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 190.0);
+  r = EvaluateOne(MakeScenario(ExpectationKind::kMaxContactForceBelow, 800, 0, "N",
+                               {"L_ANKLE_R_LINK"}),
+                  rec);
+  EXPECT_FALSE(r.passed);
+  r = EvaluateOne(
+      MakeScenario(ExpectationKind::kMaxContactForceBelow, 800, 0, "N", {"BODY"}), rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.measured);
+}
+
+TEST(EvaluateExpectationsTest, ComHeightAboveAtEnd) {
+  Recording rec = MakeRecording();
+  rec.com.back().z() = 0.2;
+  ExpectationResult r =
+      EvaluateOne(MakeScenario(ExpectationKind::kComHeightAboveAtEnd, 0.15, 0, "m"), rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.2);
+  EXPECT_FALSE(
+      EvaluateOne(MakeScenario(ExpectationKind::kComHeightAboveAtEnd, 0.25, 0, "m"), rec).passed);
+}
+
+TEST(EvaluateExpectationsTest, FirstImpactWithinAClosedInterval) {
+  Recording rec = MakeRecording();
+  rec.first_contacts = {{"R_ANKLE_R_LINK", "ground", 0.452, false}};
+  const Scenario s = MakeScenario(ExpectationKind::kFirstImpactWithin, 0.40, 0.50, "s");
+  ExpectationResult r = EvaluateOne(s, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.limit_low, 0.40);
+  EXPECT_DOUBLE_EQ(*r.limit, 0.50);
+  EXPECT_FALSE(
+      EvaluateOne(MakeScenario(ExpectationKind::kFirstImpactWithin, 0.46, 0.5, "s"), rec).passed);
+  rec.first_contacts.clear();
+  EXPECT_FALSE(EvaluateOne(s, rec).passed);
+}
+
+TEST(EvaluateExpectationsTest, AllPassed) {
+  EXPECT_TRUE(AllPassed({}));
+  ExpectationResult ok, bad;
+  ok.passed = true;
+  EXPECT_TRUE(AllPassed({ok, ok}));
+  EXPECT_FALSE(AllPassed({ok, bad}));
+}
+
+}  // namespace
+}  // namespace ukemi

@@ -1,0 +1,7 @@
+# The tree's structure (cmake/layers.txt, docs/layout.md): every include runs down the
+# dependency order, and the check itself catches an upward include.
+add_test(NAME layout.include_order
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${UKEMI_SOURCE_DIR})
+add_test(NAME layout.check_finds_faults
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.sh)
+set_tests_properties(layout.include_order layout.check_finds_faults PROPERTIES LABELS "layout")
