@@ -7,5 +7,5 @@ target_include_directories(ukemi_controller_fall PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_controller_fall
   PUBLIC ukemi_controller_wbc ukemi_controller_detection ukemi_controller_landing
          ukemi_controller_singularity ukemi_controller_reshaping ukemi_controller_adaptive
-         ukemi_controller_preview ukemi_controller_qp ukemi_engine
+         ukemi_controller_preview ukemi_controller_qp ukemi_engine_types
   PRIVATE ukemi_warnings)

@@ -9,13 +9,6 @@ namespace {
 Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 SimTK::Vec3 ToSimTK(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-Eigen::MatrixXd ToEigen(const SimTK::Matrix& M) {
-  Eigen::MatrixXd out(M.nrow(), M.ncol());
-  for (int i = 0; i < M.nrow(); ++i)
-    for (int j = 0; j < M.ncol(); ++j) out(i, j) = M(i, j);
-  return out;
-}
-
 }  // namespace
 
 SimbodyRobotModel::SimbodyRobotModel(const SimTK::SimbodyMatterSubsystem& matter,
@@ -47,14 +40,21 @@ SimbodyRobotModel::SimbodyRobotModel(const SimTK::SimbodyMatterSubsystem& matter
     const SimTK::Rotation R(SimTK::Mat33(f.X_BF.R(0, 0), f.X_BF.R(0, 1), f.X_BF.R(0, 2),
                                                    f.X_BF.R(1, 0), f.X_BF.R(1, 1), f.X_BF.R(1, 2),
                                                    f.X_BF.R(2, 0), f.X_BF.R(2, 1), f.X_BF.R(2, 2)));
-    frames_[f.name] = FrameRef{mobods_[static_cast<size_t>(f.body)], SimTK::Transform(R, ToSimTK(f.X_BF.p))};
+    const FrameRef ref{mobods_[static_cast<size_t>(f.body)],
+                       SimTK::Transform(R, ToSimTK(f.X_BF.p))};
+    const auto [it, added] = frame_index_.try_emplace(f.name, static_cast<int>(frames_.size()));
+    if (added)
+      frames_.push_back(ref);
+    else
+      frames_[static_cast<size_t>(it->second)] = ref;  // A later frame of the same name wins.
   }
+  body_masses_.reserve(mobods_.size());
+  body_com_W_.reserve(mobods_.size());
 }
 
-const SimbodyRobotModel::FrameRef& SimbodyRobotModel::Frame(const std::string& name) const {
-  auto it = frames_.find(name);
-  if (it == frames_.end()) throw std::invalid_argument("RobotModel: unknown frame '" + name + "'");
-  return it->second;
+FrameId SimbodyRobotModel::FindFrame(const std::string& frame) const {
+  const auto it = frame_index_.find(frame);
+  return it == frame_index_.end() ? FrameId{} : FrameId{it->second};
 }
 
 int SimbodyRobotModel::nv() const { return state_->getNU(); }
@@ -80,47 +80,51 @@ Eigen::VectorXd SimbodyRobotModel::joint_qd() const {
   return qd;
 }
 
-Eigen::MatrixXd SimbodyRobotModel::MassMatrix() const {
-  SimTK::Matrix M;
-  matter_.calcM(*state_, M);
-  return ToEigen(M);
+void SimbodyRobotModel::CalcMassMatrix(Eigen::MatrixXd& H) const {
+  matter_.calcM(*state_, M_);
+  H.resize(M_.nrow(), M_.ncol());  // No allocation when already of this size.
+  for (int i = 0; i < M_.nrow(); ++i)
+    for (int j = 0; j < M_.ncol(); ++j) H(i, j) = M_(i, j);
 }
 
-Eigen::VectorXd SimbodyRobotModel::Bias() const {
+void SimbodyRobotModel::CalcBias(Eigen::VectorXd& c) const {
   // c = C(q, v) − g(q): Simbody's inverse dynamics with v̇ = 0 and gravity as the applied force.
-  SimTK::Vector_<SimTK::SpatialVec> gravity(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  // Only the robot's bodies get a force; the others (Ground) stay zero from the first call.
+  if (body_forces_.size() != matter_.getNumBodies()) body_forces_.resize(matter_.getNumBodies());
+  body_forces_.setToZero();
   for (const auto& mbx : mobods_) {
     const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(mbx);
     const SimTK::MassProperties& mp = mb.getBodyMassProperties(*state_);
     const SimTK::Vec3 f(0, 0, -mp.getMass() * gravity_);
     const SimTK::Vec3 r_W = mb.getBodyRotation(*state_) * mp.getMassCenter();
-    gravity[mbx] = SimTK::SpatialVec(r_W % f, f);
+    body_forces_[mbx] = SimTK::SpatialVec(r_W % f, f);
   }
-  SimTK::Vector residual;
-  matter_.calcResidualForceIgnoringConstraints(*state_, SimTK::Vector(), gravity, SimTK::Vector(), residual);
-  Eigen::VectorXd c(residual.size());
-  for (int i = 0; i < residual.size(); ++i) c(i) = residual[i];
-  return c;
+  static const SimTK::Vector kNone;
+  matter_.calcResidualForceIgnoringConstraints(*state_, kNone, body_forces_, kNone, residual_);
+  c.resize(residual_.size());
+  for (int i = 0; i < residual_.size(); ++i) c(i) = residual_[i];
 }
 
-Eigen::Vector3d SimbodyRobotModel::PointPosition(const std::string& frame, const Eigen::Vector3d& p_F) const {
+Eigen::Vector3d SimbodyRobotModel::CalcPointPosition(FrameId frame,
+                                                     const Eigen::Vector3d& p_F) const {
   const FrameRef& f = Frame(frame);
   return ToEigen(matter_.getMobilizedBody(f.mobod).getBodyTransform(*state_) * (f.X_BF * ToSimTK(p_F)));
 }
 
-Eigen::MatrixXd SimbodyRobotModel::PointJacobian(const std::string& frame, const Eigen::Vector3d& p_F) const {
+void SimbodyRobotModel::CalcPointJacobian(FrameId frame, const Eigen::Vector3d& p_F,
+                                          Eigen::Ref<Eigen::MatrixXd> J) const {
   const FrameRef& f = Frame(frame);
-  SimTK::Matrix J;
-  matter_.calcStationJacobian(*state_, f.mobod, f.X_BF * ToSimTK(p_F), J);
-  return ToEigen(J);
+  matter_.calcStationJacobian(*state_, f.mobod, f.X_BF * ToSimTK(p_F), J_);
+  for (int i = 0; i < J_.nrow(); ++i)
+    for (int j = 0; j < J_.ncol(); ++j) J(i, j) = J_(i, j);
 }
 
-Eigen::Vector3d SimbodyRobotModel::PointJdotV(const std::string& frame, const Eigen::Vector3d& p_F) const {
+Eigen::Vector3d SimbodyRobotModel::CalcPointJdotV(FrameId frame, const Eigen::Vector3d& p_F) const {
   const FrameRef& f = Frame(frame);
   return ToEigen(matter_.calcBiasForStationJacobian(*state_, f.mobod, f.X_BF * ToSimTK(p_F)));
 }
 
-Eigen::Matrix3d SimbodyRobotModel::FrameRotation(const std::string& frame) const {
+Eigen::Matrix3d SimbodyRobotModel::CalcFrameRotation(FrameId frame) const {
   const FrameRef& f = Frame(frame);
   const SimTK::Rotation R = matter_.getMobilizedBody(f.mobod).getBodyRotation(*state_) * f.X_BF.R();
   Eigen::Matrix3d out;
@@ -133,33 +137,31 @@ Eigen::Vector3d SimbodyRobotModel::Com() const {
   return ToEigen(matter_.calcSystemMassCenterLocationInGround(*state_));
 }
 
-Eigen::MatrixXd SimbodyRobotModel::ComJacobian() const {
+void SimbodyRobotModel::CalcComJacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
   // J_com = Σ m_b J_b(com_b) / M over the robot's bodies. Row r is J_comᵀ e_r: the generalized
   // force of the forces (m_b / M) e_r at the bodies' mass centres, one Jacobian-transpose product
   // (O(n)) per row; calcStationJacobian over all bodies costs one per body and row (3 × nb).
-  std::vector<double> masses;
-  std::vector<SimTK::Vec3> com_W;  // Each body's mass centre from its origin, in Ground.
+  body_masses_.clear();
+  body_com_W_.clear();  // Each body's mass centre from its origin, in Ground.
   double m = 0;
   for (const auto& mbx : mobods_) {
     const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(mbx);
     const SimTK::MassProperties& mp = mb.getBodyMassProperties(*state_);
-    masses.push_back(mp.getMass());
-    com_W.push_back(mb.getBodyRotation(*state_) * mp.getMassCenter());
+    body_masses_.push_back(mp.getMass());
+    body_com_W_.push_back(mb.getBodyRotation(*state_) * mp.getMassCenter());
     m += mp.getMass();
   }
-  SimTK::Vector_<SimTK::SpatialVec> forces(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-  SimTK::Vector row;
-  Eigen::MatrixXd J(3, matter_.getNumMobilities());
+  if (body_forces_.size() != matter_.getNumBodies()) body_forces_.resize(matter_.getNumBodies());
+  body_forces_.setToZero();
   for (int r = 0; r < 3; ++r) {
     for (size_t b = 0; b < mobods_.size(); ++b) {
       SimTK::Vec3 f(0);
-      f[r] = masses[b] / m;
-      forces[mobods_[b]] = SimTK::SpatialVec(com_W[b] % f, f);
+      f[r] = body_masses_[b] / m;
+      body_forces_[mobods_[b]] = SimTK::SpatialVec(body_com_W_[b] % f, f);
     }
-    matter_.multiplyBySystemJacobianTranspose(*state_, forces, row);
-    for (int c = 0; c < row.size(); ++c) J(r, c) = row[c];
+    matter_.multiplyBySystemJacobianTranspose(*state_, body_forces_, row_);
+    for (int c = 0; c < row_.size(); ++c) J(r, c) = row_[c];
   }
-  return J;
 }
 
 Eigen::Vector3d SimbodyRobotModel::ComJdotV() const {

@@ -32,15 +32,16 @@ class SimbodyRobotModel final : public RobotModel {
   Eigen::VectorXd generalized_velocity() const override;
   Eigen::VectorXd joint_q() const override;
   Eigen::VectorXd joint_qd() const override;
-  Eigen::MatrixXd MassMatrix() const override;
-  Eigen::VectorXd Bias() const override;
-  bool HasFrame(const std::string& frame) const override { return frames_.count(frame) > 0; }
-  Eigen::Vector3d PointPosition(const std::string& frame, const Eigen::Vector3d& p_F) const override;
-  Eigen::MatrixXd PointJacobian(const std::string& frame, const Eigen::Vector3d& p_F) const override;
-  Eigen::Vector3d PointJdotV(const std::string& frame, const Eigen::Vector3d& p_F) const override;
-  Eigen::Matrix3d FrameRotation(const std::string& frame) const override;
+  FrameId FindFrame(const std::string& frame) const override;
+  void CalcMassMatrix(Eigen::MatrixXd& H) const override;
+  void CalcBias(Eigen::VectorXd& c) const override;
+  Eigen::Vector3d CalcPointPosition(FrameId f, const Eigen::Vector3d& p_F) const override;
+  void CalcPointJacobian(FrameId f, const Eigen::Vector3d& p_F,
+                         Eigen::Ref<Eigen::MatrixXd> J) const override;
+  Eigen::Vector3d CalcPointJdotV(FrameId f, const Eigen::Vector3d& p_F) const override;
+  Eigen::Matrix3d CalcFrameRotation(FrameId f) const override;
   Eigen::Vector3d Com() const override;
-  Eigen::MatrixXd ComJacobian() const override;
+  void CalcComJacobian(Eigen::Ref<Eigen::MatrixXd> J) const override;
   Eigen::Vector3d ComJdotV() const override;
   Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd& joint_q, const std::string& frame,
                                           const Eigen::Vector3d& p_F,
@@ -51,7 +52,8 @@ class SimbodyRobotModel final : public RobotModel {
     SimTK::MobilizedBodyIndex mobod;
     SimTK::Transform X_BF;
   };
-  const FrameRef& Frame(const std::string& name) const;
+  const FrameRef& Frame(FrameId f) const { return frames_[static_cast<size_t>(f.index)]; }
+  const FrameRef& Frame(const std::string& name) const { return Frame(RequireFrame(name)); }
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const SimTK::State* state_ = nullptr;
@@ -59,7 +61,14 @@ class SimbodyRobotModel final : public RobotModel {
   std::vector<SimTK::MobilizedBodyIndex> mobods_;        // Per robot body.
   std::vector<SimTK::MobilizedBodyIndex> joint_mobods_;  // Per joint.
   std::vector<std::string> joint_names_;
-  std::map<std::string, FrameRef> frames_;
+  std::vector<FrameRef> frames_;            // By FrameId.
+  std::map<std::string, int> frame_index_;  // Name → FrameId::index.
+  // Scratch storage of the queries: sized at the first call, reused (no allocation per tick).
+  mutable SimTK::Matrix M_, J_;
+  mutable SimTK::Vector residual_, row_;
+  mutable SimTK::Vector_<SimTK::SpatialVec> body_forces_;
+  mutable std::vector<double> body_masses_;
+  mutable std::vector<SimTK::Vec3> body_com_W_;
   Eigen::VectorXd lower_, upper_, effort_, velocity_;
   double total_mass_ = 0;
   double gravity_ = 9.81;

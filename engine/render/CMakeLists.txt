@@ -16,4 +16,4 @@ add_library(ukemi_render
 target_include_directories(ukemi_render PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_render
   PUBLIC ukemi_engine Eigen3::Eigen
-  PRIVATE ukemi_warnings OpenGL::OpenGL OpenGL::EGL assimp::assimp)
+  PRIVATE ukemi_warnings OpenGL::OpenGL OpenGL::EGL)

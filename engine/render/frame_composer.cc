@@ -118,76 +118,33 @@ size_t FrameComposer::num_triangles() const {
   return n;
 }
 
+namespace {
+
+RenderStatus BadInput(const std::string& m) {
+  return RenderStatus::Failure(RenderError::kBadInput, m);
+}
+
+}  // namespace
+
 RenderStatus FrameComposer::Create(const std::vector<RenderInputs>& runs, const VideoSpec& spec,
                                    std::unique_ptr<FrameComposer>* out) {
-  auto bad = [](const std::string& m) { return RenderStatus::Failure(RenderError::kBadInput, m); };
-  if (runs.empty()) return bad("nothing to render: no recording given");
+  if (runs.empty()) return BadInput("nothing to render: no recording given");
   if (spec.width < 16 || spec.height < 16 || spec.width > 8192 || spec.height > 8192) {
-    return bad("video size must be between 16 and 8192 pixels a side, got " +
-               std::to_string(spec.width) + "x" + std::to_string(spec.height));
+    return BadInput("video size must be between 16 and 8192 pixels a side, got " +
+                    std::to_string(spec.width) + "x" + std::to_string(spec.height));
   }
   if (!(spec.fps > 0 && spec.fps <= 1000)) {
-    return bad("video frame rate must be in (0, 1000] fps, got " + std::to_string(spec.fps));
+    return BadInput("video frame rate must be in (0, 1000] fps, got " + std::to_string(spec.fps));
   }
   std::unique_ptr<FrameComposer> c(new FrameComposer());
   c->spec_ = spec;
   for (const RenderInputs& in : runs) {
-    const Recording& rec = in.rec;
-    const std::string which =
-        in.strategy.empty() ? "the recording" : "the '" + in.strategy + "' recording";
-    if (rec.t.empty()) return bad(which + " is empty (no samples)");
-    if (rec.body_poses.size() != rec.t.size() * rec.body_names.size() || rec.body_names.empty()) {
-      return bad(which + " has no body poses (" + std::to_string(rec.body_poses.size()) +
-                 " poses for " + std::to_string(rec.t.size()) + " samples of " +
-                 std::to_string(rec.body_names.size()) + " bodies)");
-    }
-    auto tile = std::make_unique<Tile>(in);
-    std::map<std::string, int> column_of;
-    for (size_t b = 0; b < rec.body_names.size(); ++b)
-      column_of[rec.body_names[b]] = static_cast<int>(b);
-    std::map<std::string, int> robot_body_of;
-    for (size_t b = 0; b < in.robot.bodies.size(); ++b) {
-      const std::string& name = in.robot.bodies[b].name;
-      robot_body_of[name] = static_cast<int>(b);
-      const auto it = column_of.find(name);
-      if (it == column_of.end()) return bad(which + " has no pose for body '" + name + "'");
-      tile->column.push_back(it->second);
-      tile->weight += in.robot.bodies[b].mass * kGravity;
-    }
-    if (spec.contact_force_arrows) {
-      tile->per_contact = rec.contacts_begin.size() >= rec.t.size() && !rec.t.empty();
-      if (!tile->per_contact &&
-          rec.contact_normal_force.size() != rec.t.size() * rec.contact_bodies.size()) {
-        return bad(which + " has no contact forces for the arrows");
-      }
-      for (const std::string& name : rec.contact_bodies) {
-        const auto it = robot_body_of.find(name);
-        tile->contact_body.push_back(it == robot_body_of.end() ? -1 : it->second);
-      }
-    }
-    // The follow camera looks at the middle of the base's height range over the whole run, so
-    // a drop or a fall stays in frame without the ground bobbing.
-    double z_min = 1e300, z_max = -1e300;
-    const size_t nb = rec.body_names.size();
-    for (size_t s = 0; s < rec.t.size(); ++s) {
-      const Eigen::Vector3d p_base = s < rec.base.size() ? rec.base[s].p : rec.body_poses[s * nb].p;
-      z_min = std::min(z_min, p_base.z());
-      z_max = std::max(z_max, p_base.z());
-    }
-    tile->follow_z = 0.5 * (z_min + z_max);
-    c->end_time_ = std::max(c->end_time_, rec.t.back());
+    std::unique_ptr<Tile> tile;
+    if (RenderStatus st = MakeTile(in, spec, &tile); !st.ok()) return st;
+    c->end_time_ = std::max(c->end_time_, in.rec.t.back());
     c->tiles_.push_back(std::move(tile));
   }
-  const auto [cols, rows] = ChooseGrid(static_cast<int>(runs.size()), spec.width, spec.height);
-  for (size_t i = 0; i < c->tiles_.size(); ++i) {
-    const int col = static_cast<int>(i) % cols, row = static_cast<int>(i) / cols;
-    PixelRect& r = c->tiles_[i]->rect;
-    r.x = col * spec.width / cols;
-    r.y = row * spec.height / rows;
-    r.width = (col + 1) * spec.width / cols - r.x;
-    r.height = (row + 1) * spec.height / rows - r.y;
-  }
-
+  c->LayOutTiles();
   RenderStatus st = EglContext::Open(spec.width, spec.height, &c->gl_);
   if (!st.ok()) return st;
   {
@@ -200,6 +157,67 @@ RenderStatus FrameComposer::Create(const std::vector<RenderInputs>& runs, const 
   }
   *out = std::move(c);
   return {};
+}
+
+RenderStatus FrameComposer::MakeTile(const RenderInputs& in, const VideoSpec& spec,
+                                     std::unique_ptr<Tile>* out) {
+  const Recording& rec = in.rec;
+  const std::string which =
+      in.strategy.empty() ? "the recording" : "the '" + in.strategy + "' recording";
+  if (rec.t.empty()) return BadInput(which + " is empty (no samples)");
+  if (rec.body_poses.size() != rec.t.size() * rec.body_names.size() || rec.body_names.empty()) {
+    return BadInput(which + " has no body poses (" + std::to_string(rec.body_poses.size()) +
+                    " poses for " + std::to_string(rec.t.size()) + " samples of " +
+                    std::to_string(rec.body_names.size()) + " bodies)");
+  }
+  auto tile = std::make_unique<Tile>(in);
+  std::map<std::string, int> column_of;
+  for (size_t b = 0; b < rec.body_names.size(); ++b)
+    column_of[rec.body_names[b]] = static_cast<int>(b);
+  std::map<std::string, int> robot_body_of;
+  for (size_t b = 0; b < in.robot.bodies.size(); ++b) {
+    const std::string& name = in.robot.bodies[b].name;
+    robot_body_of[name] = static_cast<int>(b);
+    const auto it = column_of.find(name);
+    if (it == column_of.end()) return BadInput(which + " has no pose for body '" + name + "'");
+    tile->column.push_back(it->second);
+    tile->weight += in.robot.bodies[b].mass * kGravity;
+  }
+  if (spec.contact_force_arrows) {
+    tile->per_contact = rec.contacts_begin.size() >= rec.t.size() && !rec.t.empty();
+    if (!tile->per_contact &&
+        rec.contact_normal_force.size() != rec.t.size() * rec.contact_bodies.size()) {
+      return BadInput(which + " has no contact forces for the arrows");
+    }
+    for (const std::string& name : rec.contact_bodies) {
+      const auto it = robot_body_of.find(name);
+      tile->contact_body.push_back(it == robot_body_of.end() ? -1 : it->second);
+    }
+  }
+  // The follow camera looks at the middle of the base's height range over the whole run, so
+  // a drop or a fall stays in frame without the ground bobbing.
+  double z_min = 1e300, z_max = -1e300;
+  const size_t nb = rec.body_names.size();
+  for (size_t s = 0; s < rec.t.size(); ++s) {
+    const Eigen::Vector3d p_base = s < rec.base.size() ? rec.base[s].p : rec.body_poses[s * nb].p;
+    z_min = std::min(z_min, p_base.z());
+    z_max = std::max(z_max, p_base.z());
+  }
+  tile->follow_z = 0.5 * (z_min + z_max);
+  *out = std::move(tile);
+  return {};
+}
+
+void FrameComposer::LayOutTiles() {
+  const auto [cols, rows] = ChooseGrid(static_cast<int>(tiles_.size()), spec_.width, spec_.height);
+  for (size_t i = 0; i < tiles_.size(); ++i) {
+    const int col = static_cast<int>(i) % cols, row = static_cast<int>(i) / cols;
+    PixelRect& r = tiles_[i]->rect;
+    r.x = col * spec_.width / cols;
+    r.y = row * spec_.height / rows;
+    r.width = (col + 1) * spec_.width / cols - r.x;
+    r.height = (row + 1) * spec_.height / rows - r.y;
+  }
 }
 
 void FrameComposer::Compose(double t, RgbImage* image) {

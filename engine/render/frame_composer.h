@@ -35,6 +35,10 @@ class FrameComposer {
   struct Tile;
   FrameComposer();
   static void AddArrows(Tile& tile, size_t sample);
+  /// A run's tile (its body columns, contact bodies, follow height), or why it cannot be drawn.
+  static RenderStatus MakeTile(const RenderInputs& in, const VideoSpec& spec,
+                               std::unique_ptr<Tile>* out);
+  void LayOutTiles();  ///< The tiles' pixel rectangles on the grid of ChooseGrid.
   std::unique_ptr<EglContext> gl_;
   std::vector<std::unique_ptr<Tile>> tiles_;
   VideoSpec spec_;

@@ -1,6 +1,7 @@
 #pragma once
-// Triangle meshes read from files (DAE, STL, OBJ... anything assimp reads), loaded once per path.
-// Vertices are kept in the file's own axes (Collada's up_axis is not applied, as URDF tools do),
+// Triangle meshes read from files (engine/robot/mesh_loader.h: DAE, STL, OBJ... anything assimp
+// reads) as the renderer uploads them, loaded once per path.
+// Vertices are in the file's own axes (Collada's up_axis is not applied, as URDF tools do),
 // with the node transforms of the file baked in and the file's unit scale applied.
 #include <map>
 #include <string>

@@ -227,7 +227,228 @@ struct SceneRenderer::Gpu {
     glUniformMatrix4fv(u_model, 1, GL_FALSE, m.data());
     glUniformMatrix3fv(u_normal_matrix, 1, GL_FALSE, n.data());
   }
+
+  // Building (Create): the scene's meshes go into one vertex and index buffer.
+  class Assembly;
+  RenderStatus BuildPrograms();
+  RenderStatus Upload(const RenderMesh& all);
+
+  // Drawing (Draw), in order.
+  void MainPass(const std::vector<Pose>& X_WB, const Eigen::Matrix4f& view_proj,
+                const CameraView& view) const;
+  void ShadowPass(const std::vector<Pose>& X_WB, const Eigen::Matrix4f& view_proj) const;
+  void ArrowPass(const std::vector<ForceArrow>& arrows) const;
+  Eigen::Matrix4d WorldFromGeometry(const std::vector<Pose>& X_WB, const Item& item) const {
+    return item.body < 0 ? item.X_PG : ToMatrix(X_WB[static_cast<size_t>(item.body)]) * item.X_PG;
+  }
 };
+
+/// Collects the meshes into one buffer and the items to draw (opaque first, then translucent).
+class SceneRenderer::Gpu::Assembly {
+ public:
+  Assembly(Gpu& g, MeshCache* meshes) : g_(g), meshes_(meshes) {}
+
+  /// Appends a mesh to the shared buffer; returns its range's index.
+  int AddMesh(const RenderMesh& m) {
+    Range range;
+    range.base_vertex = static_cast<GLint>(all_.num_vertices());
+    range.first_index = all_.indices.size();
+    range.count = static_cast<GLsizei>(m.indices.size());
+    all_.positions.insert(all_.positions.end(), m.positions.begin(), m.positions.end());
+    all_.normals.insert(all_.normals.end(), m.normals.begin(), m.normals.end());
+    all_.indices.insert(all_.indices.end(), m.indices.begin(), m.indices.end());
+    g_.ranges.push_back(range);
+    return static_cast<int>(g_.ranges.size() - 1);
+  }
+  void AddPrimitives() {
+    g_.cube = AddMesh(MakeBoxMesh(Eigen::Vector3d::Ones()));
+    g_.sphere = AddMesh(MakeSphereMesh(1.0));
+    g_.cylinder = AddMesh(MakeCylinderMesh(1.0, -0.5, 0.5));
+    g_.shaft = AddMesh(MakeCylinderMesh(1.0, 0.0, 1.0, 12));
+    g_.cone = AddMesh(MakeConeMesh(1.0, 0.0, 1.0, 16));
+    g_.square = AddMesh(MakeSquareMesh(1.0, kGroundCells));
+  }
+  RenderStatus AddRobot(const RobotDescription& robot) {
+    for (size_t b = 0; b < robot.bodies.size(); ++b) {
+      for (const Visual& vis : robot.bodies[b].visuals) {
+        Item item;
+        item.body = static_cast<int>(b);
+        item.color = vis.rgba.cast<float>();
+        std::string error;
+        if (!PlaceVisual(vis, item, &error))
+          return RenderStatus::Failure(
+              RenderError::kBadInput,
+              "visual '" + vis.name + "' of body '" + robot.bodies[b].name + "': " + error);
+        Push(item);
+      }
+    }
+    return {};
+  }
+  void AddSurfaces(const std::vector<SurfaceSpec>& surfaces) {
+    for (const SurfaceSpec& s : surfaces) {
+      if (s.kind == SurfaceKind::kMesh) continue;  // No geometry in SurfaceSpec (World refuses it).
+      Push(SurfaceItem(s));
+    }
+    g_.items.insert(g_.items.end(), translucent_.begin(), translucent_.end());
+  }
+  const RenderMesh& all() const { return all_; }
+  size_t num_triangles() const { return num_triangles_; }
+
+ private:
+  void Push(const Item& item) {
+    (item.color.w() < 1.0f ? translucent_ : g_.items).push_back(item);
+    num_triangles_ += static_cast<size_t>(g_.ranges[static_cast<size_t>(item.mesh)].count) / 3;
+  }
+  /// The mesh and the scaled pose of a visual; false (with `error`) when its mesh cannot load.
+  bool PlaceVisual(const Visual& vis, Item& item, std::string* error) {
+    const Eigen::Matrix4d X_BG = ToMatrix(vis.X_BG);
+    const Shape& s = vis.shape;
+    switch (s.kind) {
+      case ShapeKind::kBox:
+        item.mesh = g_.cube;
+        item.X_PG = X_BG * ScaleMatrix(s.size);
+        return true;
+      case ShapeKind::kSphere:
+        item.mesh = g_.sphere;
+        item.X_PG = X_BG * ScaleMatrix(Eigen::Vector3d::Constant(s.radius));
+        return true;
+      case ShapeKind::kCylinder:
+        item.mesh = g_.cylinder;
+        item.X_PG = X_BG * ScaleMatrix(Eigen::Vector3d(s.radius, s.radius, s.length));
+        return true;
+      case ShapeKind::kMesh: {
+        auto it = mesh_ids_.find(s.mesh_path);
+        if (it == mesh_ids_.end()) {
+          const RenderMesh* m = meshes_->Get(s.mesh_path, error);
+          if (m == nullptr) return false;
+          it = mesh_ids_.emplace(s.mesh_path, AddMesh(*m)).first;
+        }
+        item.mesh = it->second;
+        item.X_PG = X_BG * ScaleMatrix(s.scale);
+        return true;
+      }
+    }
+    return true;
+  }
+  Item SurfaceItem(const SurfaceSpec& s) {
+    Item item;
+    item.color = s.rgba.cast<float>();
+    switch (s.kind) {
+      case SurfaceKind::kGround:
+        item.mesh = g_.square;
+        item.X_PG = ToMatrix(Pose{Eigen::Vector3d(0, 0, s.height), Eigen::Matrix3d::Identity()}) *
+                    ScaleMatrix(Eigen::Vector3d(kGroundSide, kGroundSide, 1));
+        item.grid = true;
+        item.casts_shadow = false;
+        item.receiver = AddReceiver(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, s.height));
+        break;
+      case SurfaceKind::kPlane: {
+        const Pose X_WS{s.position, FrameWithZ(s.normal)};
+        item.mesh = g_.square;
+        item.X_PG = ToMatrix(X_WS) * ScaleMatrix(Eigen::Vector3d(kPlaneSide, kPlaneSide, 1));
+        item.grid = true;
+        item.grid_from_world = ToMatrix(X_WS.Inverse()).cast<float>();
+        item.casts_shadow = false;
+        item.receiver = AddReceiver(s.normal.normalized(), s.position);
+        break;
+      }
+      case SurfaceKind::kBox: {
+        item.mesh = g_.cube;
+        item.X_PG = ToMatrix(Pose{s.position, s.R_WS}) * ScaleMatrix(s.size);
+        // The face whose normal points most upward receives shadows.
+        int face = 0;
+        double best = -2;
+        for (int f = 0; f < 6; ++f) {
+          const double up = (f % 2 == 0 ? 1.0 : -1.0) * s.R_WS(2, f / 2);
+          if (up > best) {
+            best = up;
+            face = f;
+          }
+        }
+        const Eigen::Vector3d n = (face % 2 == 0 ? 1.0 : -1.0) * s.R_WS.col(face / 2);
+        item.receiver = AddReceiver(n, s.position + 0.5 * s.size[face / 2] * n);
+        item.receiver_face = item.receiver > 0 ? face : -1;
+        break;
+      }
+      case SurfaceKind::kMesh:
+        break;
+    }
+    return item;
+  }
+  /// A plane that receives shadows; its stencil id, or 0 when it faces away from the light or
+  /// the stencil has no id left.
+  int AddReceiver(const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
+    if (n.dot(LightDirection()) < 0.05 || g_.receivers.size() >= kMaxReceivers) return 0;
+    g_.receivers.push_back(
+        {Eigen::Vector4f(static_cast<float>(n.x()), static_cast<float>(n.y()),
+                         static_cast<float>(n.z()), static_cast<float>(n.dot(point))),
+         ShadowFactor(n)});
+    return static_cast<int>(g_.receivers.size());
+  }
+
+  Gpu& g_;
+  MeshCache* meshes_;
+  RenderMesh all_;
+  std::map<std::string, int> mesh_ids_;
+  std::vector<Item> translucent_;
+  size_t num_triangles_ = 0;
+};
+
+RenderStatus SceneRenderer::Gpu::BuildPrograms() {
+  std::string log;
+  main = LinkProgram(kMainVertex, kMainFragment, &log);
+  shadow = LinkProgram(kShadowVertex, kShadowFragment, &log);
+  if (main == 0 || shadow == 0)
+    return RenderStatus::Failure(RenderError::kGlFailure, "shader build failed: " + log);
+  u_model = glGetUniformLocation(main, "u_model");
+  u_normal_matrix = glGetUniformLocation(main, "u_normal_matrix");
+  u_view_proj = glGetUniformLocation(main, "u_view_proj");
+  u_color = glGetUniformLocation(main, "u_color");
+  u_light_dir = glGetUniformLocation(main, "u_light_dir");
+  u_eye = glGetUniformLocation(main, "u_eye");
+  u_sky = glGetUniformLocation(main, "u_sky");
+  u_lighting = glGetUniformLocation(main, "u_lighting");
+  u_grid = glGetUniformLocation(main, "u_grid");
+  u_grid_from_world = glGetUniformLocation(main, "u_grid_from_world");
+  s_model = glGetUniformLocation(shadow, "u_model");
+  s_view_proj = glGetUniformLocation(shadow, "u_view_proj");
+  s_plane = glGetUniformLocation(shadow, "u_plane");
+  s_light_dir = glGetUniformLocation(shadow, "u_light_dir");
+  s_factor = glGetUniformLocation(shadow, "u_factor");
+  return {};
+}
+
+RenderStatus SceneRenderer::Gpu::Upload(const RenderMesh& all) {
+  std::vector<float> interleaved;
+  interleaved.reserve(all.positions.size() * 2);
+  for (size_t v = 0; v < all.num_vertices(); ++v) {
+    interleaved.insert(interleaved.end(), all.positions.begin() + 3 * v,
+                       all.positions.begin() + 3 * v + 3);
+    interleaved.insert(interleaved.end(), all.normals.begin() + 3 * v,
+                       all.normals.begin() + 3 * v + 3);
+  }
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+               interleaved.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(all.indices.size() * sizeof(std::uint32_t)),
+               all.indices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+    return RenderStatus::Failure(RenderError::kGlFailure, "OpenGL error " + std::to_string(e) +
+                                                              " while uploading the scene");
+  return {};
+}
 
 SceneRenderer::SceneRenderer() : gpu_(std::make_unique<Gpu>()) {}
 
@@ -245,178 +466,13 @@ RenderStatus SceneRenderer::Create(const RobotDescription& robot,
                                    std::unique_ptr<SceneRenderer>* out) {
   std::unique_ptr<SceneRenderer> r(new SceneRenderer());
   Gpu& g = *r->gpu_;
-  RenderMesh all;
-  auto add_mesh = [&](const RenderMesh& m) {
-    Gpu::Range range;
-    range.base_vertex = static_cast<GLint>(all.num_vertices());
-    range.first_index = all.indices.size();
-    range.count = static_cast<GLsizei>(m.indices.size());
-    all.positions.insert(all.positions.end(), m.positions.begin(), m.positions.end());
-    all.normals.insert(all.normals.end(), m.normals.begin(), m.normals.end());
-    all.indices.insert(all.indices.end(), m.indices.begin(), m.indices.end());
-    g.ranges.push_back(range);
-    return static_cast<int>(g.ranges.size() - 1);
-  };
-  g.cube = add_mesh(MakeBoxMesh(Eigen::Vector3d::Ones()));
-  g.sphere = add_mesh(MakeSphereMesh(1.0));
-  g.cylinder = add_mesh(MakeCylinderMesh(1.0, -0.5, 0.5));
-  g.shaft = add_mesh(MakeCylinderMesh(1.0, 0.0, 1.0, 12));
-  g.cone = add_mesh(MakeConeMesh(1.0, 0.0, 1.0, 16));
-  g.square = add_mesh(MakeSquareMesh(1.0, kGroundCells));
-
-  std::map<std::string, int> mesh_ids;
-  std::vector<Gpu::Item> translucent;
-  auto push = [&](const Gpu::Item& item) {
-    (item.color.w() < 1.0f ? translucent : g.items).push_back(item);
-    r->num_triangles_ += static_cast<size_t>(g.ranges[static_cast<size_t>(item.mesh)].count) / 3;
-  };
-  for (size_t b = 0; b < robot.bodies.size(); ++b) {
-    for (const Visual& vis : robot.bodies[b].visuals) {
-      Gpu::Item item;
-      item.body = static_cast<int>(b);
-      item.color = vis.rgba.cast<float>();
-      const Eigen::Matrix4d X_BG = ToMatrix(vis.X_BG);
-      const Shape& s = vis.shape;
-      switch (s.kind) {
-        case ShapeKind::kBox:
-          item.mesh = g.cube;
-          item.X_PG = X_BG * ScaleMatrix(s.size);
-          break;
-        case ShapeKind::kSphere:
-          item.mesh = g.sphere;
-          item.X_PG = X_BG * ScaleMatrix(Eigen::Vector3d::Constant(s.radius));
-          break;
-        case ShapeKind::kCylinder:
-          item.mesh = g.cylinder;
-          item.X_PG = X_BG * ScaleMatrix(Eigen::Vector3d(s.radius, s.radius, s.length));
-          break;
-        case ShapeKind::kMesh: {
-          auto it = mesh_ids.find(s.mesh_path);
-          if (it == mesh_ids.end()) {
-            std::string error;
-            const RenderMesh* m = meshes->Get(s.mesh_path, &error);
-            if (m == nullptr) {
-              return RenderStatus::Failure(
-                  RenderError::kBadInput,
-                  "visual '" + vis.name + "' of body '" + robot.bodies[b].name + "': " + error);
-            }
-            it = mesh_ids.emplace(s.mesh_path, add_mesh(*m)).first;
-          }
-          item.mesh = it->second;
-          item.X_PG = X_BG * ScaleMatrix(s.scale);
-          break;
-        }
-      }
-      push(item);
-    }
-  }
-  auto add_receiver = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
-    if (n.dot(LightDirection()) < 0.05 || g.receivers.size() >= kMaxReceivers) return 0;
-    g.receivers.push_back(
-        {Eigen::Vector4f(static_cast<float>(n.x()), static_cast<float>(n.y()),
-                         static_cast<float>(n.z()), static_cast<float>(n.dot(point))),
-         ShadowFactor(n)});
-    return static_cast<int>(g.receivers.size());
-  };
-  for (const SurfaceSpec& s : surfaces) {
-    Gpu::Item item;
-    item.color = s.rgba.cast<float>();
-    switch (s.kind) {
-      case SurfaceKind::kGround: {
-        item.mesh = g.square;
-        item.X_PG = ToMatrix(Pose{Eigen::Vector3d(0, 0, s.height), Eigen::Matrix3d::Identity()}) *
-                    ScaleMatrix(Eigen::Vector3d(kGroundSide, kGroundSide, 1));
-        item.grid = true;
-        item.casts_shadow = false;
-        item.receiver = add_receiver(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, s.height));
-        break;
-      }
-      case SurfaceKind::kPlane: {
-        const Pose X_WS{s.position, FrameWithZ(s.normal)};
-        item.mesh = g.square;
-        item.X_PG = ToMatrix(X_WS) * ScaleMatrix(Eigen::Vector3d(kPlaneSide, kPlaneSide, 1));
-        item.grid = true;
-        item.grid_from_world = ToMatrix(X_WS.Inverse()).cast<float>();
-        item.casts_shadow = false;
-        item.receiver = add_receiver(s.normal.normalized(), s.position);
-        break;
-      }
-      case SurfaceKind::kBox: {
-        item.mesh = g.cube;
-        item.X_PG = ToMatrix(Pose{s.position, s.R_WS}) * ScaleMatrix(s.size);
-        // The face whose normal points most upward receives shadows.
-        int face = 0;
-        double best = -2;
-        for (int f = 0; f < 6; ++f) {
-          const double up = (f % 2 == 0 ? 1.0 : -1.0) * s.R_WS(2, f / 2);
-          if (up > best) {
-            best = up;
-            face = f;
-          }
-        }
-        const Eigen::Vector3d n = (face % 2 == 0 ? 1.0 : -1.0) * s.R_WS.col(face / 2);
-        item.receiver = add_receiver(n, s.position + 0.5 * s.size[face / 2] * n);
-        item.receiver_face = item.receiver > 0 ? face : -1;
-        break;
-      }
-      case SurfaceKind::kMesh:
-        continue;  // Carries no geometry in SurfaceSpec (and World refuses it).
-    }
-    push(item);
-  }
-  g.items.insert(g.items.end(), translucent.begin(), translucent.end());
-
-  std::string log;
-  g.main = LinkProgram(kMainVertex, kMainFragment, &log);
-  g.shadow = LinkProgram(kShadowVertex, kShadowFragment, &log);
-  if (g.main == 0 || g.shadow == 0) {
-    return RenderStatus::Failure(RenderError::kGlFailure, "shader build failed: " + log);
-  }
-  g.u_model = glGetUniformLocation(g.main, "u_model");
-  g.u_normal_matrix = glGetUniformLocation(g.main, "u_normal_matrix");
-  g.u_view_proj = glGetUniformLocation(g.main, "u_view_proj");
-  g.u_color = glGetUniformLocation(g.main, "u_color");
-  g.u_light_dir = glGetUniformLocation(g.main, "u_light_dir");
-  g.u_eye = glGetUniformLocation(g.main, "u_eye");
-  g.u_sky = glGetUniformLocation(g.main, "u_sky");
-  g.u_lighting = glGetUniformLocation(g.main, "u_lighting");
-  g.u_grid = glGetUniformLocation(g.main, "u_grid");
-  g.u_grid_from_world = glGetUniformLocation(g.main, "u_grid_from_world");
-  g.s_model = glGetUniformLocation(g.shadow, "u_model");
-  g.s_view_proj = glGetUniformLocation(g.shadow, "u_view_proj");
-  g.s_plane = glGetUniformLocation(g.shadow, "u_plane");
-  g.s_light_dir = glGetUniformLocation(g.shadow, "u_light_dir");
-  g.s_factor = glGetUniformLocation(g.shadow, "u_factor");
-
-  std::vector<float> interleaved;
-  interleaved.reserve(all.positions.size() * 2);
-  for (size_t v = 0; v < all.num_vertices(); ++v) {
-    interleaved.insert(interleaved.end(), all.positions.begin() + 3 * v,
-                       all.positions.begin() + 3 * v + 3);
-    interleaved.insert(interleaved.end(), all.normals.begin() + 3 * v,
-                       all.normals.begin() + 3 * v + 3);
-  }
-  glGenVertexArrays(1, &g.vao);
-  glBindVertexArray(g.vao);
-  glGenBuffers(1, &g.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
-               interleaved.data(), GL_STATIC_DRAW);
-  glGenBuffers(1, &g.ibo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(all.indices.size() * sizeof(std::uint32_t)),
-               all.indices.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                        reinterpret_cast<const void*>(3 * sizeof(float)));
-  glBindVertexArray(0);
-  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-    return RenderStatus::Failure(RenderError::kGlFailure, "OpenGL error " + std::to_string(e) +
-                                                              " while uploading the scene");
-  }
+  Gpu::Assembly scene(g, meshes);
+  scene.AddPrimitives();
+  if (RenderStatus s = scene.AddRobot(robot); !s.ok()) return s;
+  scene.AddSurfaces(surfaces);
+  r->num_triangles_ = scene.num_triangles();
+  if (RenderStatus s = g.BuildPrograms(); !s.ok()) return s;
+  if (RenderStatus s = g.Upload(scene.all()); !s.ok()) return s;
   *out = std::move(r);
   return {};
 }
@@ -424,9 +480,6 @@ RenderStatus SceneRenderer::Create(const RobotDescription& robot,
 void SceneRenderer::Draw(const std::vector<Pose>& X_WB, const std::vector<ForceArrow>& arrows,
                          const CameraView& view, const PixelRect& rect, int framebuffer_height) {
   const Gpu& g = *gpu_;
-  auto world_from_geometry = [&](const Gpu::Item& item) {
-    return item.body < 0 ? item.X_PG : ToMatrix(X_WB[static_cast<size_t>(item.body)]) * item.X_PG;
-  };
   glBindVertexArray(g.vao);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -438,93 +491,103 @@ void SceneRenderer::Draw(const std::vector<Pose>& X_WB, const std::vector<ForceA
   glClearColor(kSky.x(), kSky.y(), kSky.z(), 1.0f);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  const Eigen::Matrix4f view_proj = view.projection * view.view;
+  g.MainPass(X_WB, view_proj, view);
+  g.ShadowPass(X_WB, view_proj);
+  g.ArrowPass(arrows);
+  glDisable(GL_SCISSOR_TEST);
+  glBindVertexArray(0);
+}
 
-  // Main pass. The stencil ends up holding, per pixel, the id of the visible shadow receiver.
+// Main pass. The stencil ends up holding, per pixel, the id of the visible shadow receiver.
+void SceneRenderer::Gpu::MainPass(const std::vector<Pose>& X_WB, const Eigen::Matrix4f& view_proj,
+                                  const CameraView& view) const {
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, 0, 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  glUseProgram(g.main);
-  const Eigen::Matrix4f view_proj = view.projection * view.view;
+  glUseProgram(main);
   const Eigen::Vector3f l = LightDirection().cast<float>(), eye = view.eye.cast<float>();
-  glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, view_proj.data());
-  glUniform3fv(g.u_light_dir, 1, l.data());
-  glUniform3fv(g.u_eye, 1, eye.data());
-  glUniform3fv(g.u_sky, 1, kSky.data());
-  glUniform3f(g.u_lighting, kAmbientBase, kAmbientSky, kDiffuse);
+  glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, view_proj.data());
+  glUniform3fv(u_light_dir, 1, l.data());
+  glUniform3fv(u_eye, 1, eye.data());
+  glUniform3fv(u_sky, 1, kSky.data());
+  glUniform3f(u_lighting, kAmbientBase, kAmbientSky, kDiffuse);
   bool blending = false;
-  for (const Gpu::Item& item : g.items) {
+  for (const Item& item : items) {
     if (item.color.w() < 1.0f && !blending) {
       blending = true;
       glEnable(GL_BLEND);
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
     }
-    g.SetModel(world_from_geometry(item));
-    glUniform4fv(g.u_color, 1, item.color.data());
-    glUniform1i(g.u_grid, item.grid ? 1 : 0);
-    glUniformMatrix4fv(g.u_grid_from_world, 1, GL_FALSE, item.grid_from_world.data());
+    SetModel(WorldFromGeometry(X_WB, item));
+    glUniform4fv(u_color, 1, item.color.data());
+    glUniform1i(u_grid, item.grid ? 1 : 0);
+    glUniformMatrix4fv(u_grid_from_world, 1, GL_FALSE, item.grid_from_world.data());
     if (item.receiver_face < 0) {
       glStencilFunc(GL_ALWAYS, item.receiver, 0xFF);
-      g.DrawRange(item.mesh);
+      DrawRange(item.mesh);
     } else {
       for (int f = 0; f < 6; ++f) {
         glStencilFunc(GL_ALWAYS, f == item.receiver_face ? item.receiver : 0, 0xFF);
-        g.DrawRange(item.mesh, f);
+        DrawRange(item.mesh, f);
       }
     }
   }
   glDepthMask(GL_TRUE);
+}
 
-  // Shadows: each receiver darkens its own visible pixels once (the stencil is zeroed as they
-  // are), by the casters projected onto its plane.
-  if (!g.receivers.empty()) {
+// Shadows: each receiver darkens its own visible pixels once (the stencil is zeroed as they
+// are), by the casters projected onto its plane.
+void SceneRenderer::Gpu::ShadowPass(const std::vector<Pose>& X_WB,
+                                    const Eigen::Matrix4f& view_proj) const {
+  if (!receivers.empty()) {
+    const Eigen::Vector3f l = LightDirection().cast<float>();
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ZERO, GL_SRC_COLOR);
     glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
-    glUseProgram(g.shadow);
-    glUniformMatrix4fv(g.s_view_proj, 1, GL_FALSE, view_proj.data());
-    glUniform3fv(g.s_light_dir, 1, l.data());
-    for (size_t k = 0; k < g.receivers.size(); ++k) {
+    glUseProgram(shadow);
+    glUniformMatrix4fv(s_view_proj, 1, GL_FALSE, view_proj.data());
+    glUniform3fv(s_light_dir, 1, l.data());
+    for (size_t k = 0; k < receivers.size(); ++k) {
       glStencilFunc(GL_EQUAL, static_cast<GLint>(k + 1), 0xFF);
-      glUniform4fv(g.s_plane, 1, g.receivers[k].plane.data());
-      glUniform1f(g.s_factor, g.receivers[k].factor);
-      for (const Gpu::Item& item : g.items) {
+      glUniform4fv(s_plane, 1, receivers[k].plane.data());
+      glUniform1f(s_factor, receivers[k].factor);
+      for (const Item& item : items) {
         if (!item.casts_shadow || item.receiver == static_cast<int>(k + 1)) continue;
-        const Eigen::Matrix4f m = world_from_geometry(item).cast<float>();
-        glUniformMatrix4fv(g.s_model, 1, GL_FALSE, m.data());
-        g.DrawRange(item.mesh);
+        const Eigen::Matrix4f m = WorldFromGeometry(X_WB, item).cast<float>();
+        glUniformMatrix4fv(s_model, 1, GL_FALSE, m.data());
+        DrawRange(item.mesh);
       }
     }
     glEnable(GL_DEPTH_TEST);
   }
   glDisable(GL_BLEND);
   glDisable(GL_STENCIL_TEST);
+}
 
-  // Arrows over everything: a fresh depth buffer.
-  if (!arrows.empty()) {
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glUseProgram(g.main);
-    glUniform1i(g.u_grid, 0);
-    glUniform4fv(g.u_color, 1, kArrowColor.data());
-    for (const ForceArrow& a : arrows) {
-      if (a.length <= 0) continue;
-      const double head = std::min(kArrowHead, a.length);
-      const Eigen::Matrix4d base = ToMatrix(Pose{a.origin, FrameWithZ(a.direction)});
-      if (a.length > head) {
-        g.SetModel(base *
-                   ScaleMatrix(Eigen::Vector3d(kArrowRadius, kArrowRadius, a.length - head)));
-        g.DrawRange(g.shaft);
-      }
-      Eigen::Matrix4d tip = Eigen::Matrix4d::Identity();
-      tip(2, 3) = a.length - head;
-      g.SetModel(base * tip *
-                 ScaleMatrix(Eigen::Vector3d(2.5 * kArrowRadius, 2.5 * kArrowRadius, head)));
-      g.DrawRange(g.cone);
+// Arrows over everything: a fresh depth buffer.
+void SceneRenderer::Gpu::ArrowPass(const std::vector<ForceArrow>& arrows) const {
+  if (arrows.empty()) return;
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glUseProgram(main);
+  glUniform1i(u_grid, 0);
+  glUniform4fv(u_color, 1, kArrowColor.data());
+  for (const ForceArrow& a : arrows) {
+    if (a.length <= 0) continue;
+    const double head = std::min(kArrowHead, a.length);
+    const Eigen::Matrix4d base = ToMatrix(Pose{a.origin, FrameWithZ(a.direction)});
+    if (a.length > head) {
+      SetModel(base * ScaleMatrix(Eigen::Vector3d(kArrowRadius, kArrowRadius, a.length - head)));
+      DrawRange(shaft);
     }
+    Eigen::Matrix4d tip = Eigen::Matrix4d::Identity();
+    tip(2, 3) = a.length - head;
+    SetModel(base * tip *
+             ScaleMatrix(Eigen::Vector3d(2.5 * kArrowRadius, 2.5 * kArrowRadius, head)));
+    DrawRange(cone);
   }
-  glDisable(GL_SCISSOR_TEST);
-  glBindVertexArray(0);
 }
 
 }  // namespace ukemi

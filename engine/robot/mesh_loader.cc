@@ -50,6 +50,25 @@ void AppendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
 
 }  // namespace
 
+std::optional<TriangleMesh> ReadMeshFile(const std::string& path, std::string* error) {
+  Assimp::Importer importer;
+  // Collada files carry their own up-axis; assimp converts them to Y-up unless told not to.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    *error = "cannot read mesh '" + path + "': " + importer.GetErrorString();
+    return std::nullopt;
+  }
+  TriangleMesh mesh;
+  AppendNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
+  if (mesh.indices.empty()) {
+    *error = "mesh '" + path + "' has no triangles";
+    return std::nullopt;
+  }
+  return mesh;
+}
+
 std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const SourceLocation& where) {
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const TriangleMesh>> cache;
@@ -60,18 +79,14 @@ std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Sour
     throw InputError(where, "mesh file '" + path + "' does not exist",
                      "mesh paths are relative to the URDF's folder, or package://NAME/... with "
                      "NAME's package.xml above the URDF");
-  Assimp::Importer importer;
-  // Collada files carry their own up-axis; assimp converts them to Y-up unless told not to.
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);
-  if (scene == nullptr || scene->mRootNode == nullptr)
-    throw InputError(where, "cannot read mesh '" + path + "': " + importer.GetErrorString(),
-                     "supported formats include STL, OBJ and DAE (Collada)");
-  auto mesh = std::make_shared<TriangleMesh>();
-  AppendNode(scene, scene->mRootNode, aiMatrix4x4(), *mesh);
-  if (mesh->indices.empty())
-    throw InputError(where, "mesh '" + path + "' has no triangles");
+  std::string error;
+  std::optional<TriangleMesh> read = ReadMeshFile(path, &error);
+  if (!read) {
+    if (error.rfind("cannot read", 0) == 0)
+      throw InputError(where, error, "supported formats include STL, OBJ and DAE (Collada)");
+    throw InputError(where, error);
+  }
+  auto mesh = std::make_shared<const TriangleMesh>(std::move(*read));
   cache.emplace(path, mesh);
   return mesh;
 }

@@ -1,8 +1,11 @@
 #pragma once
-// Triangle meshes (STL, OBJ, DAE, ...) through assimp, for visuals and for placing contact
-// spheres on collision meshes. Meshes are cached by path: the same file is read once.
+// Triangle meshes (STL, OBJ, DAE, ...) through assimp: the one mesh reader, for visuals (the
+// renderer's MeshCache), for placing contact spheres on collision meshes and for checking a
+// URDF's meshes. Vertices stay in the file's own axes (Collada's up_axis is not applied, as URDF
+// tools do), with the file's node transforms baked in.
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +21,11 @@ struct TriangleMesh {
 };
 
 /// Reads a mesh file and flattens its node hierarchy into one mesh (node transforms applied).
+/// nullopt with `error` set ("cannot read mesh 'P': <assimp's reason>", "mesh 'P' has no
+/// triangles") when it cannot.
+std::optional<TriangleMesh> ReadMeshFile(const std::string& path, std::string* error);
+
+/// ReadMeshFile, cached by path (the same file is read once per process), for robot loading.
 /// Throws InputError at `where` if the file is missing, unreadable or has no triangles.
 std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const SourceLocation& where);
 

@@ -330,15 +330,15 @@ struct Builder {
 
 }  // namespace
 
-RobotDescription LoadUrdf(const std::string& path) {
-  Context ctx;
-  ctx.path = path;
+namespace {
+
+/// The file's XML (TinyXML, for positions): a <robot> root, prevalidated.
+const TiXmlElement* ParseXml(Context& ctx, TiXmlDocument& doc) {
+  const std::string& path = ctx.path;
   if (!fs::is_regular_file(path))
     throw InputError(SourceLocation{path}, "cannot open URDF file '" + path + "': no such file",
                      "robot paths are relative to the scenario file, then to robots/");
   ctx.text = ReadFile(path);
-
-  TiXmlDocument doc;
   doc.Parse(ctx.text.c_str());
   if (doc.Error()) {
     SourceLocation loc{path, std::max(1, doc.ErrorRow()), std::max(1, doc.ErrorCol()), 1};
@@ -351,32 +351,30 @@ RobotDescription LoadUrdf(const std::string& path) {
                      LineOf(ctx.text, robot ? robot->Row() : 0));
   Prevalidate(robot, ctx);
   if (!ctx.errors.empty()) throw InputError(ctx.errors);
+  return robot;
+}
 
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    static std::mutex mutex;  // console_bridge's handler is process-wide.
-    std::lock_guard<std::mutex> lock(mutex);
-    CaptureHandler capture;
-    console_bridge::useOutputHandler(&capture);
-    model = urdf::parseURDF(ctx.text);
-    console_bridge::restorePreviousOutputHandler();
-    if (!model) {
-      std::string msg = capture.messages;
-      while (!msg.empty() && msg.back() == '\n') msg.pop_back();
-      throw InputError(SourceLocation{path}, "invalid URDF: " + (msg.empty() ? "rejected by urdfdom" : msg));
-    }
+/// urdfdom's model of the same text; its console messages become the error's text.
+urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const Context& ctx) {
+  static std::mutex mutex;  // console_bridge's handler is process-wide.
+  std::lock_guard<std::mutex> lock(mutex);
+  CaptureHandler capture;
+  console_bridge::useOutputHandler(&capture);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(ctx.text);
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    std::string msg = capture.messages;
+    while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+    throw InputError(SourceLocation{ctx.path},
+                     "invalid URDF: " + (msg.empty() ? "rejected by urdfdom" : msg));
   }
+  return model;
+}
 
-  Builder b{ctx, robot, {}, {}, {}};
-  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
-    if (l->Attribute("name")) b.link_xml[l->Attribute("name")] = l;
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
-    if (j->Attribute("name")) b.joint_xml[j->Attribute("name")] = j;
-  b.out.name = model->getName();
-  b.out.urdf_path = fs::absolute(path).lexically_normal().string();
-
-  const urdf::LinkConstSharedPtr root = model->getRoot();
-  if (!root) throw InputError(SourceLocation{path}, "URDF has no root link");
+/// The bodies from the root down: a fixed base joined to 'world', or a free root.
+void BuildBodies(Builder& b, const urdf::ModelInterface& model) {
+  const urdf::LinkConstSharedPtr root = model.getRoot();
+  if (!root) throw InputError(SourceLocation{b.ctx.path}, "URDF has no root link");
   try {
     if (root->name == "world") {
       b.out.fixed_base = true;
@@ -399,20 +397,48 @@ RobotDescription LoadUrdf(const std::string& path) {
       b.Visit(*root, 0, Pose{});
     }
   } catch (const InputError& e) {
-    for (const auto& d : e.diagnostics()) ctx.errors.push_back(d);
+    for (const auto& d : e.diagnostics()) b.ctx.errors.push_back(d);
   }
-  if (!ctx.errors.empty()) throw InputError(ctx.errors);
+  if (!b.ctx.errors.empty()) throw InputError(b.ctx.errors);
+}
 
+/// A movable body with no mass gets 1 g (and says so) so that it can move.
+void GiveMasslessBodiesMass(Builder& b) {
   for (auto& body : b.out.bodies) {
     const bool movable = body.joint.type != JointType::kWeld;
     if (body.mass <= 0 && movable) {
       body.mass = kMasslessBodyMass;
       body.inertia = kMasslessBodyInertia * Eigen::Matrix3d::Identity();
-      b.out.warnings.push_back({Severity::kWarning, b.LinkLoc(body.name),
-                                "link '" + body.name + "' has no mass; given 1 g so that it can move",
-                                {}, LineOf(ctx.text, b.LinkLoc(body.name).line)});
+      b.out.warnings.push_back(
+          {Severity::kWarning,
+           b.LinkLoc(body.name),
+           "link '" + body.name + "' has no mass; given 1 g so that it can move",
+           {},
+           LineOf(b.ctx.text, b.LinkLoc(body.name).line)});
     }
   }
+}
+
+}  // namespace
+
+RobotDescription LoadUrdf(const std::string& path) {
+  Context ctx;
+  ctx.path = path;
+  TiXmlDocument doc;
+  const TiXmlElement* robot = ParseXml(ctx, doc);
+  const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(ctx);
+
+  Builder b{ctx, robot, {}, {}, {}};
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link"))
+    if (l->Attribute("name")) b.link_xml[l->Attribute("name")] = l;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint"))
+    if (j->Attribute("name")) b.joint_xml[j->Attribute("name")] = j;
+  b.out.name = model->getName();
+  b.out.urdf_path = fs::absolute(path).lexically_normal().string();
+  BuildBodies(b, *model);
+  GiveMasslessBodiesMass(b);
   b.out.rotor_inertia_file = ApplyRotorInertiaFile(b.out);
   if (b.out.rotor_inertia_file.empty() && !b.out.JointNames().empty())
     b.out.warnings.push_back({Severity::kNote, SourceLocation{path},

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "engine/common/error.h"
+#include "engine/world/run_loop_internal.h"
 #include "engine/world/world_impl_internal.h"
 
 namespace ukemi {
@@ -71,83 +72,13 @@ World::Impl::Impl(const RobotDescription& r, const WorldSpec& s) : robot(r), spe
 void World::Impl::BuildRobot() {
   if (robot.bodies.empty()) throw InputError(SourceLocation{robot.urdf_path}, "robot has no bodies");
   std::vector<ServoJoint> servo_joints;
-  std::vector<std::pair<size_t, const CollisionSphere*>> spheres;  // (body, sphere)
   for (size_t b = 0; b < robot.bodies.size(); ++b) {
-    const BodyDescription& bd = robot.bodies[b];
-    const Eigen::Vector3d& c = bd.com;
-    const Eigen::Matrix3d I_o =
-        bd.inertia + bd.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-    SimTK::Body::Rigid body(SimTK::MassProperties(
-        bd.mass, ToVec3(c),
-        SimTK::Inertia(SimTK::Mat33(I_o(0, 0), I_o(0, 1), I_o(0, 2), I_o(1, 0), I_o(1, 1),
-                                    I_o(1, 2), I_o(2, 0), I_o(2, 1), I_o(2, 2)))));
-    for (const auto& sph : bd.collisions) {
-      if (!(sph.radius > 0))
-        throw InputError(SourceLocation{robot.urdf_path}, "collision sphere '" + sph.name +
-                         "' on '" + bd.name + "' has a non-positive radius");
-      spheres.push_back({b, &sph});
-    }
-    MobilizedBody& parent =
-        bd.parent < 0 ? matter.updGround() : matter.updMobilizedBody(mobods[static_cast<size_t>(bd.parent)]);
-    const JointDescription& j = bd.joint;
-    const Transform X_PJ = ToTransform(j.X_PJ);
-    SimTK::MobilizedBodyIndex index;
-    switch (j.type) {
-      case JointType::kFree:
-        index = MobilizedBody::Free(matter.updGround(), Transform(), body, Transform()).getMobilizedBodyIndex();
-        break;
-      case JointType::kWeld:
-        index = MobilizedBody::Weld(parent, X_PJ, body, Transform()).getMobilizedBodyIndex();
-        break;
-      case JointType::kRevolute:
-      case JointType::kContinuous: {
-        // Pin turns about its frames' z: align z with the URDF axis on both sides.
-        const SimTK::Rotation R_JA(SimTK::UnitVec3(ToVec3(j.axis)), SimTK::ZAxis);
-        index = MobilizedBody::Pin(parent, Transform(X_PJ.R() * R_JA, X_PJ.p()), body,
-                                   Transform(R_JA, Vec3(0)))
-                    .getMobilizedBodyIndex();
-        break;
-      }
-      case JointType::kPrismatic: {
-        const SimTK::Rotation R_JA(SimTK::UnitVec3(ToVec3(j.axis)), SimTK::XAxis);
-        index = MobilizedBody::Slider(parent, Transform(X_PJ.R() * R_JA, X_PJ.p()), body,
-                                      Transform(R_JA, Vec3(0)))
-                    .getMobilizedBodyIndex();
-        break;
-      }
-    }
+    const SimTK::MobilizedBodyIndex index = AddBody(b);
     mobods.push_back(index);
-    if (!bd.collisions.empty()) {
-      // The robot's spheres never touch each other (one clique): only the environment.
-      const int k = static_cast<int>(contact_bodies.size());
-      contact_bodies.push_back(bd.name);
-      for (const auto& [body_index, sph] : spheres)
-        if (body_index == b) contact_spheres.push_back({index, ToVec3(sph->p_BS), sph->radius, k});
-    }
+    AddContactSpheres(b, index);
+    const JointDescription& j = robot.bodies[b].joint;
     if (j.type == JointType::kFree || j.type == JointType::kWeld) continue;
-    joints.push_back({static_cast<int>(b), index, &j});
-    const double effort = j.effort * spec.robot.effort_scale;
-    effort_limits.push_back(effort);
-    servo_joints.push_back({index, effort});
-    const auto over = spec.robot.armature.find(j.name);
-    const double armature = over != spec.robot.armature.end() ? over->second : j.armature;
-    if (armature > 0) {
-#ifdef SimTK_SIMBODY_HAS_ARMATURE
-      // Reflected rotor inertia on the joint's own diagonal of M (the patched articulated-body
-      // pass, engine/simbody/armature.patch; docs/engine.md).
-      matter.updMobilizedBody(index).setArmature(0, armature);
-#else
-      armature_ignored = true;
-#endif
-    }
-    if (j.has_limits) {
-      const double k = StopStiffness(j, spec.sim.stop_stiffness);
-      SimTK::Force::MobilityLinearStop(forces, matter.getMobilizedBody(index),
-                                       SimTK::MobilizerQIndex(0),
-                                       k,     // stiffness [N·m/rad]
-                                       0.5,   // dissipation [s/rad]: f = k·x·(1 + d·ẋ)
-                                       j.lower, j.upper);
-    }
+    AddJoint(b, index, servo_joints);
   }
   if (armature_ignored)
     notes.push_back("joint armature ignored: this build uses a Simbody without ukemi's armature "
@@ -160,6 +91,87 @@ void World::Impl::BuildRobot() {
   auto* servo_impl = new ServoForceImpl(matter, std::move(servo_joints), &commands);
   servo = servo_impl;
   SimTK::Force::Custom(forces, servo_impl);  // Takes ownership.
+}
+
+SimTK::MobilizedBodyIndex World::Impl::AddBody(size_t b) {
+  const BodyDescription& bd = robot.bodies[b];
+  const Eigen::Vector3d& c = bd.com;
+  const Eigen::Matrix3d I_o =
+      bd.inertia + bd.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  SimTK::Body::Rigid body(SimTK::MassProperties(
+      bd.mass, ToVec3(c),
+      SimTK::Inertia(SimTK::Mat33(I_o(0, 0), I_o(0, 1), I_o(0, 2), I_o(1, 0), I_o(1, 1), I_o(1, 2),
+                                  I_o(2, 0), I_o(2, 1), I_o(2, 2)))));
+  MobilizedBody& parent = bd.parent < 0
+                              ? matter.updGround()
+                              : matter.updMobilizedBody(mobods[static_cast<size_t>(bd.parent)]);
+  const JointDescription& j = bd.joint;
+  const Transform X_PJ = ToTransform(j.X_PJ);
+  switch (j.type) {
+    case JointType::kFree:
+      return MobilizedBody::Free(matter.updGround(), Transform(), body, Transform())
+          .getMobilizedBodyIndex();
+    case JointType::kWeld:
+      return MobilizedBody::Weld(parent, X_PJ, body, Transform()).getMobilizedBodyIndex();
+    case JointType::kRevolute:
+    case JointType::kContinuous: {
+      // Pin turns about its frames' z: align z with the URDF axis on both sides.
+      const SimTK::Rotation R_JA(SimTK::UnitVec3(ToVec3(j.axis)), SimTK::ZAxis);
+      return MobilizedBody::Pin(parent, Transform(X_PJ.R() * R_JA, X_PJ.p()), body,
+                                Transform(R_JA, Vec3(0)))
+          .getMobilizedBodyIndex();
+    }
+    case JointType::kPrismatic: {
+      const SimTK::Rotation R_JA(SimTK::UnitVec3(ToVec3(j.axis)), SimTK::XAxis);
+      return MobilizedBody::Slider(parent, Transform(X_PJ.R() * R_JA, X_PJ.p()), body,
+                                   Transform(R_JA, Vec3(0)))
+          .getMobilizedBodyIndex();
+    }
+  }
+  return {};
+}
+
+void World::Impl::AddContactSpheres(size_t b, SimTK::MobilizedBodyIndex index) {
+  const BodyDescription& bd = robot.bodies[b];
+  for (const auto& sph : bd.collisions)
+    if (!(sph.radius > 0))
+      throw InputError(
+          SourceLocation{robot.urdf_path},
+          "collision sphere '" + sph.name + "' on '" + bd.name + "' has a non-positive radius");
+  if (bd.collisions.empty()) return;
+  // The robot's spheres never touch each other (one clique): only the environment.
+  const int k = static_cast<int>(contact_bodies.size());
+  contact_bodies.push_back(bd.name);
+  for (const auto& sph : bd.collisions)
+    contact_spheres.push_back({index, ToVec3(sph.p_BS), sph.radius, k});
+}
+
+void World::Impl::AddJoint(size_t b, SimTK::MobilizedBodyIndex index,
+                           std::vector<ServoJoint>& servo_joints) {
+  const JointDescription& j = robot.bodies[b].joint;
+  joints.push_back({static_cast<int>(b), index, &j});
+  const double effort = j.effort * spec.robot.effort_scale;
+  effort_limits.push_back(effort);
+  servo_joints.push_back({index, effort});
+  const auto over = spec.robot.armature.find(j.name);
+  const double armature = over != spec.robot.armature.end() ? over->second : j.armature;
+  if (armature > 0) {
+#ifdef SimTK_SIMBODY_HAS_ARMATURE
+    // Reflected rotor inertia on the joint's own diagonal of M (the patched articulated-body
+    // pass, engine/simbody/armature.patch; docs/engine.md).
+    matter.updMobilizedBody(index).setArmature(0, armature);
+#else
+    armature_ignored = true;
+#endif
+  }
+  if (j.has_limits) {
+    const double k = StopStiffness(j, spec.sim.stop_stiffness);
+    SimTK::Force::MobilityLinearStop(forces, matter.getMobilizedBody(index),
+                                     SimTK::MobilizerQIndex(0),
+                                     k,    // stiffness [N·m/rad]
+                                     0.5,  // dissipation [s/rad]: f = k·x·(1 + d·ẋ)
+                                     j.lower, j.upper);
+  }
 }
 
 void World::Impl::BuildSurfaces() {
@@ -230,69 +242,7 @@ void World::Impl::SetInitialState() {
     matter.getMobilizedBody(joints[j].mobod).setOneQ(s, SimTK::MobilizerQIndex(0), q);
     commands.q_ref[j] = q;
   }
-  const bool floating = robot.bodies.front().joint.type == JointType::kFree;
-  const MobilizedBody& root = matter.getMobilizedBody(mobods.front());
-  if (floating) {
-    const Eigen::Vector3d& rpy = spec.robot.base_rpy;
-    SimTK::Rotation R_WB = ToRotation(RotationFromRpy(rpy.x(), rpy.y(), rpy.z()));
-    root.setQToFitTransform(s, Transform(R_WB, ToVec3(spec.robot.base_position)));
-    if (spec.robot.ground_clearance) {
-      // Sphere bottoms in the world at the current base pose.
-      auto bottoms = [&] {
-        system.realize(s, SimTK::Stage::Position);
-        std::vector<Eigen::Vector3d> out;
-        for (const ContactSphere& sph : contact_spheres)
-          out.push_back(FromVec3(matter.getMobilizedBody(sph.mobod).findStationLocationInGround(s, sph.p_BS)) -
-                        sph.radius * Eigen::Vector3d::UnitZ());
-        return out;
-      };
-      if (spec.robot.base_rpy.isZero()) {
-        // Stand on the support, not on its lowest corner: a posture whose soles are not parallel
-        // to the base (JVRC-1's half-sitting pitches them 0.57°) would otherwise start on a heel
-        // or toe and rock onto the soles. Tilt the base so that the plane fitted to the sphere
-        // bottoms within kSupportBand of the lowest one is horizontal (twice: the set may change).
-        constexpr double kSupportBand = 0.01;  // [m]
-        for (int pass = 0; pass < 2; ++pass) {
-          const std::vector<Eigen::Vector3d> p = bottoms();
-          if (p.empty()) break;
-          double low = SimTK::Infinity;
-          for (const auto& x : p) low = std::min(low, x.z());
-          Eigen::MatrixXd A(0, 3);
-          Eigen::VectorXd z(0);
-          for (const auto& x : p) {
-            if (x.z() > low + kSupportBand) continue;
-            A.conservativeResize(A.rows() + 1, 3);
-            z.conservativeResize(z.size() + 1);
-            A.row(A.rows() - 1) << x.x(), x.y(), 1.0;
-            z(z.size() - 1) = x.z();
-          }
-          // A plane needs three points spread in both directions (two feet, four corners each).
-          const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
-          if (A.rows() < 3 || svd.singularValues()(2) < 1e-3) break;
-          const Eigen::Vector3d abc = A.colPivHouseholderQr().solve(z);
-          const SimTK::UnitVec3 n(-abc(0), -abc(1), 1.0);  // Fitted plane's normal.
-          const SimTK::Vec3 axis = n % SimTK::Vec3(0, 0, 1);
-          const double angle = std::asin(std::min(1.0, axis.norm()));
-          if (angle < 1e-9) break;
-          R_WB = SimTK::Rotation(angle, SimTK::UnitVec3(axis)) * R_WB;
-          root.setQToFitTransform(s, Transform(R_WB, ToVec3(spec.robot.base_position)));
-        }
-      }
-      double lowest = SimTK::Infinity;
-      for (const auto& x : bottoms()) lowest = std::min(lowest, x.z());
-      double ground_z = 0;
-      for (const auto& surf : spec.surfaces)
-        if (surf.kind == SurfaceKind::kGround) ground_z = surf.height;
-      if (std::isfinite(lowest)) {
-        Eigen::Vector3d p = spec.robot.base_position;
-        p.z() += ground_z + *spec.robot.ground_clearance - lowest;
-        root.setQToFitTransform(s, Transform(R_WB, ToVec3(p)));
-      }
-    }
-    system.realize(s, SimTK::Stage::Position);
-    root.setUToFitAngularVelocity(s, ToVec3(spec.robot.base_angular_velocity));
-    root.setUToFitLinearVelocity(s, ToVec3(spec.robot.base_linear_velocity));
-  }
+  if (robot.bodies.front().joint.type == JointType::kFree) PlaceFloatingBase(s);
   for (size_t j = 0; j < joints.size(); ++j) {
     auto it = spec.robot.joint_velocity.find(joints[j].desc->name);
     if (it != spec.robot.joint_velocity.end())
@@ -305,7 +255,80 @@ void World::Impl::SetInitialState() {
   initial_state = s;
   system.realize(initial_state, SimTK::Stage::Velocity);  // A copied State has its cache reset.
   model->set_state(&initial_state);
-  // Default stiff gains scaled by each joint's inertia at the initial posture, then overrides.
+  SetInitialGains();
+  initial_commands = commands;
+}
+
+void World::Impl::PlaceFloatingBase(SimTK::State& s) {
+  const MobilizedBody& root = matter.getMobilizedBody(mobods.front());
+  const Eigen::Vector3d& rpy = spec.robot.base_rpy;
+  SimTK::Rotation R_WB = ToRotation(RotationFromRpy(rpy.x(), rpy.y(), rpy.z()));
+  root.setQToFitTransform(s, Transform(R_WB, ToVec3(spec.robot.base_position)));
+  if (spec.robot.ground_clearance) {
+    if (spec.robot.base_rpy.isZero()) R_WB = LevelSupport(s, R_WB);
+    double lowest = SimTK::Infinity;
+    for (const auto& x : SphereBottoms(s)) lowest = std::min(lowest, x.z());
+    double ground_z = 0;
+    for (const auto& surf : spec.surfaces)
+      if (surf.kind == SurfaceKind::kGround) ground_z = surf.height;
+    if (std::isfinite(lowest)) {
+      Eigen::Vector3d p = spec.robot.base_position;
+      p.z() += ground_z + *spec.robot.ground_clearance - lowest;
+      root.setQToFitTransform(s, Transform(R_WB, ToVec3(p)));
+    }
+  }
+  system.realize(s, SimTK::Stage::Position);
+  root.setUToFitAngularVelocity(s, ToVec3(spec.robot.base_angular_velocity));
+  root.setUToFitLinearVelocity(s, ToVec3(spec.robot.base_linear_velocity));
+}
+
+std::vector<Eigen::Vector3d> World::Impl::SphereBottoms(SimTK::State& s) const {
+  system.realize(s, SimTK::Stage::Position);
+  std::vector<Eigen::Vector3d> out;
+  for (const ContactSphere& sph : contact_spheres)
+    out.push_back(
+        FromVec3(matter.getMobilizedBody(sph.mobod).findStationLocationInGround(s, sph.p_BS)) -
+        sph.radius * Eigen::Vector3d::UnitZ());
+  return out;
+}
+
+// Stand on the support, not on its lowest corner: a posture whose soles are not parallel to the
+// base (JVRC-1's half-sitting pitches them 0.57°) would otherwise start on a heel or toe and
+// rock onto the soles. Tilts the base so that the plane fitted to the sphere bottoms within
+// kSupportBand of the lowest one is horizontal (twice: the set may change).
+SimTK::Rotation World::Impl::LevelSupport(SimTK::State& s, SimTK::Rotation R_WB) const {
+  constexpr double kSupportBand = 0.01;  // [m]
+  const MobilizedBody& root = matter.getMobilizedBody(mobods.front());
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<Eigen::Vector3d> p = SphereBottoms(s);
+    if (p.empty()) break;
+    double low = SimTK::Infinity;
+    for (const auto& x : p) low = std::min(low, x.z());
+    Eigen::MatrixXd A(0, 3);
+    Eigen::VectorXd z(0);
+    for (const auto& x : p) {
+      if (x.z() > low + kSupportBand) continue;
+      A.conservativeResize(A.rows() + 1, 3);
+      z.conservativeResize(z.size() + 1);
+      A.row(A.rows() - 1) << x.x(), x.y(), 1.0;
+      z(z.size() - 1) = x.z();
+    }
+    // A plane needs three points spread in both directions (two feet, four corners each).
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+    if (A.rows() < 3 || svd.singularValues()(2) < 1e-3) break;
+    const Eigen::Vector3d abc = A.colPivHouseholderQr().solve(z);
+    const SimTK::UnitVec3 n(-abc(0), -abc(1), 1.0);  // Fitted plane's normal.
+    const SimTK::Vec3 axis = n % SimTK::Vec3(0, 0, 1);
+    const double angle = std::asin(std::min(1.0, axis.norm()));
+    if (angle < 1e-9) break;
+    R_WB = SimTK::Rotation(angle, SimTK::UnitVec3(axis)) * R_WB;
+    root.setQToFitTransform(s, Transform(R_WB, ToVec3(spec.robot.base_position)));
+  }
+  return R_WB;
+}
+
+// Default stiff gains scaled by each joint's inertia at the initial posture, then overrides.
+void World::Impl::SetInitialGains() {
   const Eigen::MatrixXd H = model->MassMatrix();
   const int off = model->joint_velocity_offset();
   for (size_t j = 0; j < joints.size(); ++j) {
@@ -318,7 +341,6 @@ void World::Impl::SetInitialState() {
     commands.K[j] = g.K;
     commands.B[j] = g.B;
   }
-  initial_commands = commands;
 }
 
 World::World(const RobotDescription& robot, const WorldSpec& spec)
@@ -326,7 +348,7 @@ World::World(const RobotDescription& robot, const WorldSpec& spec)
 World::~World() = default;
 
 Recording World::Run(ControlHook* hook, const std::function<bool(double)>& progress) {
-  return impl_->Run(hook, progress);
+  return RunLoop(*impl_, hook, progress).Run();
 }
 const RobotDescription& World::robot() const { return impl_->robot; }
 const RobotModel& World::model() const { return *impl_->model; }

@@ -44,6 +44,7 @@ class World {
 
  private:
   struct Impl;
+  friend class RunLoop;  // One run of the world (engine/world/run_loop_internal.h).
   std::unique_ptr<Impl> impl_;
 };
 

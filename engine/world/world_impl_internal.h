@@ -1,5 +1,5 @@
 #pragma once
-// World's Simbody internals, shared by world.cc (building) and world_run.cc (running).
+// World's Simbody internals, shared by world.cc (building) and run_loop.cc (running).
 #include <Simbody.h>
 
 #include <memory>
@@ -48,12 +48,21 @@ struct World::Impl {
   SimTK::Transform X_B_imu;
 
   void BuildRobot();
+  SimTK::MobilizedBodyIndex AddBody(size_t b);  // Its mobilizer to the parent.
+  void AddContactSpheres(size_t b, SimTK::MobilizedBodyIndex index);
+  /// The joint's slot, servo, armature and stops.
+  void AddJoint(size_t b, SimTK::MobilizedBodyIndex index, std::vector<ServoJoint>& servo_joints);
   void BuildSurfaces();
   void ResolveTimeline();
   void SetInitialState();
+  /// Base pose (levelled and on the ground with ground_clearance) and velocity.
+  void PlaceFloatingBase(SimTK::State& s);
+  /// The bottoms of the contact spheres in the world at `s` (realized to Position here).
+  std::vector<Eigen::Vector3d> SphereBottoms(SimTK::State& s) const;
+  SimTK::Rotation LevelSupport(SimTK::State& s, SimTK::Rotation R_WB) const;
+  void SetInitialGains();
   /// Frame by name → (body index, X_BF); throws InputError at `where` when unknown.
   std::pair<int, Pose> ResolveFrame(const std::string& name, const SourceLocation& where) const;
-  Recording Run(ControlHook* hook, const std::function<bool(double)>& progress);
 };
 
 SimTK::Vec3 ToVec3(const Eigen::Vector3d& v);

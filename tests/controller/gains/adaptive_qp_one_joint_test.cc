@@ -45,23 +45,20 @@ class OneJointModel final : public RobotModel {
   Eigen::VectorXd generalized_velocity() const override { return qd_; }
   Eigen::VectorXd joint_q() const override { return q_; }
   Eigen::VectorXd joint_qd() const override { return qd_; }
-  Eigen::MatrixXd MassMatrix() const override { return Eigen::MatrixXd::Constant(1, 1, inertia_); }
-  Eigen::VectorXd Bias() const override { return Eigen::VectorXd::Constant(1, bias_); }
-  bool HasFrame(const std::string&) const override { return false; }
-  Eigen::Vector3d PointPosition(const std::string&, const Eigen::Vector3d& p) const override {
-    return p;
+  void CalcMassMatrix(Eigen::MatrixXd& H) const override { H.setConstant(1, 1, inertia_); }
+  void CalcBias(Eigen::VectorXd& c) const override { c.setConstant(1, bias_); }
+  FrameId FindFrame(const std::string&) const override { return {}; }
+  Eigen::Vector3d CalcPointPosition(FrameId, const Eigen::Vector3d& p) const override { return p; }
+  void CalcPointJacobian(FrameId, const Eigen::Vector3d&,
+                         Eigen::Ref<Eigen::MatrixXd> J) const override {
+    J.setZero();
   }
-  Eigen::MatrixXd PointJacobian(const std::string&, const Eigen::Vector3d&) const override {
-    return Eigen::MatrixXd::Zero(3, 1);
-  }
-  Eigen::Vector3d PointJdotV(const std::string&, const Eigen::Vector3d&) const override {
+  Eigen::Vector3d CalcPointJdotV(FrameId, const Eigen::Vector3d&) const override {
     return Eigen::Vector3d::Zero();
   }
-  Eigen::Matrix3d FrameRotation(const std::string&) const override {
-    return Eigen::Matrix3d::Identity();
-  }
+  Eigen::Matrix3d CalcFrameRotation(FrameId) const override { return Eigen::Matrix3d::Identity(); }
   Eigen::Vector3d Com() const override { return Eigen::Vector3d::Zero(); }
-  Eigen::MatrixXd ComJacobian() const override { return Eigen::MatrixXd::Zero(3, 1); }
+  void CalcComJacobian(Eigen::Ref<Eigen::MatrixXd> J) const override { J.setZero(); }
   Eigen::Vector3d ComJdotV() const override { return Eigen::Vector3d::Zero(); }
   Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd&, const std::string&,
                                           const Eigen::Vector3d& p,

@@ -59,39 +59,39 @@ class TwoLinkArm : public RobotModel {
   Eigen::VectorXd generalized_velocity() const override { return qd_; }
   Eigen::VectorXd joint_q() const override { return q_; }
   Eigen::VectorXd joint_qd() const override { return qd_; }
-  Eigen::MatrixXd MassMatrix() const override {
+  void CalcMassMatrix(Eigen::MatrixXd& H) const override {
     const double c2 = std::cos(q_(1));
-    Eigen::Matrix2d H;
+    H.resize(2, 2);
     H(0, 0) = I1 + I2 + m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * c2);
     H(0, 1) = H(1, 0) = I2 + m2 * (lc2 * lc2 + l1 * lc2 * c2);
     H(1, 1) = I2 + m2 * lc2 * lc2;
-    return H;
   }
-  Eigen::VectorXd Bias() const override {
+  void CalcBias(Eigen::VectorXd& c) const override {
     const double h = m2 * l1 * lc2 * std::sin(q_(1));
     const double c1 = std::cos(q_(0)), c12 = std::cos(q_(0) + q_(1));
-    return Eigen::Vector2d(-h * qd_(1) * qd_(1) - 2 * h * qd_(0) * qd_(1) +
-                               (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12,
-                           h * qd_(0) * qd_(0) + m2 * lc2 * g * c12);
+    c = Eigen::Vector2d(-h * qd_(1) * qd_(1) - 2 * h * qd_(0) * qd_(1) +
+                            (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12,
+                        h * qd_(0) * qd_(0) + m2 * lc2 * g * c12);
   }
-  bool HasFrame(const std::string& frame) const override { return frame == "tip"; }
-  Eigen::Vector3d PointPosition(const std::string&, const Eigen::Vector3d&) const override {
+  FrameId FindFrame(const std::string& frame) const override {
+    return frame == "tip" ? FrameId{0} : FrameId{};
+  }
+  Eigen::Vector3d CalcPointPosition(FrameId, const Eigen::Vector3d&) const override {
     const double a = q_(0), b = q_(0) + q_(1);
     return {l1 * std::cos(a) + l2 * std::cos(b), l1 * std::sin(a) + l2 * std::sin(b), 0.0};
   }
-  Eigen::MatrixXd PointJacobian(const std::string&, const Eigen::Vector3d&) const override {
-    return J3();
+  void CalcPointJacobian(FrameId, const Eigen::Vector3d&,
+                         Eigen::Ref<Eigen::MatrixXd> J) const override {
+    J = J3();
   }
-  Eigen::Vector3d PointJdotV(const std::string&, const Eigen::Vector3d&) const override {
+  Eigen::Vector3d CalcPointJdotV(FrameId, const Eigen::Vector3d&) const override {
     const double a = q_(0), b = q_(0) + q_(1), w1 = qd_(0), w12 = qd_(0) + qd_(1);
     return {-l1 * w1 * w1 * std::cos(a) - l2 * w12 * w12 * std::cos(b),
             -l1 * w1 * w1 * std::sin(a) - l2 * w12 * w12 * std::sin(b), 0.0};
   }
-  Eigen::Matrix3d FrameRotation(const std::string&) const override {
-    return Eigen::Matrix3d::Identity();
-  }
+  Eigen::Matrix3d CalcFrameRotation(FrameId) const override { return Eigen::Matrix3d::Identity(); }
   Eigen::Vector3d Com() const override { return Eigen::Vector3d::Zero(); }
-  Eigen::MatrixXd ComJacobian() const override { return Eigen::MatrixXd::Zero(3, 2); }
+  void CalcComJacobian(Eigen::Ref<Eigen::MatrixXd> J) const override { J.setZero(); }
   Eigen::Vector3d ComJdotV() const override { return Eigen::Vector3d::Zero(); }
   Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd&, const std::string&,
                                           const Eigen::Vector3d&,
