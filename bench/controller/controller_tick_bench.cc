@@ -7,10 +7,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "api/control_hook_factory.h"
 #include "bench/common/median.h"
+#include "bench/controller/tick_allocations.h"
+#include "controller/qp/qp.h"
+#include "controller/qp/qp_io.h"
 #include "ukemi/ukemi.h"
 
 namespace {
@@ -54,6 +60,68 @@ Figures Run(const std::string& scene, const std::string& strategy, const std::st
   return f;
 }
 
+/// Heap allocations per control tick of `strategy` on `scene`, by phase, after the first `warmup`
+/// ticks of each phase: median and max in all and inside the RobotModel queries, and the frame
+/// look-ups by name per tick.
+void PrintTickAllocations(const std::string& scene, const std::string& strategy, size_t warmup) {
+  ukemi::LoadOptions load;
+  load.strategy = strategy;
+  const ukemi::LoadedScene direct = ukemi::LoadScene(scene, load);
+  std::map<std::string, ukemi::bench::TickAllocations> by_phase;
+  ukemi::ControllerRegistry registry;
+  registry.Register("counted", [&](const ukemi::RobotModel& model, const ukemi::ControllerSpec&) {
+    return ukemi::bench::CountAllocations(
+        ukemi::MakeControlHook(*direct.scenario, model, ukemi::StandardRobotDirs()), &by_phase);
+  });
+  load = {};
+  load.sets.push_back("controller.external=counted");
+  ukemi::RunOptions options;
+  options.controllers = &registry;
+  const ukemi::RunResult r = ukemi::Simulate(ukemi::LoadScene(scene, load), options);
+  if (!r.simulated) {
+    fmt::print(stderr, "{}\n", r.messages);
+    std::exit(2);
+  }
+  fmt::print("\nheap allocations per control tick, {} (after {} ticks of each phase)\n", strategy,
+             warmup);
+  fmt::print("{:<10} {:>6} {:>12} {:>10} {:>12} {:>10} {:>14}\n", "phase", "ticks", "total med",
+             "total max", "model med", "model max", "FindFrame/tick");
+  for (const auto& [phase, a] : by_phase) {
+    if (a.total.size() <= warmup) continue;
+    std::vector<double> total(a.total.begin() + static_cast<long>(warmup), a.total.end());
+    std::vector<double> model(a.model.begin() + static_cast<long>(warmup), a.model.end());
+    std::vector<double> find(a.find_frame.begin() + static_cast<long>(warmup), a.find_frame.end());
+    fmt::print("{:<10} {:>6} {:>12} {:>10} {:>12} {:>10} {:>14}\n", phase, total.size(),
+               Median(total), *std::max_element(total.begin(), total.end()), Median(model),
+               *std::max_element(model.begin(), model.end()), Median(find));
+  }
+}
+
+/// The QP backends' own allocations per Solve on the dumped problems of tests/controller/qp/data,
+/// after one warm-up solve of each.
+void PrintQpAllocations() {
+  const std::string dir = std::string(UKEMI_SOURCE_DIR) + "/tests/controller/qp/data/";
+  fmt::print("\nheap allocations per QP solve (second solve of the same problem)\n");
+  for (const char* file :
+       {"front_fall_wbc_t0.945.qp", "front_fall_adaptive_t1.295.qp", "wall_push_fdqp_t0.930.qp"}) {
+    std::string error;
+    const std::optional<ukemi::qp::QpProblem> p = ukemi::qp::ReadQpProblem(dir + file, &error);
+    if (!p) {
+      fmt::print(stderr, "{}\n", error);
+      continue;
+    }
+    for (const std::string& backend : ukemi::qp::QpBackends()) {
+      auto solver = ukemi::qp::MakeQpSolver(backend);
+      solver->Solve(*p);
+      const std::uint64_t before = ukemi::bench::AllocationCount();
+      const ukemi::qp::QpResult result = solver->Solve(*p);
+      fmt::print("  {:<32} {:<16} {:>6} allocations\n", file, backend,
+                 ukemi::bench::AllocationCount() - before);
+      (void)result;
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,5 +143,7 @@ int main(int argc, char** argv) {
                "stiff / " + std::string(backend), Median(f.tick_median), Median(f.tick_max), Median(f.qp_median),
                Median(f.qp_max), Median(f.wall), Median(f.wall) / Median(none.wall), Median(f.controller));
   }
+  PrintTickAllocations(scene, "stiff", 20);
+  PrintQpAllocations();
   return 0;
 }
