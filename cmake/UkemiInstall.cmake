@@ -18,7 +18,8 @@ set(_ukemi_libs ukemi_builtin_controllers ukemi_report ukemi_expect ukemi_dsl
     ukemi_controller_detection ukemi_controller_landing ukemi_controller_singularity
     ukemi_controller_reshaping ukemi_controller_adaptive ukemi_controller_preview
     ukemi_controller_fdqp ukemi_controller_lmpc ukemi_controller_polytopes
-    ukemi_controller_qp ukemi_engine ukemi_engine_robot ukemi_engine_types)
+    ukemi_controller_qp ukemi_controller_geometry ukemi_engine ukemi_engine_robot
+    ukemi_engine_types)
 if(TARGET ukemi_render)
   list(APPEND _ukemi_libs ukemi_render)
 endif()

@@ -1,9 +1,9 @@
 # The fall controller (thesis chapters 2–4), one folder per stage of the pipeline:
-# qp/ (the one QP interface and its backends) → detection/ → landing/ → tasks/ + wbc/ →
+# geometry/ (convex hulls) and qp/ (the one QP interface and its backends) → detection/ → landing/ → tasks/ + wbc/ →
 # reshaping/ → polytopes/ + preview/ → the strategies. Nothing here includes Simbody: the robot is
 # a RobotModel.
 # polytopes/ and preview/ (chapter 4) feed the post-impact stage in fall/.
-foreach(part qp detection landing singularity gains tasks wbc reshaping polytopes preview fall)
+foreach(part geometry qp detection landing singularity gains tasks wbc reshaping polytopes preview fall)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

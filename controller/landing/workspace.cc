@@ -1,25 +1,18 @@
 #include "controller/landing/workspace.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
 
+#include "controller/geometry/hull_mesh.h"
+
 namespace ukemi::landing {
 
 namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point3 = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point3>;
-
-Eigen::Vector3d ToEigen(const Point3& p) { return {p.x(), p.y(), p.z()}; }
 
 struct Plane {
   Eigen::Vector3d n;
@@ -105,47 +98,36 @@ Polyhedron Hull(const std::vector<Eigen::Vector3d>& points, double relative_tole
     return out;
   }
 
-  std::vector<Point3> cgal_points;
-  cgal_points.reserve(points.size());
-  for (const auto& p : points) cgal_points.emplace_back(p.x(), p.y(), p.z());
-  Mesh mesh;
-  CGAL::convex_hull_3(cgal_points.begin(), cgal_points.end(), mesh);
-  if (mesh.number_of_faces() < 4) {
+  // The canonical mesh (vertices in lexicographic order): the polyhedron depends on the points
+  // only, not on CGAL's output order.
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "points as one 3 x n matrix");
+  const geometry::HullMesh mesh = geometry::ConvexHullMesh(Eigen::Map<const Eigen::Matrix3Xd>(
+      points.front().data(), 3, static_cast<Eigen::Index>(points.size())));
+  if (mesh.empty()) {
     st = WorkspaceStatus::kDegenerate;
     return out;
   }
 
-  out.vertices.reserve(mesh.number_of_vertices());
-  std::vector<std::size_t> index(mesh.number_of_vertices() + 1, 0);
+  out.vertices.reserve(static_cast<std::size_t>(mesh.vertices.cols()));
   Eigen::Vector3d g = Eigen::Vector3d::Zero();  // Vertex mean: strictly inside.
-  for (const auto v : mesh.vertices()) {
-    const auto i = static_cast<std::size_t>(v);
-    if (i >= index.size()) index.resize(i + 1, 0);
-    index[i] = out.vertices.size();
-    out.vertices.push_back(ToEigen(mesh.point(v)));
+  for (Eigen::Index i = 0; i < mesh.vertices.cols(); ++i) {
+    out.vertices.push_back(mesh.vertices.col(i));
     g += out.vertices.back();
   }
   if (edges) {
     edges->clear();
-    for (const auto e : mesh.edges()) {
-      edges->emplace_back(index[static_cast<std::size_t>(mesh.vertex(e, 0))],
-                          index[static_cast<std::size_t>(mesh.vertex(e, 1))]);
-    }
+    for (const auto& [i, j] : mesh.Edges())
+      edges->emplace_back(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
   }
   g /= static_cast<double>(out.vertices.size());
 
   std::vector<Plane> planes;
-  planes.reserve(mesh.number_of_faces());
+  planes.reserve(mesh.triangles.size());
   double volume = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (const auto f : mesh.faces()) {
-    Eigen::Vector3d tri[3];
-    int k = 0;
-    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      if (k < 3) tri[k] = ToEigen(mesh.point(v));
-      ++k;
-    }
-    if (k != 3) continue;  // convex_hull_3 triangulates; be safe anyway.
+  for (const std::array<int, 3>& t : mesh.triangles) {
+    Eigen::Vector3d tri[3] = {mesh.vertices.col(t[0]), mesh.vertices.col(t[1]),
+                              mesh.vertices.col(t[2])};
     Eigen::Vector3d n = (tri[1] - tri[0]).cross(tri[2] - tri[0]);
     // Tetrahedron (g, facet) with the facet's orientation made outward.
     if (n.dot(tri[0] - g) < 0.0) {

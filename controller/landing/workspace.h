@@ -6,7 +6,7 @@
 // model of the robot."
 //
 // Here, for one arm: the convex hull of sampled reachable wrist positions given in the torso
-// frame (CGAL::convex_hull_3, kept inside workspace.cc), stored as an H-representation
+// frame (geometry::ConvexHullMesh: CGAL's hull in canonical order), stored as an H-representation
 // A p ≤ b (one row per hull facet, unit outward normals) plus its vertices, then split by the
 // coronal plane {p : forward·p = 0} (through the torso origin): the front part is the hull of
 // the sampled points with forward·p ≥ 0 plus the points where the hull's edges cross the plane

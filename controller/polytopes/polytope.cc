@@ -1,9 +1,5 @@
 #include "controller/polytopes/polytope.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
-
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -16,10 +12,12 @@
 #include <string>
 #include <utility>
 
+#include "controller/geometry/hull_mesh.h"
 #include "controller/polytopes/polytope_internal.h"
 
-// Hulls (CGAL's convex_hull_3 and the degenerate cases), the H-representation, the friction
-// cone. The box image is in zonotope.cc, the intersection in intersect.cc.
+// Hulls (the canonical CGAL mesh of controller/geometry and the degenerate cases), the
+// H-representation, the friction cone. The box image is in zonotope.cc, the intersection in
+// intersect.cc.
 namespace ukemi::polytopes {
 
 namespace internal {
@@ -139,9 +137,6 @@ void SortVertices(Polytope& p) {
 namespace {
 
 using namespace internal;  // NOLINT(google-build-using-namespace): this module's own helpers.
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point3 = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point3>;
 
 Polytope Point(const Eigen::Vector3d& p) {
   Polytope out;
@@ -239,52 +234,17 @@ Polytope Polygon(const Eigen::Matrix3Xd& pts, const Eigen::Vector3d& m, const Ei
   return out;
 }
 
-// The 3-D hull (CGAL), its coplanar triangles merged into polygonal facets. Empty when CGAL
-// returns a flat mesh.
+// The 3-D hull (geometry's canonical CGAL mesh: vertices in lexicographic order, triangles as
+// sorted index triples, so that the polytope is the same bit for bit in every call and on every
+// thread), its coplanar triangles merged into polygonal facets. Empty when CGAL returns a flat
+// mesh.
 Polytope Solid(const Eigen::Matrix3Xd& pts, double extent, double tol) {
-  std::vector<Point3> cgal_points;
-  cgal_points.reserve(static_cast<std::size_t>(pts.cols()));
-  for (Eigen::Index i = 0; i < pts.cols(); ++i)
-    cgal_points.emplace_back(pts(0, i), pts(1, i), pts(2, i));
-  Mesh mesh;
-  CGAL::convex_hull_3(cgal_points.begin(), cgal_points.end(), mesh);
+  geometry::HullMesh mesh = geometry::ConvexHullMesh(pts);
   Polytope out;
-  if (mesh.number_of_faces() < 4) return out;
-
-  // convex_hull_3's output order varies from call to call on the same input (measured: the same
-  // 128 points give two vertex orders in five calls). Everything below is made to depend on the
-  // geometry only: vertices sorted lexicographically, triangles as sorted index triples. The
-  // polytope is then the same bit for bit in every call and on every thread.
-  std::vector<std::pair<Eigen::Vector3d, std::size_t>> found;
-  for (const auto v : mesh.vertices()) {
-    const Point3& p = mesh.point(v);
-    found.push_back({Eigen::Vector3d(p.x(), p.y(), p.z()), static_cast<std::size_t>(v)});
-  }
-  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-    return std::lexicographical_compare(a.first.data(), a.first.data() + 3, b.first.data(),
-                                        b.first.data() + 3);
-  });
-  std::vector<int> index(mesh.num_vertices(), -1);
-  out.vertices.resize(3, static_cast<Eigen::Index>(found.size()));
-  int nv = 0;
-  for (const auto& [p, v] : found) {
-    index[v] = nv;
-    out.vertices.col(nv++) = p;
-  }
+  if (mesh.empty()) return out;
+  out.vertices = std::move(mesh.vertices);
+  int nv = static_cast<int>(out.vertices.cols());
   const Eigen::Vector3d g = out.vertices.rowwise().mean();  // Strictly inside.
-  std::vector<std::array<int, 3>> triangles;
-  for (const auto f : mesh.faces()) {
-    std::array<int, 3> tri{};
-    int k = 0;
-    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      if (k < 3) tri[static_cast<std::size_t>(k)] = index[static_cast<std::size_t>(v)];
-      ++k;
-    }
-    if (k != 3) continue;  // convex_hull_3 triangulates; be safe anyway.
-    std::rotate(tri.begin(), std::min_element(tri.begin(), tri.end()), tri.end());
-    triangles.push_back(tri);
-  }
-  std::sort(triangles.begin(), triangles.end());
 
   // Groups of triangles in one plane: a triangle joins a group when its normal agrees and its
   // three vertices lie within tol × extent of the group's plane.
@@ -295,7 +255,7 @@ Polytope Solid(const Eigen::Matrix3Xd& pts, double extent, double tol) {
   };
   std::vector<Group> groups;
   const double eps = tol * extent;
-  for (const std::array<int, 3>& tri : triangles) {
+  for (const std::array<int, 3>& tri : mesh.triangles) {
     const Eigen::Vector3d a = out.vertices.col(tri[0]), b = out.vertices.col(tri[1]),
                           c = out.vertices.col(tri[2]);
     Eigen::Vector3d n = (b - a).cross(c - a);

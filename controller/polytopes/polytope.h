@@ -5,9 +5,10 @@
 // Pure geometry: no robot. The box image of a rank-3 map is built in closed form (a zonotope:
 // facets from pairs of generators, vertices from sign vectors, no hull), and its intersection
 // with halfspaces by clipping its faces and assembling the facets from the candidate planes
-// directly; CGAL::convex_hull_3 (private to polytope.cc) remains for ConvexHull itself and as
-// the fallback of both when the tolerance makes the direct construction inconsistent. Every
-// output is canonical: the same input gives the same polytope bit for bit in every call.
+// directly; CGAL::convex_hull_3 (geometry::ConvexHullMesh, in canonical order) remains for
+// ConvexHull itself and as the fallback of both when the tolerance makes the direct construction
+// inconsistent. Every output is canonical: the same input gives the same polytope bit for bit in
+// every call.
 //
 // Degenerate polytopes (affine dimension < 3, e.g. a limb at a singular configuration makes C
 // rank-deficient) are first-class: the dimension comes from the SVD of the centered points, the

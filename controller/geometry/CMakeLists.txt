@@ -1,0 +1,10 @@
+# Computational geometry shared by the controller's stages: the 3-D convex hull as a canonical
+# triangle mesh (CGAL::convex_hull_3, used by landing/ and polytopes/). CGAL stays private to
+# hull_mesh.cc.
+find_package(CGAL CONFIG REQUIRED)
+add_library(ukemi_controller_geometry STATIC
+  hull_mesh.cc
+)
+target_include_directories(ukemi_controller_geometry PUBLIC ${UKEMI_SOURCE_DIR})
+target_link_libraries(ukemi_controller_geometry PUBLIC Eigen3::Eigen
+                      PRIVATE ukemi_warnings CGAL::CGAL)
