@@ -9,4 +9,5 @@ add_library(ukemi_controller_detection STATIC
   impact_cues.cc
 )
 target_include_directories(ukemi_controller_detection PUBLIC ${UKEMI_SOURCE_DIR})
-target_link_libraries(ukemi_controller_detection PUBLIC Eigen3::Eigen PRIVATE ukemi_warnings)
+target_link_libraries(ukemi_controller_detection PUBLIC Eigen3::Eigen
+                      PRIVATE ukemi_controller_geometry ukemi_warnings)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "controller/geometry/monotone_chain.h"
+
 namespace ukemi::detection {
 
 namespace {
@@ -28,25 +30,9 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points, dou
       p.push_back(q);
     }
   }
-  const std::size_t n = p.size();
-  if (n <= 1) return p;
-  // Andrew's monotone chain: lower then upper hull, popping non-left turns (collinear too).
   // The turn test is scaled by the edge length so that `tol` is a distance.
-  auto right_or_straight = [&](const Eigen::Vector2d& o, const Eigen::Vector2d& a,
-                               const Eigen::Vector2d& b) {
-    return Cross(o, a, b) <= tol * (b - o).norm();
-  };
-  std::vector<Eigen::Vector2d> h(2 * n);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    while (k >= 2 && right_or_straight(h[k - 2], h[k - 1], p[i])) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = n - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && right_or_straight(h[k - 2], h[k - 1], p[i])) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);  // the last point is the first
+  std::vector<Eigen::Vector2d> h;
+  for (int i : geometry::MonotoneChain(p, 0.0, tol)) h.push_back(p[static_cast<std::size_t>(i)]);
   return h;
 }
 

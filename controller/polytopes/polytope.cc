@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "controller/geometry/hull_mesh.h"
+#include "controller/geometry/monotone_chain.h"
 #include "controller/polytopes/polytope_internal.h"
 
 // Hulls (the canonical CGAL mesh of controller/geometry and the degenerate cases), the
@@ -189,28 +190,7 @@ Polytope Polygon(const Eigen::Matrix3Xd& pts, const Eigen::Vector3d& m, const Ei
     const Eigen::Vector3d r = pts.col(i) - m;
     xy[static_cast<std::size_t>(i)] = {r.dot(u), r.dot(w)};
   }
-  std::vector<int> idx(static_cast<std::size_t>(n));
-  std::iota(idx.begin(), idx.end(), 0);
-  const auto at = [&](int i) -> const Eigen::Vector2d& { return xy[static_cast<std::size_t>(i)]; };
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return at(a).x() < at(b).x() || (at(a).x() == at(b).x() && at(a).y() < at(b).y());
-  });
-  const double area_tol = tol * extent * extent;
-  const auto cross = [&](int o, int a, int b) {
-    const Eigen::Vector2d oa = at(a) - at(o), ob = at(b) - at(o);
-    return oa.x() * ob.y() - oa.y() * ob.x();
-  };
-  std::vector<int> hull(2 * idx.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < idx.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], idx[i]) <= area_tol) --k;
-    hull[k++] = idx[i];
-  }
-  for (std::size_t i = idx.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], idx[i]) <= area_tol) --k;
-    hull[k++] = idx[i];
-  }
-  hull.resize(k > 0 ? k - 1 : 0);
+  const std::vector<int> hull = geometry::MonotoneChain(xy, tol * extent * extent, 0.0);
   if (hull.size() < 3) return Segment(pts, m, u, w, nrm);
 
   Polytope out;
