@@ -7,6 +7,8 @@ add_library(ukemi_report
   text_table.cc
   summary_json.cc
   timeseries_csv.cc
+  xml_escape.cc
+  junit_document.cc
   junit_xml.cc
   console_summary.cc
   compare_report.cc

@@ -1,8 +1,10 @@
 # The output writers on hand-built reports and recordings (report/): summary.json,
-# timeseries.csv, junit.xml, the console table, atomic writes.
+# timeseries.csv, junit.xml (the XML escaper, the JUnit writer), the console table, atomic writes.
 add_executable(report_tests
   summary_json_test.cc
   timeseries_csv_test.cc
+  xml_escape_test.cc
+  junit_document_test.cc
   junit_xml_test.cc
   atomic_write_test.cc
   console_summary_test.cc

@@ -1,5 +1,5 @@
-// junit.xml: well-formed (TinyXML parses it), escaped, one suite per scenario, one case per
-// expectation, failures with measured/limit and file:line.
+// junit.xml: well-formed (TinyXML parses it), escaped (xml_escape_test.cc), one suite per scenario,
+// one case per expectation, failures with measured/limit and file:line.
 #include "report/junit_xml.h"
 
 #include <gtest/gtest.h>
@@ -15,12 +15,6 @@ int CountChildren(const TiXmlElement* parent, const char* name) {
   for (const TiXmlElement* e = parent->FirstChildElement(name); e; e = e->NextSiblingElement(name))
     ++n;
   return n;
-}
-
-TEST(JunitXmlTest, EscapesMarkupAndControlCharacters) {
-  EXPECT_EQ(XmlEscape("a<b>&\"c\"'d'"), "a&lt;b&gt;&amp;&quot;c&quot;&apos;d&apos;");
-  EXPECT_EQ(XmlEscape("x\x01y\nz"), "x?y\nz");
-  EXPECT_EQ(XmlEscape("x\ny", true), "x&#10;y");
 }
 
 TEST(JunitXmlTest, OneSuitePerScenarioOneCasePerExpectation) {
@@ -69,7 +63,8 @@ TEST(JunitXmlTest, IncompleteRunAndInvalidInputAreErrors) {
   doc.Parse(xml.c_str());
   ASSERT_FALSE(doc.Error()) << doc.ErrorDesc();
   EXPECT_STREQ(doc.RootElement()->Attribute("errors"), "2");
-  const TiXmlElement* suite2 = doc.RootElement()->FirstChildElement("testsuite")->NextSiblingElement();
+  const TiXmlElement* suite2 =
+      doc.RootElement()->FirstChildElement("testsuite")->NextSiblingElement();
   const TiXmlElement* error = suite2->FirstChildElement("testcase")->FirstChildElement("error");
   ASSERT_NE(error, nullptr);
   EXPECT_NE(std::string(error->GetText()).find("<here>"), std::string::npos);
