@@ -75,15 +75,7 @@ std::optional<Value> OverrideApplier::ParseValue(const ClauseSpec& clause, int l
   const std::string padded = std::string(static_cast<size_t>(value_column - 1), ' ') + value;
   TokenCursor cursor(Lexer(padded, kFile, reporter_, line).Tokenize());
   if (cursor.LineHasInvalid()) return std::nullopt;
-  ValueParser values(cursor, reporter_);
-  std::optional<Value> v = values.Parse(clause.value);
-  if (!v) return std::nullopt;
-  if (!cursor.AtLineEnd()) {
-    reporter_.Error(cursor.Peek().where,
-                    "unexpected " + Describe(cursor.Peek()) + " after the value of '" + key + "'");
-    return std::nullopt;
-  }
-  return v;
+  return ValueParser(cursor, reporter_).ParseToLineEnd(clause.value, key);
 }
 
 Statement* OverrideApplier::FindTarget(const StatementSpec& spec, const Segment& selector) {

@@ -65,6 +65,17 @@ void ValueParser::Expected(const Token& got, const std::string& what, std::strin
   reporter_.Error(got.where, "expected " + what + ", got " + Describe(got), std::move(hint));
 }
 
+std::optional<Value> ValueParser::ParseToLineEnd(const ValueSpec& spec, const std::string& key) {
+  std::optional<Value> v = Parse(spec);
+  if (!v) return std::nullopt;
+  if (!cursor_.AtLineEnd()) {
+    reporter_.Error(cursor_.Peek().where,
+                    "unexpected " + Describe(cursor_.Peek()) + " after the value of '" + key + "'");
+    return std::nullopt;
+  }
+  return v;
+}
+
 std::optional<Value> ValueParser::Parse(const ValueSpec& spec) {
   switch (spec.type) {
     case ValueType::kFlag:

@@ -18,6 +18,9 @@ class ValueParser {
 
   /// Parses a value of `spec`; reports and returns nullopt on error.
   std::optional<Value> Parse(const ValueSpec& spec);
+  /// Parses a value of `spec` that must end the line (a `--set KEY=VALUE` or a `vary` value of
+  /// `key`); reports "unexpected ... after the value of 'key'" when something follows.
+  std::optional<Value> ParseToLineEnd(const ValueSpec& spec, const std::string& key);
   /// Whether `t` can begin a value of `spec` (picks between `at (x, y, z) m` and `at 1 s`).
   static bool CanStart(const ValueSpec& spec, const Token& t);
 

@@ -76,15 +76,7 @@ std::optional<Value> VaryResolver::ParseValue(const std::vector<Token>& tokens,
   end.kind = TokenKind::kEnd;
   line.push_back(end);
   TokenCursor cursor(std::move(line));
-  ValueParser values(cursor, reporter_);
-  std::optional<Value> v = values.Parse(spec);
-  if (!v) return std::nullopt;
-  if (!cursor.AtLineEnd()) {
-    reporter_.Error(cursor.Peek().where,
-                    "unexpected " + Describe(cursor.Peek()) + " after the value of '" + key + "'");
-    return std::nullopt;
-  }
-  return v;
+  return ValueParser(cursor, reporter_).ParseToLineEnd(spec, key);
 }
 
 std::optional<Variation> VaryResolver::ResolveOne(const VaryNode& node) {
