@@ -39,6 +39,24 @@ RobotCase Jvrc1() { return test::Jvrc1Kneeling(test::Jvrc1Urdf()); }
 using test::KneelingWorld;
 auto LandingPoints(const RobotCase& rc) { return test::KneelingPoints(rc); }
 
+// Eq. 3.26 from the model: τ = H q̈ + c − Σ_points J_pᵀ f_p, f_p = Σ λ_k u_k, with q̈ and λ
+// from the QP's solution x.
+Eigen::VectorXd ImpliedTorques(const RobotModel& m, const AdaptiveProblem& p,
+                               const Eigen::VectorXd& x) {
+  const Eigen::VectorXd qdd = x.head(m.nv());
+  const Eigen::VectorXd lambda = x.segment(p.lambda_offset(), p.num_lambda);
+  Eigen::VectorXd tau = m.MassMatrix() * qdd + m.Bias();
+  for (int k = 0; k < p.num_lambda; ++k) {
+    const size_t ku = static_cast<size_t>(k);
+    const std::string& f = p.generator_frames[ku];
+    const Eigen::Vector3d p_F =
+        m.FrameRotation(f).transpose() *
+        (p.generator_points[ku] - m.PointPosition(f, Eigen::Vector3d::Zero()));
+    tau -= m.PointJacobian(f, p_F).transpose() * (lambda(k) * p.generator_dirs[ku]);
+  }
+  return tau;
+}
+
 class KneelingAfterImpact : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
@@ -131,17 +149,9 @@ TEST_P(KneelingAfterImpact, SatisfiesEq326AndAgreesAcrossBackendsAndIpopt) {
   EXPECT_LE(qp::ConstraintViolation(p.qp, r.x), 1e-8);
   const AdaptiveGains a = AdaptiveQp::Decode(m, p, r.x);
 
-  // Eq. 3.26 from the model: τ = H q̈ + c − Σ_points J_pᵀ f_p, f_p = Σ λ_k u_k.
+  // Eq. 3.26 from the model.
   const Eigen::VectorXd qdd = r.x.head(nv);
-  Eigen::VectorXd tau = m.MassMatrix() * qdd + m.Bias();
-  for (int k = 0; k < p.num_lambda; ++k) {
-    const size_t ku = static_cast<size_t>(k);
-    const std::string& f = p.generator_frames[ku];
-    const Eigen::Vector3d p_F =
-        m.FrameRotation(f).transpose() *
-        (p.generator_points[ku] - m.PointPosition(f, Eigen::Vector3d::Zero()));
-    tau -= m.PointJacobian(f, p_F).transpose() * (a.lambda(k) * p.generator_dirs[ku]);
-  }
+  const Eigen::VectorXd tau = ImpliedTorques(m, p, r.x);
   const double scale = std::max(1.0, m.Bias().cwiseAbs().maxCoeff());
   EXPECT_LE(tau.head(off).cwiseAbs().maxCoeff(), 1e-8 * scale) << "floating base (Eq. 3.9)";
   const Eigen::VectorXd& effort = m.joint_effort();
@@ -235,17 +245,7 @@ TEST_P(KneelingAfterImpact, NonSelectedServoLawFixesTheirTorques) {
   auto gi = qp::MakeQpSolver("goldfarb_idnani");
   const qp::QpResult r = gi->Solve(p.qp);
   ASSERT_TRUE(r.ok()) << qp::ToString(r.status);
-  const Eigen::VectorXd qdd = r.x.head(m.nv());
-  Eigen::VectorXd tau = m.MassMatrix() * qdd + m.Bias();
-  const Eigen::VectorXd lambda = r.x.segment(p.lambda_offset(), p.num_lambda);
-  for (int k = 0; k < p.num_lambda; ++k) {
-    const size_t ku = static_cast<size_t>(k);
-    const std::string& f = p.generator_frames[ku];
-    const Eigen::Vector3d p_F =
-        m.FrameRotation(f).transpose() *
-        (p.generator_points[ku] - m.PointPosition(f, Eigen::Vector3d::Zero()));
-    tau -= m.PointJacobian(f, p_F).transpose() * (lambda(k) * p.generator_dirs[ku]);
-  }
+  const Eigen::VectorXd tau = ImpliedTorques(m, p, r.x);
   std::set<int> sel(selected.begin(), selected.end());
   int checked = 0;
   for (int j = 0; j < nj; ++j) {
