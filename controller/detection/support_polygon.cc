@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "controller/geometry/monotone_chain.h"
+#include "controller/geometry/segment.h"
 
 namespace ukemi::detection {
 
@@ -38,11 +39,7 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points, dou
 
 double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  if (len2 <= 0.0) return (p - a).norm();
-  const double s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
-  return (p - (a + s * ab)).norm();
+  return (p - geometry::ClosestPointOnSegment(a, b, p)).norm();
 }
 
 SupportPolygon::SupportPolygon(const std::vector<Eigen::Vector2d>& points)

@@ -3,21 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controller/geometry/segment.h"
+
 namespace ukemi::landing {
 
 namespace {
 
 double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
-}
-
-Eigen::Vector2d ClosestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                 const Eigen::Vector2d& p) {
-  const Eigen::Vector2d e = b - a;
-  const double l2 = e.squaredNorm();
-  if (l2 <= 0.0) return a;
-  const double t = std::clamp((p - a).dot(e) / l2, 0.0, 1.0);
-  return a + t * e;
 }
 
 }  // namespace
@@ -134,7 +127,7 @@ Eigen::Vector2d ClosestPointInConvexPolygon(const std::vector<Eigen::Vector2d>& 
   Eigen::Vector2d best = polygon[0];
   double best_d2 = (best - p).squaredNorm();
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d c = ClosestOnSegment(polygon[i], polygon[(i + 1) % n], p);
+    const Eigen::Vector2d c = geometry::ClosestPointOnSegment(polygon[i], polygon[(i + 1) % n], p);
     const double d2 = (c - p).squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;

@@ -1,6 +1,6 @@
-# Tests of controller/geometry: the canonical 3-D hull mesh and the 2-D monotone chain, on
-# hand-built and seeded random point sets.
-add_executable(geometry_tests hull_mesh_test.cc monotone_chain_test.cc)
+# Tests of controller/geometry: the canonical 3-D hull mesh, the 2-D monotone chain and the
+# closest point of a segment, on hand-built and seeded random point sets.
+add_executable(geometry_tests hull_mesh_test.cc monotone_chain_test.cc segment_test.cc)
 target_link_libraries(geometry_tests PRIVATE ukemi_controller_geometry ukemi_warnings
                       GTest::gtest_main)
 target_include_directories(geometry_tests PRIVATE ${UKEMI_SOURCE_DIR})
