@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -47,6 +48,28 @@ TEST(ConvexHull, CubeHRepresentationVolumeCentroid) {
   EXPECT_NEAR(h.MaxViolation({1.5, 1, 1}), 0.5, 1e-12);
   EXPECT_TRUE(h.ContainsSegment({0.1, 0.1, 0.1}, {0.9, 1.9, 2.9}));
   EXPECT_FALSE(h.ContainsSegment({0.1, 0.1, 0.1}, {0.9, 2.1, 2.9}));
+}
+
+TEST(ConvexHull, TheSamePolyhedronBitForBitForThePointsInAnyOrder) {
+  // The hull's mesh is canonical (geometry::ConvexHullMesh): its vertex mean, volume, centroid and
+  // facet rows do not depend on the order CGAL or the caller gives the points in.
+  std::mt19937 rng(4);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 300; ++i) pts.emplace_back(n(rng), 0.5 * n(rng), 0.2 + n(rng));
+  WorkspaceStatus st;
+  const Polyhedron first = ConvexHull(pts, &st);
+  ASSERT_EQ(st, WorkspaceStatus::kOk);
+  for (int trial = 0; trial < 6; ++trial) {
+    std::shuffle(pts.begin(), pts.end(), rng);
+    const Polyhedron again = ConvexHull(pts, &st);
+    ASSERT_EQ(st, WorkspaceStatus::kOk);
+    EXPECT_EQ(again.A, first.A) << "trial " << trial;
+    EXPECT_EQ(again.b, first.b) << "trial " << trial;
+    EXPECT_EQ(again.vertices, first.vertices) << "trial " << trial;
+    EXPECT_EQ(again.centroid, first.centroid) << "trial " << trial;
+    EXPECT_EQ(again.volume, first.volume) << "trial " << trial;
+  }
 }
 
 TEST(ConvexHull, DegenerateInputsGiveAStatus) {
