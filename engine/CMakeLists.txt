@@ -2,19 +2,24 @@
 # sensors, recorder) and the model interface the controller sees. Three libraries, so that only
 # what simulates links Simbody:
 #   ukemi_engine_types  the plain data: diagnostics and errors, RobotDescription, WorldSpec,
-#                       Recording, the RobotModel and ControlHook interfaces (no dependency)
+#                       Recording, the RobotModel and ControlHook interfaces, and the thread
+#                       pool (no dependency but threads)
 #   ukemi_engine_robot  URDF (urdfdom, TinyXML) and meshes (assimp) → RobotDescription
 #   ukemi_engine        the Simbody world and SimbodyRobotModel (links Simbody)
 # The controller links ukemi_engine_types only (tests/controller/link_test.sh checks it).
 add_library(ukemi_engine_types
   common/diagnostic.cc
   common/error.cc
+  common/thread_pool.cc
   model/robot_model.cc
   robot/robot_description.cc
   world/world_spec.cc
 )
 target_include_directories(ukemi_engine_types PUBLIC ${UKEMI_SOURCE_DIR})
-target_link_libraries(ukemi_engine_types PUBLIC Eigen3::Eigen PRIVATE ukemi_warnings)
+# Threads: the one thread pool (common/thread_pool.h: the preview's and the batch runs').
+find_package(Threads REQUIRED)
+target_link_libraries(ukemi_engine_types PUBLIC Eigen3::Eigen Threads::Threads
+                      PRIVATE ukemi_warnings)
 
 add_library(ukemi_engine_robot
   robot/urdf_loader.cc

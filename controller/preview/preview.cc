@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "controller/polytopes/limb_polytope.h"
-#include "controller/preview/thread_pool.h"
 #include "controller/qp/qp_io.h"
+#include "engine/common/thread_pool.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::preview {

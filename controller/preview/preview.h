@@ -14,7 +14,7 @@
 //
 // The model's dynamics (mass matrix, Jacobians) are read on the calling thread only; the
 // parallel parts work on copies, each contact with its own QP solver, so that the plan is the
-// same bit for bit with any number of threads (ThreadPool).
+// same bit for bit with any number of threads (engine/common/thread_pool.h).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -26,11 +26,10 @@
 
 namespace ukemi {
 class RobotModel;
+class ThreadPool;  // engine/common/thread_pool.h
 }
 
 namespace ukemi::preview {
-
-class ThreadPool;
 
 /// A limb in contact: its point, the joints whose torques bound its force (Eq. 4.7), the surface.
 struct PreviewContact {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "controller/polytopes/limb_polytope.h"
-#include "controller/preview/thread_pool.h"
 #include "controller/qp/qp.h"
+#include "engine/common/thread_pool.h"
 #include "engine/robot/urdf_loader.h"
 #include "engine/world/world.h"
 #include "tests/common/test_paths.h"
@@ -23,7 +23,7 @@ namespace {
 
 TEST(ThreadPool, RunsEveryIndexOnceWithAnyNumberOfThreads) {
   for (int threads : {1, 2, 4}) {
-    preview::ThreadPool pool(threads);
+    ThreadPool pool(threads);
     EXPECT_EQ(pool.threads(), threads);
     for (int round = 0; round < 50; ++round) {
       const int n = 1 + round % 7;
@@ -37,7 +37,7 @@ TEST(ThreadPool, RunsEveryIndexOnceWithAnyNumberOfThreads) {
 
 TEST(ThreadPool, RethrowsATasksExceptionAfterTheOthersRan) {
   for (int threads : {1, 3}) {
-    preview::ThreadPool pool(threads);
+    ThreadPool pool(threads);
     std::atomic<int> ran{0};
     EXPECT_THROW(pool.Run(6,
                           [&](int i) {

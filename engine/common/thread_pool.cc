@@ -1,8 +1,10 @@
-#include "controller/preview/thread_pool.h"
+#include "engine/common/thread_pool.h"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 
-namespace ukemi::preview {
+namespace ukemi {
 
 ThreadPool::ThreadPool(int threads) {
   for (int i = 1; i < std::max(threads, 1); ++i) workers_.emplace_back([this] { Work(); });
@@ -69,4 +71,44 @@ void ThreadPool::Run(int n, const std::function<void(int)>& f) {
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace ukemi::preview
+void ThreadPool::RunOrdered(size_t n, const std::function<void(size_t)>& work,
+                            const std::function<void(size_t)>& done) {
+  if (n > static_cast<size_t>(std::numeric_limits<int>::max()))
+    throw std::invalid_argument("ThreadPool::RunOrdered: too many items");
+  // The delivery state, apart from the pool's: which items are finished, the next one to hand
+  // to `done`, and whether a thread is handing them out (the others then leave it to it).
+  std::mutex mutex;
+  std::vector<char> finished(n, 0);
+  size_t next_done = 0;
+  bool delivering = false, failed = false;
+  Run(static_cast<int>(n), [&](int item) {
+    const size_t i = static_cast<size_t>(item);
+    try {
+      work(i);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      failed = true;
+      throw;
+    }
+    std::unique_lock<std::mutex> lock(mutex);
+    finished[i] = 1;
+    if (delivering) return;
+    delivering = true;
+    while (!failed && next_done < n && finished[next_done]) {
+      const size_t k = next_done++;
+      lock.unlock();
+      try {
+        done(k);
+      } catch (...) {
+        lock.lock();
+        failed = true;
+        delivering = false;
+        throw;
+      }
+      lock.lock();
+    }
+    delivering = false;
+  });
+}
+
+}  // namespace ukemi
