@@ -1,6 +1,7 @@
 # The public C++ API (include/ukemi/, docs/library.md): load a scenario, check it, simulate it
 # with a built-in strategy, an external controller or a caller's ControlHook, write the
-# standard outputs. The `ukemi` tool (cli/) is a client of it. Exported as ukemi::ukemi.
+# standard outputs and plots; compare strategies, run and merge sweeps, the 1-DoF gains. The
+# `ukemi` tool (cli/) is a client of it. Exported as ukemi::ukemi.
 # Strategy name → built-in controller (api/simulate.cc).
 add_library(ukemi_builtin_controllers control_hook_factory.cc)
 target_include_directories(ukemi_builtin_controllers PUBLIC ${UKEMI_SOURCE_DIR})
@@ -18,6 +19,17 @@ add_library(ukemi_api
   outputs.cc
   simulate.cc
   version.cc
+  exit_code.cc
+  parallel.cc
+  out_dirs.cc
+  strategies.cc
+  plots.cc
+  run_and_write.cc
+  check_scene.cc
+  compare.cc
+  sweep.cc
+  sweep_merge.cc
+  gains1d.cc
 )
 set_target_properties(ukemi_api PROPERTIES EXPORT_NAME ukemi)
 target_include_directories(ukemi_api PUBLIC
@@ -27,7 +39,8 @@ target_include_directories(ukemi_api PUBLIC
 target_compile_definitions(ukemi_api PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
 target_link_libraries(ukemi_api
   PUBLIC ukemi_report ukemi_expect ukemi_dsl ukemi_controller ukemi_engine
-  PRIVATE ukemi_builtin_controllers ukemi_warnings fmt::fmt)
+  PRIVATE ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_controller_gains ukemi_warnings
+    fmt::fmt nlohmann_json::nlohmann_json)
 if(TARGET ukemi_render)
   target_link_libraries(ukemi_api PRIVATE ukemi_render)
   target_compile_definitions(ukemi_api PRIVATE UKEMI_HAVE_RENDER=1)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <exception>
 
-#include "api/load_scene_internal.h"
 #include "dsl/parse.h"
 #include "engine/common/error.h"
 #include "ukemi/data_dirs.h"
@@ -30,6 +29,8 @@ ParseOptions ToParseOptions(const LoadOptions& options, std::vector<Diagnostic>&
     parse.overrides.emplace_back(set.substr(0, eq), set.substr(eq + 1));
   }
   parse.strategy = options.strategy;
+  parse.variations = options.variations;
+  parse.max_runs = options.max_runs;
   parse.search_dirs = options.robot_dirs;
   if (options.standard_robot_dirs)
     for (const std::string& dir : StandardRobotDirs()) parse.search_dirs.push_back(dir);
@@ -99,10 +100,6 @@ LoadedScene LoadSceneText(const std::string& text, const std::string& name,
               [&text, &name](const ParseOptions& p, DiagnosticList& diags) {
                 return ParseScenarioText(text, name, p, diags);
               });
-}
-
-LoadedScene LoadSceneWithParseOptions(const std::string& path, const ParseOptions& parse) {
-  return Load(path, parse, {}, FromFile(path));
 }
 
 }  // namespace ukemi

@@ -92,4 +92,6 @@ std::string FormatSummary(const RunResult& result, bool unicode) {
   return FormatConsoleSummary(result.report, unicode);
 }
 
+bool StdoutIsUnicodeTerminal() { return StdoutIsUtf8Terminal(); }
+
 }  // namespace ukemi

@@ -1,6 +1,6 @@
 #pragma once
 #include "cli/command_options.h"
-#include "engine/common/error.h"
+#include "ukemi/exit_code.h"
 
 namespace ukemi {
 

@@ -1,26 +1,43 @@
 #include "cli/command_options.h"
 
+#include <cmath>
 #include <cstdio>
-
-#include "cli/search_dirs.h"
+#include <exception>
 
 namespace ukemi {
 
-std::optional<ParseOptions> MakeParseOptions(const CommandOptions& options, std::string& error) {
-  ParseOptions parse;
+std::optional<LoadOptions> MakeLoadOptions(const CommandOptions& options, std::string& error) {
   for (const std::string& set : options.sets) {
     const size_t eq = set.find('=');
     if (eq == std::string::npos || eq == 0) {
       error = "--set expects KEY=VALUE, got '" + set + "'";
       return std::nullopt;
     }
-    parse.overrides.emplace_back(set.substr(0, eq), set.substr(eq + 1));
   }
-  parse.strategy = options.strategy;
-  parse.variations = options.variations;
-  parse.max_runs = options.max_runs;
-  parse.search_dirs = RobotSearchDirs();
-  return parse;
+  LoadOptions load;
+  load.sets = options.sets;
+  load.strategy = options.strategy;
+  load.variations = options.variations;
+  load.max_runs = options.max_runs;
+  return load;
+}
+
+std::optional<double> ParseTimeArgument(const std::string& text) {
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  std::string unit = text.substr(used);
+  while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+  if (unit == "ms")
+    value /= 1000.0;
+  else if (!unit.empty() && unit != "s")
+    return std::nullopt;
+  if (!std::isfinite(value) || value < 0) return std::nullopt;
+  return value;
 }
 
 void PrintToStderr(const std::string& text) {

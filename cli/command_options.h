@@ -1,12 +1,12 @@
 #pragma once
-// The flags of `ukemi run`, `check` and `compare` (docs/cli.md), as parsed by main.cc, and the
-// helpers the three commands share.
+// The flags of `ukemi run`, `check`, `compare`, `sweep` and `merge` (docs/cli.md), as parsed
+// by main.cc, and the helpers the commands share.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "dsl/parse.h"
+#include "ukemi/load_options.h"
 
 namespace ukemi {
 
@@ -29,9 +29,12 @@ struct CommandOptions {
   std::string metric = "imu_peak_mps2";  ///< --metric NAME (sweep, merge): the map's metric.
 };
 
-/// ParseOptions for these flags (overrides, strategy, RobotSearchDirs()). Returns nullopt and
-/// sets `error` for a --set without '=' or with an empty key.
-std::optional<ParseOptions> MakeParseOptions(const CommandOptions& options, std::string& error);
+/// LoadOptions for these flags (--set, --strategy, --vary, --max-runs; the standard robot
+/// folders). Returns nullopt and sets `error` for a --set without '=' or with an empty key.
+std::optional<LoadOptions> MakeLoadOptions(const CommandOptions& options, std::string& error);
+
+/// "0.8s", "800ms", "0.8" (seconds) → seconds; nullopt if malformed or negative.
+std::optional<double> ParseTimeArgument(const std::string& text);
 
 /// Prints `text` (already newline-terminated) to stderr, if not empty.
 void PrintToStderr(const std::string& text);

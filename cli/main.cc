@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <string>
 
-#include "controller/strategies.h"
 #include "cli/check_command.h"
 #include "cli/command_options.h"
 #include "cli/compare_command.h"
@@ -11,13 +10,15 @@
 #include "cli/merge_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
+#include "ukemi/exit_code.h"
+#include "ukemi/strategies.h"
 
 namespace {
 
 std::string StrategiesHelp() {
   std::string text = "Strategies:\n";
-  for (const std::string& s : ukemi::KnownStrategies())
-    text += "  " + ukemi::DescribeStrategy(s) + "\n";
+  for (const std::string& s : ukemi::StrategyNames())
+    text += "  " + ukemi::StrategyDescription(s) + "\n";
   return text;
 }
 
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--metric", merge.metric, "Metric of the map (default imu_peak_mps2)");
   merge_cmd->add_flag("-q,--quiet", merge.quiet, "Do not list the files written");
 
-  ukemi::Gains1dOptions gains1d;
+  ukemi::Gains1dProblem gains1d;
   CLI::App* gains1d_cmd = ukemi::AddGains1dCommand(app, gains1d);
 
   const std::string command = argc > 1 ? argv[1] : "";

@@ -1,66 +1,64 @@
 #include "cli/run_command.h"
 
-#include <cstdio>
-#include <exception>
-#include <filesystem>
 #include <fmt/format.h>
-#include <set>
 
-#include "cli/exit_status.h"
+#include <cstdio>
+
 #include "cli/interrupt.h"
-#include "cli/ordered_parallel.h"
-#include "cli/scene_runner.h"
-#include "plot/run_plots.h"
-#include "report/console_summary.h"
-#include "report/junit_xml.h"
-#include "report/slug.h"
+#include "cli/status_line.h"
+#include "ukemi/exit_code.h"
+#include "ukemi/loaded_scene.h"
+#include "ukemi/out_dirs.h"
+#include "ukemi/outputs.h"
+#include "ukemi/parallel.h"
+#include "ukemi/plots.h"
+#include "ukemi/simulate.h"
 
 namespace ukemi {
-namespace fs = std::filesystem;
 
 namespace {
 
-/// Output folder of each valid scene: DIR for a single scene, DIR/<slug> for several (slugs made
-/// unique with _2, _3, ... in command-line order).
-std::vector<std::string> OutDirs(const std::vector<ParsedScene>& parsed, const std::string& out) {
-  std::vector<std::string> dirs(parsed.size());
-  std::set<std::string> used;
-  for (size_t i = 0; i < parsed.size(); ++i) {
-    if (!parsed[i].scenario) continue;
-    const std::string base = Slugify(parsed[i].scenario->name);
-    std::string slug = base;
-    for (int k = 2; used.count(slug) != 0; ++k) slug = base + "_" + std::to_string(k);
-    used.insert(slug);
-    if (parsed.size() == 1 && !out.empty())
-      dirs[i] = out;
-    else
-      dirs[i] = (fs::path(out.empty() ? "results" : out) / slug).string();
-  }
-  return dirs;
-}
+/// One scene's result and where its outputs went.
+struct Outcome {
+  RunResult result;
+  std::string out_dir;  ///< Empty when nothing was written.
+};
 
-/// `--plots`: the standard set into the run's output folder (plot/run_plots.h), then frees
-/// the recording. A plot that cannot be written is a runtime failure (exit code 3).
-void WritePlots(SceneOutcome& o) {
-  if (o.recording && o.robot && !o.out_dir.empty()) {
-    try {
-      WriteRunPlots(o.out_dir, *o.recording, *o.robot);
-    } catch (const std::exception& e) {
-      o.messages += fmt::format("error: cannot write the plots: {}\n", e.what());
-      o.code = WorseExitCode(o.code, ExitCode::kRuntimeFailure);
+/// Simulates a valid scene as run `index` of `status`, writes its outputs (and with `plots`
+/// its plots; one that cannot be written is a runtime failure, exit code 3), then frees the
+/// recording: only the report is kept for the table and --junit.
+Outcome RunOne(const LoadedScene& scene, size_t index, const OutputOptions& outputs, bool plots,
+               StatusLine& status) {
+  Outcome o;
+  status.RunStarted(index, scene.scenario->name, scene.scenario->world.sim.duration_s);
+  RunOptions options;
+  options.progress = [&status, index](double t) { return status.RunAdvanced(index, t); };
+  o.result = Simulate(scene, options);
+  status.RunEnded(index);
+  RunResult& r = o.result;
+  if (r.simulated) {
+    const OutputStatus written = WriteOutputs(r, outputs);
+    r.messages += written.messages;
+    if (!written.ok) r.code = WorseExitCode(r.code, ExitCode::kRuntimeFailure);
+    o.out_dir = written.out_dir;
+    if (plots && !o.out_dir.empty()) {
+      const PlotStatus plotted = WritePlots(r, o.out_dir);
+      r.messages += plotted.messages;
+      if (!plotted.ok) r.code = WorseExitCode(r.code, ExitCode::kRuntimeFailure);
     }
   }
-  o.recording.reset();
-  o.robot.reset();
-  o.scenario.reset();
+  r.recording = Recording{};
+  r.robot.reset();
+  r.scenario.reset();
+  return o;
 }
 
 }  // namespace
 
 ExitCode RunCommand(const CommandOptions& options) {
   std::string error;
-  const std::optional<ParseOptions> parse = MakeParseOptions(options, error);
-  if (!parse) {
+  const std::optional<LoadOptions> load = MakeLoadOptions(options, error);
+  if (!load) {
     PrintUsageError(error);
     return ExitCode::kInvalidInput;
   }
@@ -79,57 +77,54 @@ ExitCode RunCommand(const CommandOptions& options) {
   }
   InstallInterruptHandler();
 
-  std::vector<ParsedScene> parsed;
+  std::vector<LoadedScene> scenes;
   int valid = 0;
   for (const std::string& path : options.scenes) {
-    parsed.push_back(ParseScene(path, *parse));
-    valid += parsed.back().scenario ? 1 : 0;
+    scenes.push_back(LoadScene(path, *load));
+    valid += scenes.back().ok() ? 1 : 0;
   }
-  const std::vector<std::string> dirs = OutDirs(parsed, options.out);
-  ProgressBar progress(!options.quiet && ProgressBar::StderrIsTerminal(), valid);
-  const bool unicode = StdoutIsUtf8Terminal();
+  const std::vector<std::string> dirs = SceneOutDirs(scenes, options.out);
+  StatusLine status(!options.quiet && StatusLine::StderrIsTerminal());
+  status.RunsPlanned(static_cast<size_t>(valid));
+  const bool unicode = StdoutIsUnicodeTerminal();
 
-  std::vector<SceneOutcome> outcomes(parsed.size());
+  std::vector<Outcome> outcomes(scenes.size());
   ExitCode code = ExitCode::kOk;
-  RunOrdered(
-      parsed.size(), options.jobs,
+  RunInOrder(
+      scenes.size(), options.jobs,
       [&](size_t i) {
-        if (!parsed[i].scenario) {
-          outcomes[i] = InvalidSceneOutcome(parsed[i]);
+        const LoadedScene& scene = scenes[i];
+        if (!scene.ok()) {
+          outcomes[i].result = Simulate(scene);  // The invalid input's result, at once.
         } else if (InterruptRequested()) {
-          outcomes[i].code = ExitCode::kInterrupted;
-          outcomes[i].report.file = parsed[i].path;
-          outcomes[i].report.scenario = parsed[i].scenario->name;
-          outcomes[i].messages = parsed[i].path + ": not run (interrupted)\n";
+          RunResult& r = outcomes[i].result;
+          r.code = ExitCode::kInterrupted;
+          r.report.file = scene.path;
+          r.report.scenario = scene.scenario->name;
+          r.messages = scene.path + ": not run (interrupted)\n";
         } else {
-          SceneRunSettings settings;
-          settings.out_dir = dirs[i];
-          settings.video_path = options.video;
-          settings.snapshot_times_s = snapshots;
-          settings.keep_recording = options.plots;
-          outcomes[i] = RunScene(parsed[i], settings, progress);
-          if (options.plots) WritePlots(outcomes[i]);
+          outcomes[i] = RunOne(scene, i, OutputOptions{dirs[i], options.video, snapshots},
+                               options.plots, status);
         }
       },
       [&](size_t i) {
-        const SceneOutcome& o = outcomes[i];
-        code = WorseExitCode(code, o.code);
-        progress.PrintAbove([&] {
-          PrintToStderr(o.messages);
-          if (o.simulated && (!options.quiet || o.code != ExitCode::kOk)) {
-            std::fputs(FormatConsoleSummary(o.report, unicode).c_str(), stdout);
+        const Outcome& o = outcomes[i];
+        code = WorseExitCode(code, o.result.code);
+        status.PrintAbove([&] {
+          PrintToStderr(o.result.messages);
+          if (o.result.simulated && (!options.quiet || o.result.code != ExitCode::kOk)) {
+            std::fputs(FormatSummary(o.result, unicode).c_str(), stdout);
             if (!o.out_dir.empty()) std::printf("  outputs: %s\n", o.out_dir.c_str());
           }
         });
       });
+  status.Close();
 
   if (!options.junit.empty()) {
     std::vector<RunReport> reports;
-    for (const SceneOutcome& o : outcomes) reports.push_back(o.report);
-    try {
-      WriteJunitXml(options.junit, reports);
-    } catch (const std::exception& e) {
-      PrintToStderr(fmt::format("error: cannot write {}: {}\n", options.junit, e.what()));
+    for (const Outcome& o : outcomes) reports.push_back(o.result.report);
+    if (!WriteJunit(options.junit, reports, error)) {
+      PrintToStderr(fmt::format("error: cannot write {}: {}\n", options.junit, error));
       code = WorseExitCode(code, ExitCode::kRuntimeFailure);
     }
   }

@@ -13,13 +13,14 @@ set(UKEMI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ukemi)
 set(UKEMI_INSTALL_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/ukemi)
 
 # The libraries behind ukemi::ukemi, exported as ukemi::<name without the ukemi_ prefix>.
-set(_ukemi_libs ukemi_builtin_controllers ukemi_report ukemi_expect ukemi_dsl
+set(_ukemi_libs ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_image ukemi_report
+    ukemi_expect ukemi_dsl
     ukemi_controller ukemi_controller_fall ukemi_controller_wbc ukemi_controller_tasks
     ukemi_controller_detection ukemi_controller_landing ukemi_controller_singularity
     ukemi_controller_reshaping ukemi_controller_adaptive ukemi_controller_preview
     ukemi_controller_fdqp ukemi_controller_lmpc ukemi_controller_polytopes
-    ukemi_controller_qp ukemi_controller_geometry ukemi_engine ukemi_engine_robot
-    ukemi_engine_types)
+    ukemi_controller_gains ukemi_controller_qp ukemi_controller_geometry ukemi_engine
+    ukemi_engine_robot ukemi_engine_types)
 if(TARGET ukemi_render)
   list(APPEND _ukemi_libs ukemi_render)
 endif()
@@ -131,7 +132,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(_ukemi_dev_depends "libeigen3-dev, liburdfdom-dev, libassimp-dev, libtinyxml-dev, nlohmann-json3-dev, libfmt-dev, pkg-config, libcgal-dev, libalglib-dev")
+set(_ukemi_dev_depends "libeigen3-dev, liburdfdom-dev, libassimp-dev, libtinyxml-dev, nlohmann-json3-dev, libfmt-dev, pkg-config, libcgal-dev, libalglib-dev, coinor-libipopt-dev, zlib1g-dev")
 if(TARGET ukemi_render)
   string(APPEND _ukemi_dev_depends ", libegl-dev, libgl-dev")
 endif()

@@ -1,6 +1,7 @@
 #pragma once
 // How ukemi::LoadScene reads a scenario: the `--set` overrides, a `--strategy` replacement and
 // the folders searched for robots and includes (docs/library.md).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,11 @@ struct LoadOptions {
   std::vector<std::string> robot_dirs;
   /// Then the standard folders, StandardRobotDirs() (data_dirs.h).
   bool standard_robot_dirs = true;
+  /// `--vary 'KEY from A to B step S'`: more sweep dimensions after the file's `vary` lines;
+  /// errors point into the pseudo-file `--vary` (line N: the N-th).
+  std::vector<std::string> variations;
+  /// A scenario whose `vary` lines make more runs than this is invalid (`--max-runs`).
+  std::uint64_t max_runs = 1000000;
 };
 
 }  // namespace ukemi

@@ -37,4 +37,8 @@ bool WriteJunit(const std::string& path, const std::vector<RunReport>& reports, 
 /// `unicode`: ✓/✗ marks; otherwise PASS/FAIL.
 std::string FormatSummary(const RunResult& result, bool unicode = false);
 
+/// Whether stdout is a terminal whose locale (LC_ALL, LC_CTYPE, LANG) is UTF-8: the `unicode`
+/// argument of FormatSummary that `ukemi run` passes.
+bool StdoutIsUnicodeTerminal();
+
 }  // namespace ukemi

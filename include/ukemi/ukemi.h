@@ -1,14 +1,26 @@
 #pragma once
 // ukemi as a library (docs/library.md): load a scenario, run it with a built-in strategy or
-// your own ControlHook, read the expectation results and metrics, write the standard outputs.
+// your own ControlHook, read the expectation results and metrics, write the standard outputs
+// and plots; compare strategies, run and merge sweeps, and the 1-DoF gains analysis.
 #include "engine/model/robot_model.h"
 #include "engine/world/control_hook.h"
+#include "ukemi/check_scene.h"
+#include "ukemi/compare.h"
 #include "ukemi/controller_registry.h"
 #include "ukemi/data_dirs.h"
+#include "ukemi/exit_code.h"
+#include "ukemi/gains1d.h"
 #include "ukemi/load_options.h"
 #include "ukemi/loaded_scene.h"
+#include "ukemi/out_dirs.h"
 #include "ukemi/outputs.h"
+#include "ukemi/parallel.h"
+#include "ukemi/plots.h"
+#include "ukemi/run_observer.h"
 #include "ukemi/run_options.h"
 #include "ukemi/run_result.h"
 #include "ukemi/simulate.h"
+#include "ukemi/strategies.h"
+#include "ukemi/sweep.h"
+#include "ukemi/sweep_merge.h"
 #include "ukemi/version.h"

@@ -1,4 +1,4 @@
-#include "cli/exit_status.h"
+#include "ukemi/exit_code.h"
 
 namespace ukemi {
 namespace {

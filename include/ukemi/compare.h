@@ -1,0 +1,71 @@
+#pragma once
+// One scenario under several strategies, side by side (`ukemi compare`, docs/cli.md): each
+// strategy's run with its standard outputs in OUT/<strategy>/, then, on request, the table,
+// OUT/compare.json, the plots overlaying the strategies and the side-by-side video.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/common/error.h"
+#include "ukemi/load_options.h"
+#include "ukemi/outputs.h"
+#include "ukemi/plots.h"
+#include "ukemi/run_observer.h"
+#include "ukemi/run_result.h"
+
+namespace ukemi {
+
+struct CompareOptions {
+  /// How the scene is read; `strategy` is replaced by each of `strategies` in turn.
+  LoadOptions load;
+  std::vector<std::string> strategies;  ///< At least one; built-in names or "external".
+  /// Receives OUT/<Slugify(strategy)>/ per run and compare.json; empty: DefaultOutDir() of the
+  /// scenario name (the file's stem when no run's scenario is valid).
+  std::string out_dir;
+  int jobs = 1;  ///< Strategies simulated at once (RunInOrder, parallel.h).
+  /// Sees each simulation (index: the strategy's position); may stop them. Not owned; null:
+  /// none.
+  RunObserver* observer = nullptr;
+  /// Called once per strategy in order, as soon as its run and those before it have ended and
+  /// written their outputs, one call at a time (RunInOrder's `done`).
+  std::function<void(size_t index, const RunResult& run)> on_run;
+};
+
+/// The runs of a comparison, in strategy order.
+struct Comparison {
+  ExitCode code = ExitCode::kOk;  ///< The worst of the runs' codes (WorseExitCode).
+  std::string out_dir;            ///< Where compare.json and the overlays go.
+  std::vector<std::string> strategies;
+  /// One per strategy. A simulated run keeps its recording, robot and scenario (the table's
+  /// knee stop, the plots, the video); its `messages` include output warnings and errors.
+  /// A run not started after RunObserver::StopRequested() has code kInterrupted and the message
+  /// "STRATEGY: not run (interrupted)".
+  std::vector<RunResult> runs;
+  std::vector<std::string> run_dirs;  ///< Each run's output folder; "" when none was written.
+};
+
+/// Loads the scene once per strategy and simulates each run, writing its summary.json,
+/// timeseries.csv and junit.xml. Never throws for bad input: an invalid scene gives runs with
+/// kInvalidInput and their diagnostics. Empty `strategies`: an empty comparison.
+Comparison Compare(const std::string& scene_path, const CompareOptions& options);
+
+/// The first run's scenario name on a line, then the table of `ukemi compare`: a column per
+/// strategy, rows IMU peak, its z part, knee stop hit, joint limit hits, torque ratio, first
+/// impact, rest time, passed.
+std::string FormatComparison(const Comparison& comparison);
+
+/// Writes OUT/compare.json ({"scenario", "file", "runs": [{"strategy", "out", "passed",
+/// "complete", "metrics"}]}, docs/outputs.md). messages: "error: cannot write compare.json: ...".
+OutputStatus WriteComparisonJson(const Comparison& comparison);
+
+/// Each simulated run's plots into its folder (WritePlots), then the overlays into OUT:
+/// plot_knee.png, plot_imu_z.png and, for a strategy "adaptive", its gains and torques.
+/// `files`: the overlays written.
+PlotStatus WriteComparisonPlots(const Comparison& comparison);
+
+/// Renders the simulated runs side by side into an MP4 at `path`. A video that cannot be made
+/// (no EGL device, no ffmpeg, a build without the renderer) is a warning in `messages`.
+OutputStatus RenderComparison(const Comparison& comparison, const std::string& path);
+
+}  // namespace ukemi

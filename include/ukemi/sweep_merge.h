@@ -1,0 +1,34 @@
+#pragma once
+// The files of a finished sweep (`ukemi merge`, docs/outputs.md "Sweeps"), from the run folders
+// of one or more output folders (its shards): sweep.csv, sweep.json, junit.xml and the PNG maps
+// of one or two varied keys, and the push boundaries of a sweep over a push's magnitude.
+#include <string>
+#include <vector>
+
+#include "engine/common/error.h"
+
+namespace ukemi {
+
+struct MergeResult {
+  /// kOk: every run passed; kExpectationFailed or another run's code; kInvalidInput (see
+  /// `error`, or the sweep is incomplete); kRuntimeFailure: a file could not be written.
+  ExitCode code = ExitCode::kOk;
+  /// Nothing merged: no run found, a malformed run.json, runs of different sweeps, or an
+  /// unknown metric (the sentence lists the metrics).
+  std::string error;
+  /// "sweep 'NAME': 8 of 8 runs, 6 passed, 2 failed", then a line per push boundary
+  /// ("  push 1 toward 90 deg: passed up to 150 N, failed from 200 N"), each ending in '\n'.
+  std::string summary;
+  std::string out_dir;
+  std::vector<std::string> files;  ///< Written into out_dir, in order.
+  /// After the summary: "error: the sweep is incomplete: ..." with the missing runs and a hint,
+  /// or (no summary then) "error: cannot write the sweep outputs: ...".
+  std::string messages;
+};
+
+/// Merges the runs found in `dirs` into `out`. `metric` names the summary.json metric of the
+/// map (e.g. "imu_peak_mps2"). Never throws.
+MergeResult MergeSweep(const std::vector<std::string>& dirs, const std::string& out,
+                       const std::string& metric);
+
+}  // namespace ukemi
