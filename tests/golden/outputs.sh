@@ -4,6 +4,7 @@
 # taken out, and compares two such captures run by run.
 #
 #   tests/golden/outputs.sh capture UKEMI_BIN DIR [SCENE...]   # default: every scenes/*.fall
+#                                      (SCENE paths from the checkout's root)
 #   tests/golden/outputs.sh compare DIR_BEFORE DIR_AFTER
 #
 # Timing fields (they differ between two runs of the same binary): in summary.json every key
@@ -47,14 +48,17 @@ run_one() {  # BIN DIR SCENE STRATEGY
 case "${1:-}" in
   capture)
     [ $# -ge 3 ] || { echo "usage: $0 capture UKEMI_BIN DIR [SCENE...]" >&2; exit 2; }
-    bin=$(realpath "$2") dir=$3
+    bin=$(realpath "$2") dir=$(realpath -m "$3")
     shift 3
     scenes=("$@")
-    ((${#scenes[@]})) || scenes=("$root"/scenes/*.fall)
     mkdir -p "$dir"
+    # Scenes by their path from the checkout's root (summary.json keeps the path as given), so
+    # that captures made in two checkouts compare equal.
+    cd "$root"
+    ((${#scenes[@]})) || scenes=(scenes/*.fall)
     export -f run_one normalize_summary normalize_csv
     for s in "${scenes[@]}"; do
-      for st in "${STRATEGIES[@]}"; do printf '%s\0%s\0' "$(realpath "$s")" "$st"; done
+      for st in "${STRATEGIES[@]}"; do printf '%s\0%s\0' "$s" "$st"; done
     done | xargs -0 -n 2 -P "$JOBS" bash -c 'run_one "$0" "$1" "$2" "$3"' "$bin" "$dir"
     ;;
   compare)
