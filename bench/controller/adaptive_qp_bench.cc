@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/solve_stats.h"
 #include "controller/gains/adaptive_qp.h"
 #include "controller/qp/qp.h"
 #include "engine/model/robot_model.h"
@@ -74,25 +75,12 @@ const Scene& TheScene() {
 void BM_Solve(benchmark::State& state, const std::string& backend) {
   const qp::QpProblem& p = TheScene().problem.qp;
   auto solver = qp::MakeQpSolver(backend);
-  std::vector<double> times_us;
-  long iterations = 0, solves = 0, failures = 0;
+  bench::SolveStats stats;
   for (auto _ : state) {
     solver->Reset();
-    const auto start = std::chrono::steady_clock::now();
-    qp::QpResult r = solver->Solve(p);
-    const auto stop = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(r.x.data());
-    times_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-    iterations += r.iterations;
-    failures += !r.ok();
-    ++solves;
+    stats.Solve(*solver, p);
   }
-  std::sort(times_us.begin(), times_us.end());
-  state.counters["median_us"] = times_us[times_us.size() / 2];
-  state.counters["p90_us"] = times_us[times_us.size() * 9 / 10];
-  state.counters["max_us"] = times_us.back();
-  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(solves);
-  state.counters["failures"] = static_cast<double>(failures);
+  stats.Report(state);
   state.counters["variables"] = p.num_variables();
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/solve_stats.h"
 #include "controller/preview/force_distribution.h"
 #include "controller/preview/lmpc.h"
 #include "tests/common/force_sets.h"
@@ -124,9 +125,5 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMicrosecond);
     }
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return ukemi::bench::RunBenchmarks(argc, argv);
 }

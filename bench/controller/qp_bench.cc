@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/solve_stats.h"
 #include "controller/qp/qp.h"
 #include "controller/qp/qp_io.h"
 #include "tests/controller/qp/qp_fixtures.h"
@@ -22,34 +23,16 @@
 namespace ukemi::qp {
 namespace {
 
-void Report(benchmark::State& state, std::vector<double>& times_us, long iterations, long solves,
-            long failures) {
-  if (times_us.empty()) return;
-  std::sort(times_us.begin(), times_us.end());
-  state.counters["median_us"] = times_us[times_us.size() / 2];
-  state.counters["p90_us"] = times_us[times_us.size() * 9 / 10];
-  state.counters["iterations"] = static_cast<double>(iterations) / solves;
-  state.counters["failures"] = static_cast<double>(failures);
-}
-
 void Run(benchmark::State& state, const std::string& backend,
          const std::vector<QpProblem>& problems, bool warm) {
   auto solver = MakeQpSolver(backend);
-  std::vector<double> times_us;
-  long iterations = 0, solves = 0, failures = 0;
+  bench::SolveStats stats;
   size_t i = 0;
   // Back and forth through the sequence, so that consecutive problems stay close.
   int direction = 1;
   for (auto _ : state) {
     if (!warm) solver->Reset();
-    const auto start = std::chrono::steady_clock::now();
-    QpResult r = solver->Solve(problems[i]);
-    const auto stop = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(r.x.data());
-    times_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-    iterations += r.iterations;
-    failures += !r.ok();
-    ++solves;
+    stats.Solve(*solver, problems[i]);
     if (problems.size() > 1) {
       if ((direction > 0 && i + 1 == problems.size()) || (direction < 0 && i == 0)) {
         direction = -direction;
@@ -57,7 +40,7 @@ void Run(benchmark::State& state, const std::string& backend,
       i += direction;
     }
   }
-  Report(state, times_us, iterations, solves, failures);
+  stats.Report(state);
 }
 
 std::vector<QpProblem> ControllerShapeSequence(const testing::RandomShape& shape, bool change_h) {
@@ -129,9 +112,5 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMicrosecond);
     }
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return ukemi::bench::RunBenchmarks(argc, argv);
 }
