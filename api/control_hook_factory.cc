@@ -59,27 +59,27 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
             " beside " + scenario.world.robot.urdf_path,
         "docs/robots.md says what it holds; robots/hrp4like/fall_controller.txt is an example");
   fall::FallControllerConfig config;
-  config.gains = *gains;
-  config.detector = spec.detect_rule;
-  config.detector_threshold = spec.detect_threshold;
+  config.compliance.gains = *gains;
+  config.detection.detector = spec.detect_rule;
+  config.detection.detector_threshold = spec.detect_threshold;
   if (spec.detect_rule == "freefall")  // The detector takes a fraction of g.
-    config.detector_threshold = spec.detect_threshold / scenario.world.sim.gravity;
+    config.detection.detector_threshold = spec.detect_threshold / scenario.world.sim.gravity;
   config.qp_backend = spec.qp_backend;
   config.gravity = Eigen::Vector3d(0, 0, -scenario.world.sim.gravity);
   config.period_s = spec.period_s;
-  config.landing_search = spec.landing_search;
-  config.preview_horizon = spec.mpc_horizon;
-  config.preview_step_s = spec.mpc_step_s;
-  config.preview_replan_ticks = spec.mpc_replan_ticks;
-  config.preview_threads = spec.mpc_threads;
-  config.limit_horizon_s = spec.limit_horizon_s;
-  config.gain_rate_weight = spec.gain_rate_weight;
-  config.raised_aim_height = spec.pull_up_m;
+  config.reshaping.landing_search = spec.landing_search;
+  config.preview.horizon = spec.mpc_horizon;
+  config.preview.step_s = spec.mpc_step_s;
+  config.preview.replan_ticks = spec.mpc_replan_ticks;
+  config.preview.threads = spec.mpc_threads;
+  config.compliance.limit_horizon_s = spec.limit_horizon_s;
+  config.compliance.gain_rate_weight = spec.gain_rate_weight;
+  config.reshaping.raised_aim_height = spec.pull_up_m;
   for (const auto& [task, weight] : spec.task_weights)
-    if (!fall::SetFallWeight(config.weights, task, weight))
+    if (!fall::SetFallWeight(config.reshaping.weights, task, weight))
       throw UnknownTask(spec, task, "", spec.weight_clauses, fall::SetFallWeight);
   for (const auto& [task, k] : spec.task_stiffness)
-    if (!fall::SetFallStiffness(config.weights, task, k))
+    if (!fall::SetFallStiffness(config.reshaping.weights, task, k))
       throw UnknownTask(spec, task, " with a stiffness", spec.stiffness_clauses,
                         fall::SetFallStiffness);
   if (const char* dump = std::getenv("UKEMI_QP_DUMP_DIR")) config.qp_dump_dir = dump;

@@ -16,6 +16,7 @@ set(UKEMI_INSTALL_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/ukemi)
 set(_ukemi_libs ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_image ukemi_report
     ukemi_expect ukemi_dsl
     ukemi_controller ukemi_controller_fall ukemi_controller_wbc ukemi_controller_tasks
+    ukemi_controller_robot
     ukemi_controller_detection ukemi_controller_landing ukemi_controller_singularity
     ukemi_controller_reshaping ukemi_controller_adaptive ukemi_controller_preview
     ukemi_controller_fdqp ukemi_controller_lmpc ukemi_controller_polytopes

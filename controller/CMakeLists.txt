@@ -3,7 +3,8 @@
 # reshaping/ → polytopes/ + preview/ → the strategies. Nothing here includes Simbody: the robot is
 # a RobotModel.
 # polytopes/ and preview/ (chapter 4) feed the post-impact stage in fall/.
-foreach(part geometry qp detection landing singularity gains tasks wbc reshaping polytopes preview fall)
+foreach(part geometry qp detection landing singularity gains tasks wbc reshaping polytopes preview
+             robot fall)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

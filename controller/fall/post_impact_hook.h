@@ -13,7 +13,7 @@
 #include <string>
 
 #include "controller/detection/impact_cues.h"
-#include "controller/fall/fall_controller.h"
+#include "controller/fall/compliance_stage.h"
 #include "controller/fall/gain_ramp.h"
 #include "controller/gains/adaptive_qp.h"
 #include "controller/qp/qp.h"
@@ -27,8 +27,8 @@ struct PostImpactConfig {
   std::string qp_backend = "goldfarb_idnani";
   double period_s = 0.005;
   double velocity_jump = 1.0;                     ///< [rad/s] within one period: an impact.
-  double hold_weight = 10, hold_stiffness = 100;  ///< As FallControllerConfig.
-  double limit_horizon_s = 0;                     ///< As FallControllerConfig.
+  double hold_weight = 10, hold_stiffness = 100;  ///< As ComplianceConfig.
+  double limit_horizon_s = 0;                     ///< As ComplianceConfig.
   double rest_speed = 0.01, rest_hold_s = 0.1, ramp_s = 0.5;  ///< [rad/s], [s], [s].
 };
 

@@ -412,7 +412,7 @@ TEST_F(Hrp4likeWorld, HandsReachingARaisedTopConvergeFasterUnlessPulledUp) {
     ASSERT_EQ(log.landings.size(), 2u);
   };
   fall::FallControllerConfig config;
-  const fall::FallWeights& w = config.weights;
+  const fall::FallWeights& w = config.reshaping.weights;
   ASSERT_NE(w.raised_stiffness, w.hand_stiffness);
   ASSERT_NE(w.raised_stiffness, w.arm_stiffness);
   ASSERT_NE(w.raised_hand_position, w.hand_position);
@@ -422,7 +422,7 @@ TEST_F(Hrp4likeWorld, HandsReachingARaisedTopConvergeFasterUnlessPulledUp) {
   fall::FallController onto_ground(config, robot, fall::PlanarSurfaces({ground}), model());
   falling(onto_ground);
   fall::FallControllerConfig pulled = config;
-  pulled.raised_aim_height = 0.2;
+  pulled.reshaping.raised_aim_height = 0.2;
   fall::FallController pulled_up(pulled, robot, fall::PlanarSurfaces({ground, box}), model());
   falling(pulled_up);
   for (int side = 0; side < 2; ++side) {

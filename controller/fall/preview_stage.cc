@@ -1,13 +1,12 @@
-// adaptive_mpc (thesis chapter 4, §4.4): after the impact, the preview (controller/preview) plans
-// a CoM trajectory from the contacting hands and feet — their torque-limited force polytopes,
-// the force distribution, one LMPC per contact — and the adaptive-gain QP tracks it with a CoM
-// trajectory task beside a low-weight posture task, until the CoM is slower than 1 cm/s.
+// adaptive_mpc's preview stage (thesis chapter 4, §4.4).
+#include "controller/fall/preview_stage.h"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "controller/fall/fall_controller.h"
-#include "controller/preview/preview.h"
+#include "controller/fall/contacts.h"
+#include "controller/fall/impact_stage.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
@@ -25,36 +24,40 @@ constexpr PreviewLimb kPreviewLimbs[] = {
 
 }  // namespace
 
-void FallController::InitPreview() {
-  if (config_.gains != GainStrategy::kAdaptiveMpc) return;
+PreviewStage::PreviewStage(PreviewConfig config, const FallRobot& robot,
+                           const std::string& qp_backend, const std::string& dump_dir,
+                           double friction, const Eigen::Vector3d& gravity, ControllerLog& log)
+    : config_(config), robot_(robot), friction_(friction), gravity_(gravity) {
   preview::PreviewSettings p;
-  p.horizon = config_.preview_horizon;
-  p.step = config_.preview_step_s;
-  p.threads = config_.preview_threads;
-  p.qp_backend = config_.qp_backend;
-  p.dump_dir = config_.qp_dump_dir;
+  p.horizon = config_.horizon;
+  p.step = config_.step_s;
+  p.threads = config_.threads;
+  p.qp_backend = qp_backend;
+  p.dump_dir = dump_dir;
   preview_ = std::make_unique<preview::Preview>(p);
   com_track_ = std::make_unique<tasks::ComTask>(Eigen::Vector3d::Zero());
-  com_track_->weight = config_.preview_com_weight;
-  com_track_->stiffness = config_.preview_com_stiffness;
+  com_track_->weight = config_.com_weight;
+  com_track_->stiffness = config_.com_stiffness;
   // Fig. 4.4–4.5: the linear momentum M ṡ and the gravity force M g, and their split per contact
   // (M ṡ⁰_c, M g_c of the last plan, Eq. 4.24–4.25) [N·s], [N].
   for (const char* what : {"momentum_", "gravity_"})
-    for (const char* axis : {"x", "y", "z"}) log_.series_names.push_back(what + std::string(axis));
+    for (const char* axis : {"x", "y", "z"}) log.series_names.push_back(what + std::string(axis));
   for (const PreviewLimb& l : kPreviewLimbs)
     for (const char* what : {"momentum_", "gravity_"})
       for (const char* axis : {"x", "y", "z"})
-        log_.series_names.push_back(what + std::string(l.limb) + "_" + axis);
-  log_.series_names.push_back("preview_ms");
-  log_.series_names.push_back("preview_ok");
+        log.series_names.push_back(what + std::string(l.limb) + "_" + axis);
+  log.series_names.push_back("preview_ms");
+  log.series_names.push_back("preview_ok");
 }
 
-std::vector<preview::PreviewContact> FallController::PreviewContacts(
-    const SensorReadings& s, const RobotModel& model) const {
+std::vector<preview::PreviewContact> PreviewStage::Contacts(const SensorReadings& s,
+                                                            const RobotModel& model,
+                                                            const ImpactStage& impact,
+                                                            const LimbJoints& limb_joints) const {
   std::vector<preview::PreviewContact> out;
   std::vector<const Limb*> owner(s.contacts.size(), nullptr);  // Each loaded contact's limb.
   for (size_t i = 0; i < s.contacts.size(); ++i)
-    if (Loaded(s.contacts[i])) owner[i] = LimbOf(s, model, s.contacts[i]);
+    if (Loaded(s.contacts[i])) owner[i] = impact.LimbOf(s, model, s.contacts[i]);
   for (const PreviewLimb& pl : kPreviewLimbs) {
     const auto it = robot_.limbs.find(pl.limb);
     if (it == robot_.limbs.end()) continue;
@@ -66,26 +69,26 @@ std::vector<preview::PreviewContact> FallController::PreviewContacts(
     pc.name = pl.fdqp;
     pc.frame = it->second.frame;
     pc.point = it->second.point;
-    pc.joints = limb_joints_.at(pl.limb);
+    pc.joints = limb_joints.at(pl.limb);
     pc.normal = normal.normalized();
-    pc.friction = config_.friction;
+    pc.friction = friction_;
     out.push_back(std::move(pc));
   }
   return out;
 }
 
-void FallController::PlanPreview(const SensorReadings& s, const RobotModel& model) {
-  if (!preview_) return;
-  if (plan_ && (tick_ - plan_tick_) < config_.preview_replan_ticks) return;
-  const std::vector<preview::PreviewContact> contacts = PreviewContacts(s, model);
-  preview::PreviewPlan plan =
-      preview_->Plan(model, contacts, s.com, s.com_velocity, config_.gravity, s.t);
-  log_.qp_solves += 1 + static_cast<long long>(contacts.size());  // The FDQP and the LMPCs.
+void PreviewStage::Plan(const SensorReadings& s, const RobotModel& model, int tick,
+                        const ImpactStage& impact, const LimbJoints& limb_joints,
+                        ControllerLog& log) {
+  if (plan_ && (tick - plan_tick_) < config_.replan_ticks) return;
+  const std::vector<preview::PreviewContact> contacts = Contacts(s, model, impact, limb_joints);
+  preview::PreviewPlan plan = preview_->Plan(model, contacts, s.com, s.com_velocity, gravity_, s.t);
+  log.qp_solves += 1 + static_cast<long long>(contacts.size());  // The FDQP and the LMPCs.
   if (!plan.ok) {
-    ++log_.qp_failures;  // The previous plan, if any, stays (its time keeps running).
-    if (++preview_failures_ <= 20)
-      log_.events.push_back({s.t, "preview failed: " + plan.failure +
-                                      (plan_ ? "; previous plan kept" : "; no CoM task")});
+    ++log.qp_failures;  // The previous plan, if any, stays (its time keeps running).
+    if (++failures_ <= 20)
+      log.events.push_back({s.t, "preview failed: " + plan.failure +
+                                     (plan_ ? "; previous plan kept" : "; no CoM task")});
     last_preview_ = std::move(plan);
     return;
   }
@@ -93,25 +96,25 @@ void FallController::PlanPreview(const SensorReadings& s, const RobotModel& mode
     char what[96];
     std::snprintf(what, sizeof what, "preview: %zu contacts, k = %.3g 1/s, %.2f ms",
                   contacts.size(), plan.fdqp.k, plan.total_ms);
-    log_.events.push_back({s.t, what});
+    log.events.push_back({s.t, what});
   }
   plan_ = std::make_unique<preview::PreviewPlan>(plan);
   last_preview_ = std::move(plan);
   plan_time_ = s.t;
-  plan_tick_ = tick_;
+  plan_tick_ = tick;
 }
 
-std::vector<int> FallController::PreviewJoints() const {
+std::vector<int> PreviewStage::Joints(const LimbJoints& limb_joints) const {
   std::vector<int> joints;
   if (!plan_) return joints;
   for (const preview::PreviewContactPlan& c : plan_->contacts)
     for (const PreviewLimb& pl : kPreviewLimbs)
       if (c.name == pl.fdqp && c.polytope_ok)
-        for (int j : limb_joints_.at(pl.limb)) joints.push_back(j);
+        for (int j : limb_joints.at(pl.limb)) joints.push_back(j);
   return joints;
 }
 
-const tasks::Task* FallController::TrackPreview(double t) {
+const tasks::Task* PreviewStage::Track(double t) {
   if (!plan_) return nullptr;
   // Eq. 4.31 sampled at the control rate: s(t), ṡ(t), s̈(t) since the plan.
   const preview::CenterOfMassTrajectory::State x = plan_->trajectory.Sample(t - plan_time_);
@@ -119,15 +122,14 @@ const tasks::Task* FallController::TrackPreview(double t) {
   return com_track_.get();
 }
 
-void FallController::LogPreview(const SensorReadings& s, std::vector<double>& values) const {
-  if (!preview_) return;
+void PreviewStage::Log(bool on_impact, const SensorReadings& s, std::vector<double>& values) const {
   // From the impact until rest: the totals every tick, the split of the last plan attempt when
   // its force distribution succeeded (a failed one's placeholders are not a split).
-  const bool on = phase_enum_ == Phase::kImpact && last_preview_.has_value();
+  const bool on = on_impact && last_preview_.has_value();
   const bool split = on && last_preview_->fdqp.ok();
   const double M = on ? last_preview_->mass : 0;
   for (int a = 0; a < 3; ++a) values.push_back(on ? M * s.com_velocity(a) : kNaN);
-  for (int a = 0; a < 3; ++a) values.push_back(on ? M * config_.gravity(a) : kNaN);
+  for (int a = 0; a < 3; ++a) values.push_back(on ? M * gravity_(a) : kNaN);
   for (const PreviewLimb& pl : kPreviewLimbs) {
     const preview::PreviewContactPlan* c = nullptr;
     if (split)

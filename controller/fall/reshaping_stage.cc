@@ -1,42 +1,66 @@
-// The fall controller's pre-impact reshaping (thesis §2.3, §3.2.1–3.2.2): the tasks built at
-// detection, the fall type, the torso's vector orientation, the landing search and the hands'
-// targets, the arms' shoulder angle and elbows (controller/reshaping).
+// The reshaping stage (thesis §2.3, §3.2.1–3.2.2): the tasks built at detection, the fall type,
+// the torso's vector orientation, the landing search and the hands' targets, the arms' shoulder
+// angle and elbows (controller/reshaping).
+#include "controller/fall/reshaping_stage.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "controller/fall/contacts.h"
 #include "controller/fall/environment.h"
-#include "controller/fall/fall_controller.h"
 #include "controller/reshaping/arm_reshaping.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
 
-void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
-                               const ServoCommand& cmd) {
-  SetPhase(Phase::kFalling);
-  detection_time_ = s.t;
-  q_ref_ = cmd.q_ref;
-  qd_ref_ = Eigen::VectorXd::Zero(cmd.q_ref.size());
-  K0_ = cmd.K;
-  B0_ = cmd.B;
-  support_at_detection_.assign(s.contact_bodies ? s.contact_bodies->size() : 0, false);
-  for (const ContactSample& c : s.contacts)
-    if (Loaded(c) && c.contact_body >= 0)
-      support_at_detection_[static_cast<size_t>(c.contact_body)] = true;
-  direction_.Start(Signals(s));
-  log_.events.push_back({s.t, "fall detected: " + detector_->reason()});
+ReshapingStage::ReshapingStage(ReshapingConfig config, const Eigen::Vector3d& gravity,
+                               const FallRobot& robot, const std::vector<PlanarSurface>& surfaces,
+                               const RobotModel& model, ControllerLog& log)
+    : config_(std::move(config)), gravity_(gravity), robot_(robot), surfaces_(surfaces) {
+  safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
+  // Arm workspaces (§3.2.1): wrist points over the arm joints' ranges, in the torso frame,
+  // sampled once from the initial configuration (deterministic seed).
+  const Eigen::VectorXd q0 = model.joint_q();
+  const char* hands[2] = {"left_hand", "right_hand"};
+  for (int side = 0; side < 2; ++side) {
+    std::vector<int> idx;
+    for (const auto& j : robot_.arm_joints[side]) idx.push_back(JointIndex(model, j));
+    std::mt19937 rng(17 + side);
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(static_cast<size_t>(config_.workspace_samples));
+    const Limb& hand = robot_.limb(hands[side]);
+    for (int k = 0; k < config_.workspace_samples; ++k) {
+      Eigen::VectorXd q = q0;
+      for (int i : idx) {
+        const double lo = std::isfinite(model.joint_lower()(i)) ? model.joint_lower()(i) : -M_PI;
+        const double hi = std::isfinite(model.joint_upper()(i)) ? model.joint_upper()(i) : M_PI;
+        q(i) = lo + (hi - lo) * unit(rng);
+      }
+      points.push_back(model.RelativePointPositionAt(q, hand.frame, hand.point, robot_.torso));
+    }
+    landing::WorkspaceResult w = landing::BuildArmWorkspace(points, robot_.torso_forward);
+    if (!w.ok())
+      log.events.push_back({0, std::string("arm workspace (") + hands[side] +
+                                   ") not built: " + w.message + "; the nearest-BIP rule is used"});
+    workspace_[side] = std::move(w.workspace);
+  }
+}
 
+void ReshapingStage::Start(const SensorReadings& s, const RobotModel& model,
+                           const Eigen::VectorXd& q_ref) {
   // The posture at detection; the reshaping's offsets and the CoM lowering join once the fall
-  // has a direction (Reshape): a vertical drop keeps its posture.
+  // has a direction (Update): a vertical drop keeps its posture.
   const FallWeights& w = config_.weights;
-  posture_ = std::make_unique<tasks::PostureTask>(model, cmd.q_ref);
+  posture_ = std::make_unique<tasks::PostureTask>(model, q_ref);
   posture_->weight = w.posture;
   posture_->stiffness = w.posture_stiffness;
-  const Eigen::Vector3d up = -config_.gravity.normalized();
+  const Eigen::Vector3d up = -gravity_.normalized();
   com_ = std::make_unique<tasks::ComTask>(s.com - config_.com_lowering * up);
   com_->weight = 0;
   com_->stiffness = w.com_stiffness;
@@ -79,20 +103,28 @@ void FallController::StartFall(const SensorReadings& s, const RobotModel& model,
   knees_distance_->stiffness = w.knees_distance_stiffness;
 }
 
-void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
-                             const detection::FallDirection& dir) {
+std::vector<const tasks::Task*> ReshapingStage::Tasks() const {
+  return {posture_.get(),        com_.get(),     torso_.get(),
+          hand_[0].get(),        hand_[1].get(), hands_distance_.get(),
+          knees_distance_.get(), arm_[0].get(),  arm_[1].get()};
+}
+
+void ReshapingStage::Update(const SensorReadings& s, const RobotModel& model,
+                            const detection::FallDirection& dir, const std::array<bool, 2>& landed,
+                            ControllerLog& log) {
   if (dir.source == detection::FallDirectionSource::kNone) return;
   const FallWeights& w = config_.weights;
-  const Eigen::Vector3d up = -config_.gravity.normalized();
+  const Eigen::Vector3d up = -gravity_.normalized();
   const Eigen::Vector3d df = dir.d_f_W;
   last_df_ = df;
-  if (log_.fall_type.empty()) {
+  if (fall_type_.empty()) {
     // Front or back, chosen once (§2.3: side falls are turned toward the nearer of the two).
     front_ = !std::isfinite(dir.theta) || std::abs(dir.theta) <= M_PI / 2;
     const bool side = std::isfinite(dir.theta) && std::abs(dir.theta) > M_PI / 4 &&
                       std::abs(dir.theta) < 3 * M_PI / 4;
-    log_.fall_type = side ? (front_ ? "side (turned front)" : "side (turned back)")
-                          : (front_ ? "front" : "back");
+    fall_type_ = side ? (front_ ? "side (turned front)" : "side (turned back)")
+                      : (front_ ? "front" : "back");
+    log.fall_type = fall_type_;
     // The pre-impact posture: the posture at detection plus the robot file's offsets (knees
     // bent to lower the CoM, §2.3), inside the joint limits; the CoM height task with it.
     Eigen::VectorXd target = posture_->target();
@@ -122,7 +154,7 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   landing::LandingInput in;
   in.surfaces = surfaces_;
   in.safe_polygons = safe_polygons_;
-  in.gravity = config_.gravity;
+  in.gravity = gravity_;
   if (!contact_points.empty()) {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (const auto& c : contact_points) p += c;
@@ -148,13 +180,13 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   landing::HandLanding* result[2] = {&found.left, &found.right};
   const landing::HandLanding* previous[2] = {&landing_.left, &landing_.right};
   for (int k = 0; k < 2; ++k) {
-    if (landing_valid_ && HandLanded(k)) {
+    if (landing_valid_ && landed[static_cast<size_t>(k)]) {
       *result[k] = *previous[k];
     } else {
       landing_time_[k] = s.t;
     }
   }
-  SeparateHands(found, in.left_shoulder - in.right_shoulder);
+  SeparateHands(found, in.left_shoulder - in.right_shoulder, landed);
   landing_ = std::move(found);
   landing_valid_ = true;
   const landing::HandLanding* hl[2] = {&landing_.left, &landing_.right};
@@ -187,14 +219,14 @@ void FallController::Reshape(const SensorReadings& s, const RobotModel& model,
   }
 }
 
-void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df_in) {
+void ReshapingStage::ReshapeArms(const RobotModel& model, const Eigen::Vector3d& df_in) {
   // §2.3 arm reshaping, in the sagittal plane of the fall (controller/reshaping): the
   // shoulder-to-wrist direction at the shoulder angle δ (Fig. 2.4 front, Fig. 2.6 / Eq. 2.3
   // back) and the elbows' flexion (Yoshikawa, bounded in a back fall).
   const FallWeights& w = config_.weights;
-  const Eigen::Vector3d up = -config_.gravity.normalized();
+  const Eigen::Vector3d up = -gravity_.normalized();
   Eigen::Vector3d df = df_in;
-  if (log_.fall_type.rfind("side", 0) == 0) {
+  if (fall_type_.rfind("side", 0) == 0) {
     // A side fall is being turned into a front or back one: the arms reason in the torso's
     // sagittal plane (its forward axis, or backward), where their pitch joints can comply.
     const Eigen::Vector3d f = model.FrameRotation(robot_.torso) * robot_.torso_forward;
@@ -228,7 +260,7 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     // §2.3 hands pulled up onto a raised surface: the arm aims at a point above the BIP, so the
     // hand comes down onto it (§3.2.2's BIP) rather than into the surface's edge.
     const bool raised = RaisedHand(k);
-    Eigen::Vector3d aim = reshaping::ArmDirection(n, df, delta, config_.gravity);
+    Eigen::Vector3d aim = reshaping::ArmDirection(n, df, delta, gravity_);
     if (raised) {
       const Eigen::Vector3d v = hl.bip + config_.raised_aim_height * n - O;
       if (v.norm() > 1e-6) aim = v.normalized();
@@ -260,8 +292,9 @@ void FallController::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
   }
 }
 
-void FallController::SeparateHands(landing::LandingResult& found,
-                                   const Eigen::Vector3d& left_of_body) const {
+void ReshapingStage::SeparateHands(landing::LandingResult& found,
+                                   const Eigen::Vector3d& left_of_body,
+                                   const std::array<bool, 2>& landed) const {
   // Two hands on one box or table: their BIPs apart across the body (config_.hands_apart); a
   // hand that has landed keeps its BIP, the other one moves.
   if (config_.hands_apart <= 0 || !found.left.found || !found.right.found ||
@@ -273,13 +306,13 @@ void FallController::SeparateHands(landing::LandingResult& found,
   Eigen::Vector2d left = surface.ToPlane(found.left.bip), right = surface.ToPlane(found.right.bip);
   const Eigen::Vector2d lateral = surface.ToPlane(surface.origin + left_of_body);
   if (landing::SeparateHands(safe_polygons_[i], lateral, config_.hands_apart, left, right,
-                             HandLanded(0), HandLanded(1))) {
+                             landed[0], landed[1])) {
     found.left.bip = surface.ToWorld(left);
     found.right.bip = surface.ToWorld(right);
   }
 }
 
-bool FallController::OnArm(const SensorReadings& s, const ContactSample& c) const {
+bool ReshapingStage::OnArm(const SensorReadings& s, const ContactSample& c) const {
   const std::string* body = ContactBody(s, c);
   if (!body) return false;
   for (const char* hand : {"left_hand", "right_hand"}) {
@@ -289,38 +322,44 @@ bool FallController::OnArm(const SensorReadings& s, const ContactSample& c) cons
   return false;
 }
 
-bool FallController::OnRaisedTop(int side) const {
+bool ReshapingStage::OnRaisedTop(int side) const {
   const landing::HandLanding& hl = side == 0 ? landing_.left : landing_.right;
   if (!landing_valid_ || !hl.found) return false;
-  const Eigen::Vector3d up = -config_.gravity.normalized();
+  const Eigen::Vector3d up = -gravity_.normalized();
   const Eigen::Vector3d& n = surfaces_[static_cast<size_t>(hl.surface)].normal;
   return FacesUp(n, up) &&
          !GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height);
 }
 
-bool FallController::RaisedHand(int side) const {
+bool ReshapingStage::RaisedHand(int side) const {
   return config_.raised_aim_height > 0 && front_ && OnRaisedTop(side);
 }
 
-bool FallController::ReachesRaised(int side) const {
+bool ReshapingStage::ReachesRaised(int side) const {
   // A pulled-up hand keeps the default gains: its arm aims above the BIP, and a stiff aim holds
   // the hand up there while the forearms land on the edge (table, at k_p 150 or more).
   return OnRaisedTop(side) && !RaisedHand(side);
 }
 
-bool FallController::HandsInTheAir(double t) const {
-  // Only hands with a landing to reach (a drop has none).
-  if (t - impact_time_ > config_.reshape_after_impact_s || !landing_valid_) return false;
-  return HandAirborne(0) || HandAirborne(1);
+std::array<bool, 2> ReshapingStage::HasLanding() const {
+  return {landing_valid_ && landing_.left.found, landing_valid_ && landing_.right.found};
 }
 
-bool FallController::HandAirborne(int side) const {
-  const landing::HandLanding& hl = side == 0 ? landing_.left : landing_.right;
-  return landing_valid_ && hl.found && !HandLanded(side);
-}
-
-bool FallController::HandLanded(int side) const {
-  return measured_.count(side == 0 ? "left_hand" : "right_hand") > 0;
+void ReshapingStage::AppendLandings(ControllerLog& log) const {
+  if (!landing_valid_) return;
+  const landing::HandLanding* hl[2] = {&landing_.left, &landing_.right};
+  const char* names[2] = {"left_hand", "right_hand"};
+  for (int k = 0; k < 2; ++k) {
+    if (!hl[k]->found) continue;
+    ControllerLog::Landing l;
+    l.limb = names[k];
+    l.body = robot_.limb(names[k]).frame;
+    l.surface = surfaces_[static_cast<size_t>(hl[k]->surface)].name;
+    l.mpip = hl[k]->mpip;
+    l.bip = hl[k]->bip;
+    l.chosen_at_s = landing_time_[k];
+    log.landings.push_back(l);
+  }
 }
 
 }  // namespace ukemi::fall
