@@ -43,8 +43,9 @@ TEST(FallControllerStages, StandingFallingImpactRestOnAKinematicModel) {
   EXPECT_NE(cmd.q_ref, s.q);  // The QP's accelerations integrated in.
   // Both hands land: the impact; zero gains on their arms.
   s.t = 0.010;
+  const FallRobot robot = test::Hrp4likeFallRobot(*model);  // Outlives the limbs read from it.
   for (int k = 0; k < 2; ++k) {
-    const Limb& hand = test::Hrp4likeFallRobot(*model).limb(k == 0 ? "left_hand" : "right_hand");
+    const Limb& hand = robot.limb(k == 0 ? "left_hand" : "right_hand");
     ContactSample h;
     h.contact_body = 2 + k;
     h.point_W = model->PointPosition(hand.frame, hand.point);
