@@ -11,6 +11,7 @@
 #include "controller/robot/fall_robot.h"
 #include "engine/robot/urdf_loader.h"
 #include "engine/world/control_hook.h"
+#include "tests/common/controller_fixtures.h"
 #include "tests/common/kinematic_robot_model.h"
 #include "tests/common/test_paths.h"
 
@@ -60,16 +61,6 @@ inline SensorReadings Readings(const RobotModel& model, double t = 0) {
   s.com = model.Com();
   s.imu_specific_force = Eigen::Vector3d(0, 0, 9.81);
   return s;
-}
-
-/// A command holding `s`'s posture (K 100, B 10).
-inline ServoCommand Holding(const SensorReadings& s) {
-  ServoCommand cmd;
-  cmd.q_ref = s.q;
-  cmd.qd_ref = Eigen::VectorXd::Zero(s.q.size());
-  cmd.K = Eigen::VectorXd::Constant(s.q.size(), 100);
-  cmd.B = Eigen::VectorXd::Constant(s.q.size(), 10);
-  return cmd;
 }
 
 }  // namespace ukemi::test

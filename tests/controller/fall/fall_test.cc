@@ -19,6 +19,7 @@
 #include "engine/model/robot_model.h"
 #include "engine/robot/urdf_loader.h"
 #include "engine/world/world.h"
+#include "tests/common/controller_fixtures.h"
 #include "tests/common/test_paths.h"
 
 namespace ukemi {
@@ -51,15 +52,6 @@ class Hrp4likeWorld : public ::testing::Test {
     s.qd = model().joint_qd();
     s.com = model().Com();
     return s;
-  }
-  /// A command holding `s`'s posture (K 100, B 10).
-  static ServoCommand Holding(const SensorReadings& s) {
-    ServoCommand cmd;
-    cmd.q_ref = s.q;
-    cmd.qd_ref = Eigen::VectorXd::Zero(s.q.size());
-    cmd.K = Eigen::VectorXd::Constant(s.q.size(), 100);
-    cmd.B = Eigen::VectorXd::Constant(s.q.size(), 10);
-    return cmd;
   }
   /// Ticks `c` upright at t = 0, then with the IMU tilted 20° forward at 5 ms (tilt > 15°, §2.5):
   /// the fall is detected and the landing search runs once.
@@ -344,7 +336,7 @@ TEST_F(Hrp4likeWorld, ALandedHandKeepsItsLandingAndIsNotTheSticksPivot) {
   const std::vector<std::string> bodies = {"R_hand"};
   SensorReadings s = Standing();
   s.contact_bodies = &bodies;
-  const ServoCommand cmd0 = Holding(s);
+  const ServoCommand cmd0 = test::Holding(s);
   auto fall = [&](fall::FallController& c, ServoCommand& cmd) {
     s.contacts.clear();
     TiltForward(c, s, cmd);
@@ -396,15 +388,12 @@ TEST_F(Hrp4likeWorld, ALandedHandKeepsItsLandingAndIsNotTheSticksPivot) {
 
 TEST_F(Hrp4likeWorld, HandsReachingARaisedTopConvergeFasterUnlessPulledUp) {
   SensorReadings s = Standing();
-  SurfaceSpec ground, box;
+  SurfaceSpec ground;
   ground.name = "ground";
-  box.name = "crate";
-  box.kind = SurfaceKind::kBox;  // Its top, 0.45 m high, under both shoulders' MPIPs.
-  box.position = Eigen::Vector3d(1.2, 0, 0.225);
-  box.size = Eigen::Vector3d(0.8, 1.2, 0.45);
+  const SurfaceSpec box = test::RaisedCrate();
   const fall::FallRobot robot = fall::ReadFallRobot(Hrp4likeFile(), model());
   const auto falling = [&](fall::FallController& c) {
-    ServoCommand cmd = Holding(s);
+    ServoCommand cmd = test::Holding(s);
     TiltForward(c, s, cmd);
     ASSERT_EQ(c.phase(), "falling");
     ControllerLog log;
@@ -445,7 +434,7 @@ TEST_F(Hrp4likeWorld, ControllerDetectsATiltAndCommandsFiniteReferences) {
   EXPECT_FALSE(c.workspace(0).front.empty());
   EXPECT_FALSE(c.workspace(1).hull.empty());
   SensorReadings s = Standing();
-  ServoCommand cmd = Holding(s);
+  ServoCommand cmd = test::Holding(s);
   c.Tick(s, model(), cmd);
   EXPECT_EQ(c.phase(), "standing");
   EXPECT_EQ(cmd.q_ref, s.q);  // Standing: the posture is held.

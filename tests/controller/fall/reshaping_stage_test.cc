@@ -24,12 +24,9 @@ class ReshapingStageTest : public ::testing::Test {
  protected:
   ReshapingStageTest()
       : model_(test::StandingHrp4like()), robot_(test::Hrp4likeFallRobot(*model_)) {
-    SurfaceSpec ground, box;
+    SurfaceSpec ground;
     ground.name = "ground";
-    box.name = "crate";
-    box.kind = SurfaceKind::kBox;  // Its top, 0.45 m high, under both shoulders' MPIPs.
-    box.position = Eigen::Vector3d(1.2, 0, 0.225);
-    box.size = Eigen::Vector3d(0.8, 1.2, 0.45);
+    const SurfaceSpec box = test::RaisedCrate();
     ground_ = PlanarSurfaces({ground});
     crate_ = PlanarSurfaces({ground, box});
   }
