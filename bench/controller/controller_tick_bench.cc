@@ -95,6 +95,17 @@ void PrintTickAllocations(const std::string& scene, const std::string& strategy,
                Median(total), *std::max_element(total.begin(), total.end()), Median(model),
                *std::max_element(model.begin(), model.end()), Median(find));
   }
+  // Which queries allocate: every tick of the falling phase, warm-up included.
+  if (const auto it = by_phase.find("falling"); it != by_phase.end()) {
+    const double ticks = static_cast<double>(it->second.total.size());
+    fmt::print("\nRobotModel queries in the falling phase ({} ticks)\n{:<26} {:>12} {:>18}\n",
+               ticks, "query", "calls/tick", "allocations/call");
+    const std::map<std::string, ukemi::bench::QueryAllocations> sorted(it->second.queries.begin(),
+                                                                       it->second.queries.end());
+    for (const auto& [query, q] : sorted)
+      fmt::print("{:<26} {:>12.1f} {:>18.2f}\n", query, static_cast<double>(q.calls) / ticks,
+                 static_cast<double>(q.allocations) / static_cast<double>(q.calls));
+  }
 }
 
 /// The QP backends' own allocations per Solve on the dumped problems of tests/controller/qp/data,

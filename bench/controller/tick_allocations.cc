@@ -1,45 +1,56 @@
 #include "bench/controller/tick_allocations.h"
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
-#include <new>
+
+// Every heap allocation of the process goes through malloc: operator new (libstdc++), Eigen's
+// matrices (its aligned malloc is malloc on x86-64), Simbody, ALGLIB. The bench's executable
+// defines the malloc family, which the dynamic linker then binds every library to (symbol
+// interposition), and forwards to glibc's own entry points, counting the calls.
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t n, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t align, std::size_t size);
+void __libc_free(void* p);
+}
 
 namespace {
 std::atomic<std::uint64_t> g_allocations{0};
-
-void* Allocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* AllocateAligned(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
+void Counted() { g_allocations.fetch_add(1, std::memory_order_relaxed); }
 }  // namespace
 
-// The replaceable global allocation functions (every new of the program goes through them).
-void* operator new(std::size_t size) { return Allocate(size); }
-void* operator new[](std::size_t size) { return Allocate(size); }
-void* operator new(std::size_t size, std::align_val_t a) { return AllocateAligned(size, a); }
-void* operator new[](std::size_t size, std::align_val_t a) { return AllocateAligned(size, a); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
+extern "C" {
+void* malloc(std::size_t size) {
+  Counted();
+  return __libc_malloc(size);
 }
-void* operator new[](std::size_t size, const std::nothrow_t& t) noexcept {
-  return operator new(size, t);
+void* calloc(std::size_t n, std::size_t size) {
+  Counted();
+  return __libc_calloc(n, size);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void* realloc(void* p, std::size_t size) {
+  Counted();
+  return __libc_realloc(p, size);
+}
+void* memalign(std::size_t align, std::size_t size) {
+  Counted();
+  return __libc_memalign(align, size);
+}
+void* aligned_alloc(std::size_t align, std::size_t size) {
+  Counted();
+  return __libc_memalign(align, size);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t size) {
+  Counted();
+  void* p = __libc_memalign(align, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) { __libc_free(p); }
+}
 
 namespace ukemi::bench {
 
@@ -49,12 +60,18 @@ namespace {
 
 /// Forwards every query to `model` and adds what each allocates to `allocations`.
 class CountingModel final : public RobotModel {
-  /// f(), with what it allocates added to allocations_.
+  /// f(), with what it allocates added to allocations_ and to the query's own count.
   template <typename F>
-  auto Count(F&& f) const {
+  auto Count(const char* query, F&& f) const {
     const std::uint64_t before = AllocationCount();
     auto result = f();
-    allocations_ += AllocationCount() - before;
+    const std::uint64_t n = AllocationCount() - before;
+    allocations_ += n;
+    if (queries_ != nullptr) {  // After the count: the bookkeeping is not the query's.
+      QueryAllocations& q = (*queries_)[query];
+      ++q.calls;
+      q.allocations += n;
+    }
     return result;
   }
 
@@ -72,64 +89,67 @@ class CountingModel final : public RobotModel {
   }
   double total_mass() const override { return model->total_mass(); }
   Eigen::VectorXd generalized_velocity() const override {
-    return Count([&] { return model->generalized_velocity(); });
+    return Count("generalized_velocity", [&] { return model->generalized_velocity(); });
   }
   Eigen::VectorXd joint_q() const override {
-    return Count([&] { return model->joint_q(); });
+    return Count("joint_q", [&] { return model->joint_q(); });
   }
   Eigen::VectorXd joint_qd() const override {
-    return Count([&] { return model->joint_qd(); });
+    return Count("joint_qd", [&] { return model->joint_qd(); });
   }
   FrameId FindFrame(const std::string& frame) const override {
     ++find_frame_;
-    return Count([&] { return model->FindFrame(frame); });
+    return Count("FindFrame", [&] { return model->FindFrame(frame); });
   }
   void CalcMassMatrix(Eigen::MatrixXd& H) const override {
-    Count([&] {
+    Count("CalcMassMatrix", [&] {
       model->CalcMassMatrix(H);
       return 0;
     });
   }
   void CalcBias(Eigen::VectorXd& c) const override {
-    Count([&] {
+    Count("CalcBias", [&] {
       model->CalcBias(c);
       return 0;
     });
   }
   Eigen::Vector3d CalcPointPosition(FrameId f, const Eigen::Vector3d& p) const override {
-    return Count([&] { return model->CalcPointPosition(f, p); });
+    return Count("CalcPointPosition", [&] { return model->CalcPointPosition(f, p); });
   }
   void CalcPointJacobian(FrameId f, const Eigen::Vector3d& p,
                          Eigen::Ref<Eigen::MatrixXd> J) const override {
-    Count([&] {
+    Count("CalcPointJacobian", [&] {
       model->CalcPointJacobian(f, p, J);
       return 0;
     });
   }
   Eigen::Vector3d CalcPointJdotV(FrameId f, const Eigen::Vector3d& p) const override {
-    return Count([&] { return model->CalcPointJdotV(f, p); });
+    return Count("CalcPointJdotV", [&] { return model->CalcPointJdotV(f, p); });
   }
   Eigen::Matrix3d CalcFrameRotation(FrameId f) const override {
-    return Count([&] { return model->CalcFrameRotation(f); });
+    return Count("CalcFrameRotation", [&] { return model->CalcFrameRotation(f); });
   }
   Eigen::Vector3d Com() const override {
-    return Count([&] { return model->Com(); });
+    return Count("Com", [&] { return model->Com(); });
   }
   void CalcComJacobian(Eigen::Ref<Eigen::MatrixXd> J) const override {
-    Count([&] {
+    Count("CalcComJacobian", [&] {
       model->CalcComJacobian(J);
       return 0;
     });
   }
   Eigen::Vector3d ComJdotV() const override {
-    return Count([&] { return model->ComJdotV(); });
+    return Count("ComJdotV", [&] { return model->ComJdotV(); });
   }
   Eigen::Vector3d RelativePointPositionAt(const Eigen::VectorXd& q, const std::string& frame,
                                           const Eigen::Vector3d& p,
                                           const std::string& reference) const override {
-    return Count([&] { return model->RelativePointPositionAt(q, frame, p, reference); });
+    return Count("RelativePointPositionAt",
+                 [&] { return model->RelativePointPositionAt(q, frame, p, reference); });
   }
 
+  /// Where each query's calls and allocations are added up (null: nowhere).
+  void set_queries(std::map<const char*, QueryAllocations>* q) { queries_ = q; }
   std::uint64_t allocations() const { return allocations_; }
   int find_frame_calls() const { return find_frame_; }
   void Reset() {
@@ -140,6 +160,7 @@ class CountingModel final : public RobotModel {
  private:
   mutable std::uint64_t allocations_ = 0;
   mutable int find_frame_ = 0;
+  std::map<const char*, QueryAllocations>* queries_ = nullptr;
 };
 
 class CountingHook final : public ControlHook {
@@ -150,10 +171,12 @@ class CountingHook final : public ControlHook {
     counting_.model = &model;
     counting_.Reset();
     const std::string phase = inner_->phase();  // Before the tick: the phase it runs in.
+    counting_.set_queries(&(*out_)[phase].queries);
     const std::uint64_t before = AllocationCount();
     inner_->Tick(s, counting_, cmd);
     const std::uint64_t total = AllocationCount() - before;
     TickAllocations& a = (*out_)[phase];
+    counting_.set_queries(nullptr);
     a.total.push_back(total);
     a.model.push_back(counting_.allocations());
     a.find_frame.push_back(counting_.find_frame_calls());

@@ -1,6 +1,6 @@
 #pragma once
 // Heap allocations per control tick (issue "One idea per folder, arrows one way", point 6):
-// a counting global operator new (tick_allocations.cc) and a hook and a model that wrap the
+// a counting malloc (tick_allocations.cc) and a hook and a model that wrap the
 // scenario's own controller and the World's RobotModel, so that each tick's allocations are
 // counted in all, and inside the model's queries.
 #include <cstdint>
@@ -13,15 +13,23 @@
 
 namespace ukemi::bench {
 
-/// Heap allocations (operator new, every thread) since the program started.
+/// Heap allocations (malloc, calloc, realloc and the aligned forms, every thread) since the
+/// program started.
 std::uint64_t AllocationCount();
 
 /// Per phase of the controller ("standing", "falling", ...): the allocations of each tick,
 /// the allocations inside RobotModel queries during those ticks, and how many frame look-ups
 /// by name (FindFrame) the ticks made.
+/// One RobotModel query's calls and what they allocated, over a phase.
+struct QueryAllocations {
+  std::uint64_t calls = 0, allocations = 0;
+};
+
 struct TickAllocations {
   std::vector<std::uint64_t> total, model;
   std::vector<int> find_frame;
+  /// By query name (a literal, so that counting allocates nothing), all ticks of the phase.
+  std::map<const char*, QueryAllocations> queries;
 };
 
 /// The scenario's controller (`inner`), its ticks counted into `out` by phase. The model the
