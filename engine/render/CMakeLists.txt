@@ -9,6 +9,7 @@ add_library(ukemi_render
   frame_composer.cc
   frame_schedule.cc
   mesh_cache.cc
+  scene_programs.cc
   scene_renderer.cc
   tessellation.cc
   video.cc

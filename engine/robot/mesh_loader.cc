@@ -50,7 +50,9 @@ void AppendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
 
 }  // namespace
 
-std::optional<TriangleMesh> ReadMeshFile(const std::string& path, std::string* error) {
+std::optional<TriangleMesh> ReadMeshFile(const std::string& path, std::string* error,
+                                         MeshReadError* why) {
+  if (why != nullptr) *why = MeshReadError::kNone;
   Assimp::Importer importer;
   // Collada files carry their own up-axis; assimp converts them to Y-up unless told not to.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
@@ -58,12 +60,14 @@ std::optional<TriangleMesh> ReadMeshFile(const std::string& path, std::string* e
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     *error = "cannot read mesh '" + path + "': " + importer.GetErrorString();
+    if (why != nullptr) *why = MeshReadError::kUnreadable;
     return std::nullopt;
   }
   TriangleMesh mesh;
   AppendNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
   if (mesh.indices.empty()) {
     *error = "mesh '" + path + "' has no triangles";
+    if (why != nullptr) *why = MeshReadError::kNoTriangles;
     return std::nullopt;
   }
   return mesh;
@@ -80,9 +84,10 @@ std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Sour
                      "mesh paths are relative to the URDF's folder, or package://NAME/... with "
                      "NAME's package.xml above the URDF");
   std::string error;
-  std::optional<TriangleMesh> read = ReadMeshFile(path, &error);
+  MeshReadError why = MeshReadError::kNone;
+  std::optional<TriangleMesh> read = ReadMeshFile(path, &error, &why);
   if (!read) {
-    if (error.rfind("cannot read", 0) == 0)
+    if (why == MeshReadError::kUnreadable)
       throw InputError(where, error, "supported formats include STL, OBJ and DAE (Collada)");
     throw InputError(where, error);
   }

@@ -20,10 +20,14 @@ struct TriangleMesh {
   std::vector<Eigen::Vector4f> colors;    ///< Per vertex, from the mesh's materials (may be empty).
 };
 
+/// Why ReadMeshFile gave no mesh.
+enum class MeshReadError { kNone, kUnreadable, kNoTriangles };
+
 /// Reads a mesh file and flattens its node hierarchy into one mesh (node transforms applied).
-/// nullopt with `error` set ("cannot read mesh 'P': <assimp's reason>", "mesh 'P' has no
-/// triangles") when it cannot.
-std::optional<TriangleMesh> ReadMeshFile(const std::string& path, std::string* error);
+/// nullopt when it cannot, with `error` set ("cannot read mesh 'P': <assimp's reason>", "mesh 'P'
+/// has no triangles") and, if given, `why`.
+std::optional<TriangleMesh> ReadMeshFile(const std::string& path, std::string* error,
+                                         MeshReadError* why = nullptr);
 
 /// ReadMeshFile, cached by path (the same file is read once per process), for robot loading.
 /// Throws InputError at `where` if the file is missing, unreadable or has no triangles.

@@ -47,26 +47,6 @@ std::string OneLine(const std::string& text) {
 
 constexpr double kRestingGap = 0.001;  // [m]
 
-/// Signed distance from a point to a surface (negative inside).
-double SurfaceDistance(const SurfaceSpec& s, const Eigen::Vector3d& p) {
-  switch (s.kind) {
-    case SurfaceKind::kGround:
-      return p.z() - s.height;
-    case SurfaceKind::kPlane:
-      return s.normal.normalized().dot(p - s.position);
-    case SurfaceKind::kBox: {
-      const Eigen::Vector3d q = s.R_WS.transpose() * (p - s.position);
-      const Eigen::Vector3d h = 0.5 * s.size;
-      const Eigen::Vector3d d = q.cwiseAbs() - h;
-      const double outside = d.cwiseMax(0.0).norm();
-      return outside > 0 ? outside : d.maxCoeff();
-    }
-    case SurfaceKind::kMesh:
-      break;
-  }
-  return 1e300;
-}
-
 bool AllFinite(const SimTK::Vector& v) {
   for (int i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i])) return false;
@@ -168,7 +148,7 @@ void RunLoop::MarkBodiesTouchingAtStart() {
       const Eigen::Vector3d c =
           FromVec3(mb.findStationLocationInGround(w_.initial_state, ToVec3(sph.p_BS)));
       for (size_t i = 0; i < surfaces.size(); ++i) {
-        if (SurfaceDistance(surfaces[i], c) - sph.radius > kRestingGap) continue;
+        if (SignedDistance(surfaces[i], c) - sph.radius > kRestingGap) continue;
         for (size_t k = 0; k < w_.contact_bodies.size(); ++k) {
           if (w_.contact_bodies[k] != w_.robot.bodies[b].name || touched_[k]) continue;
           touched_[k] = true;

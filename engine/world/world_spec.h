@@ -129,4 +129,8 @@ struct WorldSpec {
   SimulationSettings sim;
 };
 
+/// Signed distance [m] from a world point to a surface (negative inside a box or below a plane);
+/// 1e300 for a mesh (it carries no geometry here).
+double SignedDistance(const SurfaceSpec& s, const Eigen::Vector3d& p);
+
 }  // namespace ukemi
