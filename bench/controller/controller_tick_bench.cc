@@ -17,6 +17,7 @@
 #include "bench/controller/tick_allocations.h"
 #include "controller/qp/qp.h"
 #include "controller/qp/qp_io.h"
+#include "controller/tasks/tasks.h"
 #include "ukemi/ukemi.h"
 
 namespace {
@@ -108,6 +109,82 @@ void PrintTickAllocations(const std::string& scene, const std::string& strategy,
   }
 }
 
+/// Evaluates one task of each kind on the World's model at a moving state, a few times each,
+/// and records what the evaluations after the first allocate (each into its kept TaskTerms).
+class TaskAllocationHook final : public ukemi::ControlHook {
+ public:
+  explicit TaskAllocationHook(double at_s) : at_s_(at_s) {}
+  void Tick(const ukemi::SensorReadings& in, const ukemi::RobotModel& model,
+            ukemi::ServoCommand&) override {
+    if (done_ || in.t < at_s_) return;
+    done_ = true;
+    namespace tk = ukemi::tasks;
+    tk::PostureTask posture(model, model.joint_q());
+    tk::PostureTask posture_ref(model, model.joint_q());
+    posture_ref.set_reference_state(model.joint_q(), model.joint_qd());
+    tk::ComTask com(model.Com());
+    tk::ComTask com_trajectory(model.Com());
+    com_trajectory.set_trajectory(model.Com(), Eigen::Vector3d(0.1, 0, 0),
+                                  Eigen::Vector3d(0, 0, 1));
+    Eigen::MatrixXd axes(2, 3);
+    axes << 1, 0, 0, 0, 1, 0;
+    tk::PositionTask position("R_wrist", Eigen::Vector3d(0.02, 0, 0), axes,
+                              Eigen::Vector3d::Zero());
+    tk::VectorOrientationTask orientation("torso", Eigen::Vector3d::UnitZ(),
+                                          Eigen::Vector3d::UnitZ());
+    tk::DirectionTask direction("R_shoulder", Eigen::Vector3d::Zero(), "R_wrist",
+                                Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ());
+    tk::RelativeDistanceTask::Side right, left;
+    right.frame = "R_wrist";
+    left.frame = "L_wrist";
+    tk::RelativeDistanceTask relative(right, left);
+    const std::vector<std::pair<const char*, const tk::Task*>> all = {
+        {"posture", &posture},
+        {"posture on references", &posture_ref},
+        {"com", &com},
+        {"com trajectory", &com_trajectory},
+        {"position", &position},
+        {"vector orientation", &orientation},
+        {"direction", &direction},
+        {"relative distance", &relative}};
+    const Eigen::VectorXd& v = model.generalized_velocity();
+    for (const auto& [name, task] : all) {
+      tk::TaskTerms terms;
+      Eigen::VectorXd a;
+      task->Evaluate(model, terms);  // Sizes the kept storage and resolves the frames.
+      task->DesiredAcceleration(terms, v, a);
+      const std::uint64_t before = ukemi::bench::AllocationCount();
+      for (int k = 0; k < 10; ++k) {
+        task->Evaluate(model, terms);
+        task->DesiredAcceleration(terms, v, a);
+      }
+      counts.emplace_back(name, static_cast<double>(ukemi::bench::AllocationCount() - before) / 10);
+    }
+  }
+  std::vector<std::pair<std::string, double>> counts;
+
+ private:
+  double at_s_;
+  bool done_ = false;
+};
+
+/// Allocations per task evaluation (Evaluate into kept terms, then DesiredAcceleration), on
+/// `scene`'s robot at `at_s` under `none` (the robot moving).
+void PrintTaskAllocations(const std::string& scene, double at_s) {
+  TaskAllocationHook hook(at_s);
+  ukemi::RunOptions options;
+  options.hook = &hook;
+  ukemi::LoadOptions load;
+  load.strategy = "none";
+  const ukemi::RunResult r = ukemi::Simulate(ukemi::LoadScene(scene, load), options);
+  if (!r.simulated) {
+    fmt::print(stderr, "{}\n", r.messages);
+    std::exit(2);
+  }
+  fmt::print("\nheap allocations per task evaluation after the first (t = {} s)\n", at_s);
+  for (const auto& [name, n] : hook.counts) fmt::print("  {:<24} {:>6}\n", name, n);
+}
+
 /// The QP backends' own allocations per Solve on the dumped problems of tests/controller/qp/data,
 /// after one warm-up solve of each.
 void PrintQpAllocations() {
@@ -155,6 +232,7 @@ int main(int argc, char** argv) {
                Median(f.qp_max), Median(f.wall), Median(f.wall) / Median(none.wall), Median(f.controller));
   }
   PrintTickAllocations(scene, "stiff", 20);
+  PrintTaskAllocations(scene, 0.9);
   PrintQpAllocations();
   return 0;
 }

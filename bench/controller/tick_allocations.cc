@@ -62,9 +62,9 @@ namespace {
 class CountingModel final : public RobotModel {
   /// f(), with what it allocates added to allocations_ and to the query's own count.
   template <typename F>
-  auto Count(const char* query, F&& f) const {
+  decltype(auto) Count(const char* query, F&& f) const {
     const std::uint64_t before = AllocationCount();
-    auto result = f();
+    decltype(auto) result = f();
     const std::uint64_t n = AllocationCount() - before;
     allocations_ += n;
     if (queries_ != nullptr) {  // After the count: the bookkeeping is not the query's.
@@ -88,14 +88,15 @@ class CountingModel final : public RobotModel {
     return model->joint_velocity_limit();
   }
   double total_mass() const override { return model->total_mass(); }
-  Eigen::VectorXd generalized_velocity() const override {
-    return Count("generalized_velocity", [&] { return model->generalized_velocity(); });
+  const Eigen::VectorXd& generalized_velocity() const override {
+    return Count("generalized_velocity",
+                 [&]() -> decltype(auto) { return model->generalized_velocity(); });
   }
-  Eigen::VectorXd joint_q() const override {
-    return Count("joint_q", [&] { return model->joint_q(); });
+  const Eigen::VectorXd& joint_q() const override {
+    return Count("joint_q", [&]() -> decltype(auto) { return model->joint_q(); });
   }
-  Eigen::VectorXd joint_qd() const override {
-    return Count("joint_qd", [&] { return model->joint_qd(); });
+  const Eigen::VectorXd& joint_qd() const override {
+    return Count("joint_qd", [&]() -> decltype(auto) { return model->joint_qd(); });
   }
   FrameId FindFrame(const std::string& frame) const override {
     ++find_frame_;

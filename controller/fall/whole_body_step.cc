@@ -54,7 +54,8 @@ void WholeBodyStep::Solve(const SensorReadings& s, const RobotModel& model,
   const wbc::WholeBodyQp& wbc = bands == Bands::kTrunk      ? trunk_
                                 : bands == Bands::kAirborne ? airborne_
                                                             : default_;
-  const wbc::WbcProblem p = wbc.Build(model, tasks, contacts, collisions_);
+  wbc::WbcProblem& p = problem_;  // Kept between ticks: its storage is reused.
+  wbc.Build(model, tasks, contacts, collisions_, p);
   const qp::QpResult r = solver_->Solve(p.qp);
 
   ++log.qp_solves;

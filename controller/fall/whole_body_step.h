@@ -46,6 +46,7 @@ class WholeBodyStep {
   std::unique_ptr<qp::QpSolver> solver_;
   wbc::WholeBodyQp default_, trunk_, airborne_;
   std::vector<wbc::CollisionPair> collisions_;
+  wbc::WbcProblem problem_;
   double last_solve_ms_ = 0, last_status_ = 0;
 };
 

@@ -12,9 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace ukemi {
-class RobotModel;
-}
+#include "engine/model/robot_model.h"
 
 namespace ukemi::tasks {
 
@@ -28,13 +26,33 @@ struct TaskTerms {
   Eigen::VectorXd target_velocity, target_acceleration;
 };
 
+/// A task's frame name resolved to a FrameId at its first evaluation on a model, and again only
+/// if the model or the name changes: a tick looks up no name.
+class FrameCache {
+ public:
+  /// The id of `name` on `model`; throws std::invalid_argument for a frame the model lacks.
+  FrameId Resolve(const RobotModel& model, const std::string& name) const;
+
+ private:
+  mutable const RobotModel* model_ = nullptr;
+  mutable std::string name_;  ///< The name `id_` was resolved for.
+  mutable FrameId id_;
+};
+
 class Task {
  public:
   virtual ~Task() = default;
   virtual std::string name() const = 0;
   virtual int dim() const = 0;
-  /// Error, Jacobian and J̇q̇ at the model's current state.
-  virtual TaskTerms Evaluate(const RobotModel& model) const = 0;
+  /// Error, Jacobian and J̇q̇ at the model's current state, into `t`. Its storage is kept: once
+  /// `t` has the task's sizes, an evaluation allocates nothing (issue 26, point 6).
+  void Evaluate(const RobotModel& model, TaskTerms& t) const { EvaluateInto(model, t); }
+  /// The same into new storage (allocates; for set-up code and tests).
+  TaskTerms Evaluate(const RobotModel& model) const {
+    TaskTerms t;
+    EvaluateInto(model, t);
+    return t;
+  }
 
   double weight = 1;      ///< w_k in Σ w_k E_k.
   double stiffness = 10;  ///< k_p [1/s²].
@@ -43,8 +61,19 @@ class Task {
   Eigen::VectorXd dim_weight;
   double kv() const;
   /// The acceleration the task asks of J q̈ at generalized velocity v (Eq. 3.1, with the
-  /// trajectory's feed-forward when it has one): ẍ* + k_p ϑ + k_v (ẋ* − J v) − J̇ q̇.
-  Eigen::VectorXd DesiredAcceleration(const TaskTerms& t, const Eigen::VectorXd& v) const;
+  /// trajectory's feed-forward when it has one): ẍ* + k_p ϑ + k_v (ẋ* − J v) − J̇ q̇, into `a`
+  /// (no allocation once `a` has the task's size).
+  void DesiredAcceleration(const TaskTerms& t, const Eigen::VectorXd& v, Eigen::VectorXd& a) const;
+  Eigen::VectorXd DesiredAcceleration(const TaskTerms& t, const Eigen::VectorXd& v) const {
+    Eigen::VectorXd a;
+    DesiredAcceleration(t, v, a);
+    return a;
+  }
+
+ protected:
+  virtual void EvaluateInto(const RobotModel& model, TaskTerms& t) const = 0;
+  /// The point Jacobians' work space (3 × nv each), kept between evaluations.
+  mutable Eigen::MatrixXd J1_, J2_;
 };
 
 /// Joint posture: ϑ = q* − q over the joints (J selects the joint columns; J̇q̇ = 0).
@@ -53,7 +82,6 @@ class PostureTask final : public Task {
   PostureTask(const RobotModel& model, Eigen::VectorXd target);
   std::string name() const override { return "posture"; }
   int dim() const override { return static_cast<int>(target_.size()); }
-  TaskTerms Evaluate(const RobotModel& model) const override;
   const Eigen::VectorXd& target() const { return target_; }
   void set_target(Eigen::VectorXd q) { target_ = std::move(q); }
   void set_target(int joint, double q) { target_(joint) = q; }
@@ -67,6 +95,7 @@ class PostureTask final : public Task {
   }
 
  private:
+  void EvaluateInto(const RobotModel& model, TaskTerms& t) const override;
   Eigen::VectorXd target_, q_ref_, qd_ref_;
 };
 
@@ -77,7 +106,6 @@ class ComTask final : public Task {
   explicit ComTask(Eigen::Vector3d target) : target_(target) {}
   std::string name() const override { return "com"; }
   int dim() const override { return 3; }
-  TaskTerms Evaluate(const RobotModel& model) const override;
   /// A set point (clears the trajectory's velocity and acceleration).
   void set_target(const Eigen::Vector3d& c) {
     target_ = c;
@@ -93,6 +121,7 @@ class ComTask final : public Task {
   const Eigen::Vector3d& target() const { return target_; }
 
  private:
+  void EvaluateInto(const RobotModel& model, TaskTerms& t) const override;
   Eigen::Vector3d target_;
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero(), acceleration_ = Eigen::Vector3d::Zero();
 };
@@ -106,14 +135,15 @@ class PositionTask final : public Task {
                Eigen::Vector3d target);
   std::string name() const override { return "position:" + frame_; }
   int dim() const override { return static_cast<int>(axes_.rows()); }
-  TaskTerms Evaluate(const RobotModel& model) const override;
   void set_target(const Eigen::Vector3d& p) { target_ = p; }
   void set_axes(Eigen::MatrixXd axes) { axes_ = std::move(axes); }
   const std::string& frame() const { return frame_; }
   const Eigen::Vector3d& point() const { return point_; }
 
  private:
+  void EvaluateInto(const RobotModel& model, TaskTerms& t) const override;
   std::string frame_;
+  FrameCache frame_id_;
   Eigen::Vector3d point_;
   Eigen::MatrixXd axes_;  ///< k × 3, orthonormal rows.
   Eigen::Vector3d target_;
@@ -126,13 +156,14 @@ class VectorOrientationTask final : public Task {
   VectorOrientationTask(std::string frame, Eigen::Vector3d body_vector, Eigen::Vector3d target);
   std::string name() const override { return "vector_orientation:" + frame_; }
   int dim() const override { return 3; }
-  TaskTerms Evaluate(const RobotModel& model) const override;
   void set_target(const Eigen::Vector3d& u) { target_ = u.normalized(); }
   void set_body_vector(const Eigen::Vector3d& u) { body_vector_ = u.normalized(); }
   const Eigen::Vector3d& target() const { return target_; }
 
  private:
+  void EvaluateInto(const RobotModel& model, TaskTerms& t) const override;
   std::string frame_;
+  FrameCache frame_id_;
   Eigen::Vector3d body_vector_, target_;
 };
 
@@ -148,15 +179,17 @@ class DirectionTask final : public Task {
                 Eigen::Vector3d point_b, Eigen::Vector3d target);
   std::string name() const override { return "direction:" + frame_a_ + "/" + frame_b_; }
   int dim() const override { return 3; }
-  TaskTerms Evaluate(const RobotModel& model) const override;
   void set_target(const Eigen::Vector3d& u) { target_ = u.normalized(); }
   const Eigen::Vector3d& target() const { return target_; }
   /// The current direction d/‖d‖ (world).
   Eigen::Vector3d Current(const RobotModel& model) const;
 
  private:
+  void EvaluateInto(const RobotModel& model, TaskTerms& t) const override;
   std::string frame_a_, frame_b_;
+  FrameCache frame_a_id_, frame_b_id_;
   Eigen::Vector3d point_a_, point_b_, target_;
+  mutable Eigen::MatrixXd Jd_;  ///< J_b − J_a (3 × nv), kept.
 };
 
 /// Relative distance (Eq. 3.5–3.8): two robot points p_1, p_2 and two fixed surfaces (a point
@@ -173,12 +206,13 @@ class RelativeDistanceTask final : public Task {
   RelativeDistanceTask(Side first, Side second) : a_(std::move(first)), b_(std::move(second)) {}
   std::string name() const override { return "relative_distance:" + a_.frame + "/" + b_.frame; }
   int dim() const override { return 1; }
-  TaskTerms Evaluate(const RobotModel& model) const override;
   Side& first() { return a_; }
   Side& second() { return b_; }
 
  private:
+  void EvaluateInto(const RobotModel& model, TaskTerms& t) const override;
   Side a_, b_;
+  FrameCache a_id_, b_id_;
 };
 
 }  // namespace ukemi::tasks

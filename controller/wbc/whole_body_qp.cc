@@ -54,10 +54,11 @@ double DampedSpeed(double d, double interaction, double safety, double damping) 
 
 double CapsuleDistance(const RobotModel& model, const Capsule& a, const Capsule& b,
                        Eigen::Vector3d* p_a, Eigen::Vector3d* p_b) {
-  const Eigen::Vector3d a0 = model.PointPosition(a.frame, a.a),
-                        a1 = model.PointPosition(a.frame, a.b);
-  const Eigen::Vector3d b0 = model.PointPosition(b.frame, b.a),
-                        b1 = model.PointPosition(b.frame, b.b);
+  const FrameId fa = a.frame_id.Resolve(model, a.frame), fb = b.frame_id.Resolve(model, b.frame);
+  const Eigen::Vector3d a0 = model.CalcPointPosition(fa, a.a),
+                        a1 = model.CalcPointPosition(fa, a.b);
+  const Eigen::Vector3d b0 = model.CalcPointPosition(fb, b.a),
+                        b1 = model.CalcPointPosition(fb, b.b);
   double s = 0, t = 0;
   ClosestOnSegments(a0, a1, b0, b1, s, t);
   const Eigen::Vector3d ca = a0 + s * (a1 - a0), cb = b0 + t * (b1 - b0);
@@ -66,10 +67,14 @@ double CapsuleDistance(const RobotModel& model, const Capsule& a, const Capsule&
   return (ca - cb).norm() - a.radius - b.radius;
 }
 
+Eigen::Vector3d PointInFrame(const RobotModel& model, FrameId frame, const Eigen::Vector3d& p_W) {
+  return model.CalcFrameRotation(frame).transpose() *
+         (p_W - model.CalcPointPosition(frame, Eigen::Vector3d::Zero()));
+}
+
 Eigen::Vector3d PointInFrame(const RobotModel& model, const std::string& frame,
                              const Eigen::Vector3d& p_W) {
-  return model.FrameRotation(frame).transpose() *
-         (p_W - model.PointPosition(frame, Eigen::Vector3d::Zero()));
+  return PointInFrame(model, model.RequireFrame(frame), p_W);
 }
 
 void SurfaceTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
@@ -82,25 +87,37 @@ void SurfaceTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vecto
 WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
                               const std::vector<SupportContact>& contacts,
                               const std::vector<CollisionPair>& collisions) const {
+  WbcProblem out;
+  Build(model, tasks, contacts, collisions, out);
+  return out;
+}
+
+void WholeBodyQp::Build(const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
+                        const std::vector<SupportContact>& contacts,
+                        const std::vector<CollisionPair>& collisions, WbcProblem& out) const {
   const WbcSettings& s = settings_;
   const int nv = model.nv(), nj = model.num_joints(), off = model.joint_velocity_offset();
-  const Eigen::VectorXd v = model.generalized_velocity();
-  WbcProblem out;
+  const Eigen::VectorXd& v = model.generalized_velocity();
   out.nv = nv;
+  out.generator_points.clear();
+  out.generator_dirs.clear();
 
   // Friction-cone generators of every contact point: n ± μ t_i, normalized.
-  std::vector<Eigen::MatrixXd> point_J;  // Per contact point, 3 × nv.
-  std::vector<Eigen::Vector3d> point_Jdv;
-  std::vector<int> point_contact;
-  for (size_t c = 0; c < contacts.size(); ++c) {
-    const SupportContact& sc = contacts[c];
+  size_t num_points = 0;
+  for (const SupportContact& sc : contacts) num_points += sc.points_W.size();
+  if (point_J_.size() < num_points) point_J_.resize(num_points);  // Per contact point, 3 × nv.
+  point_Jdv_.resize(num_points);
+  size_t point = 0;
+  for (const SupportContact& sc : contacts) {
+    const FrameId f = sc.frame_id.Resolve(model, sc.frame);
     Eigen::Vector3d t1, t2;
     SurfaceTangents(sc.normal_W, t1, t2);
     for (const Eigen::Vector3d& p : sc.points_W) {
-      const Eigen::Vector3d p_F = PointInFrame(model, sc.frame, p);
-      point_J.push_back(model.PointJacobian(sc.frame, p_F));
-      point_Jdv.push_back(model.PointJdotV(sc.frame, p_F));
-      point_contact.push_back(static_cast<int>(c));
+      const Eigen::Vector3d p_F = PointInFrame(model, f, p);
+      point_J_[point].resize(3, nv);
+      model.CalcPointJacobian(f, p_F, point_J_[point]);
+      point_Jdv_[point] = model.CalcPointJdotV(f, p_F);
+      ++point;
       for (int g = 0; g < s.generators; ++g) {
         const double angle = 2 * M_PI * g / s.generators;
         const Eigen::Vector3d dir =
@@ -119,83 +136,101 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
   out.generator_forces.resize(nv, nl);
   Eigen::MatrixXd& JtG = out.generator_forces;
   for (int k = 0; k < nl; ++k) {
-    const int point = k / s.generators;
-    JtG.col(k) = point_J[static_cast<size_t>(point)].transpose() *
-                 out.generator_dirs[static_cast<size_t>(k)];
+    const int pk = k / s.generators;
+    JtG.col(k).noalias() =
+        point_J_[static_cast<size_t>(pk)].transpose() * out.generator_dirs[static_cast<size_t>(k)];
   }
 
   qp::QpProblem& qp = out.qp;
-  qp.H = Eigen::MatrixXd::Zero(n, n);
-  qp.g = Eigen::VectorXd::Zero(n);
+  qp.H.setZero(n, n);
+  qp.g.setZero(n);
   // Σ_k w_k E_k, E_k = ½‖S(J q̈ − a*)‖² with a* = k_p ϑ − k_v J q̇ − J̇q̇ (Eq. 3.1).
-  for (const tasks::Task* task : tasks) {
+  // The tasks' terms into kept storage, one slot per task (no allocation once warm).
+  if (terms_.size() < tasks.size()) terms_.resize(tasks.size());
+  for (size_t k = 0; k < tasks.size(); ++k) {
+    const tasks::Task* task = tasks[k];
     if (task->weight <= 0) continue;
-    const tasks::TaskTerms t = task->Evaluate(model);
-    const Eigen::VectorXd a = task->DesiredAcceleration(t, v);
-    Eigen::VectorXd w = Eigen::VectorXd::Constant(t.error.size(), task->weight);
-    if (task->dim_weight.size() == t.error.size()) w = w.cwiseProduct(task->dim_weight);
-    const Eigen::MatrixXd WJ = w.asDiagonal() * t.J;
-    qp.H.topLeftCorner(nv, nv).noalias() += t.J.transpose() * WJ;
-    qp.g.head(nv).noalias() -= WJ.transpose() * a;
+    TaskScratch& sc = terms_[k];
+    task->Evaluate(model, sc.terms);
+    const tasks::TaskTerms& t = sc.terms;
+    task->DesiredAcceleration(t, v, sc.a);
+    sc.w.setConstant(t.error.size(), task->weight);
+    if (task->dim_weight.size() == t.error.size()) sc.w = sc.w.cwiseProduct(task->dim_weight);
+    sc.WJ.noalias() = sc.w.asDiagonal() * t.J;
+    qp.H.topLeftCorner(nv, nv).noalias() += t.J.transpose() * sc.WJ;
+    qp.g.head(nv).noalias() -= sc.WJ.transpose() * sc.a;
   }
   qp.H.topLeftCorner(nv, nv).diagonal().array() += s.regularization;
   if (nl > 0) qp.H.bottomRightCorner(nl, nl).diagonal().array() += s.lambda_weight;  // w_λ‖λ‖²
 
-  out.mass = model.MassMatrix();
-  out.bias = model.Bias();
+  model.CalcMassMatrix(out.mass);
+  model.CalcBias(out.bias);
   const Eigen::MatrixXd& M = out.mass;
   const Eigen::VectorXd& c = out.bias;
-  std::vector<Eigen::RowVectorXd> eq_rows, in_rows;
-  std::vector<double> eq_rhs, in_lo, in_hi;
+  // The rows, counted first so that the kept matrices are sized once.
+  const Eigen::VectorXd& effort = model.joint_effort();
+  int num_eq = off, num_in = 0;
+  if (s.torque_limits)
+    for (int j = 0; j < nj; ++j) num_in += std::isfinite(effort(j)) ? 1 : 0;
+  num_eq += 2 * static_cast<int>(contacts.size());
+  num_in += static_cast<int>(num_points);
+  num_in += static_cast<int>(collisions.size());  // At most; the unused rows are dropped below.
+  qp.A_eq.resize(num_eq, n);
+  qp.b_eq.resize(num_eq);
+  qp.C.resize(num_in, n);
+  qp.c_lower.resize(num_in);
+  qp.c_upper.resize(num_in);
+  int eq = 0, in = 0;
   // Eq. 1.1 / 3.9, unactuated (floating-base) rows: H_b q̈ + c_b = (JᵀGλ)_b.
-  for (int r = 0; r < off; ++r) {
-    Eigen::RowVectorXd row(n);
-    row << M.row(r), -JtG.row(r);
-    eq_rows.push_back(row);
-    eq_rhs.push_back(-c(r));
+  for (int r = 0; r < off; ++r, ++eq) {
+    qp.A_eq.row(eq) << M.row(r), -JtG.row(r);
+    qp.b_eq(eq) = -c(r);
   }
   // Joint rows: the torque τ = H_j q̈ + c_j − (JᵀGλ)_j within its limits.
   if (s.torque_limits) {
-    const Eigen::VectorXd& effort = model.joint_effort();
     for (int j = 0; j < nj; ++j) {
       if (!std::isfinite(effort(j))) continue;
-      Eigen::RowVectorXd row(n);
-      row << M.row(off + j), -JtG.row(off + j);
-      in_rows.push_back(row);
-      in_lo.push_back(-effort(j) - c(off + j));
-      in_hi.push_back(effort(j) - c(off + j));
+      qp.C.row(in) << M.row(off + j), -JtG.row(off + j);
+      qp.c_lower(in) = -effort(j) - c(off + j);
+      qp.c_upper(in) = effort(j) - c(off + j);
+      ++in;
     }
   }
   // Eq. 3.22: supporting contacts do not slide (tangential velocity → 0 within ΔT, at the
   // centroid of the body's points) and do not sink (normal velocity of each point ≥ 0 after ΔT).
   {
-    size_t point = 0;
+    size_t pt = 0;
+    Jc_.resize(3, nv);
     for (const SupportContact& sc : contacts) {
+      const FrameId f = sc.frame_id.Resolve(model, sc.frame);
       Eigen::Vector3d t1, t2;
       SurfaceTangents(sc.normal_W, t1, t2);
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
       for (const auto& p : sc.points_W) centroid += p;
       centroid /= static_cast<double>(std::max<size_t>(1, sc.points_W.size()));
-      const Eigen::Vector3d c_F = PointInFrame(model, sc.frame, centroid);
-      const Eigen::MatrixXd Jc = model.PointJacobian(sc.frame, c_F);
-      const Eigen::Vector3d jdv = model.PointJdotV(sc.frame, c_F), vc = Jc * v;
+      const Eigen::Vector3d c_F = PointInFrame(model, f, centroid);
+      model.CalcPointJacobian(f, c_F, Jc_);
+      const Eigen::Vector3d jdv = model.CalcPointJdotV(f, c_F), vc = Jc_ * v;
       for (const Eigen::Vector3d& t : {t1, t2}) {
-        Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
-        row.head(nv) = t.transpose() * Jc;
-        eq_rows.push_back(row);
-        eq_rhs.push_back(-t.dot(vc) / s.dt - t.dot(jdv));
+        qp.A_eq.row(eq).setZero();
+        qp.A_eq.row(eq).head(nv).noalias() = t.transpose() * Jc_;
+        qp.b_eq(eq) = -t.dot(vc) / s.dt - t.dot(jdv);
+        ++eq;
       }
-      for (size_t k = 0; k < sc.points_W.size(); ++k, ++point) {
-        const Eigen::MatrixXd& Jp = point_J[point];
-        Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
-        row.head(nv) = sc.normal_W.transpose() * Jp;
-        in_rows.push_back(row);
-        in_lo.push_back(-sc.normal_W.dot(Jp * v) / s.dt - sc.normal_W.dot(point_Jdv[point]));
-        in_hi.push_back(kInf);
+      for (size_t k = 0; k < sc.points_W.size(); ++k, ++pt) {
+        const Eigen::MatrixXd& Jp = point_J_[pt];
+        qp.C.row(in).setZero();
+        qp.C.row(in).head(nv).noalias() = sc.normal_W.transpose() * Jp;
+        const Eigen::Vector3d vp = Jp * v;
+        qp.c_lower(in) = -sc.normal_W.dot(vp) / s.dt - sc.normal_W.dot(point_Jdv_[pt]);
+        qp.c_upper(in) = kInf;
+        ++in;
       }
     }
   }
   // Self-collision avoidance: d ≥ d_s through ḋ ≥ −ξ (d − d_s)/(d_i − d_s) once d < d_i.
+  Jc_.resize(3, nv);
+  Jd_.resize(3, nv);
   for (const CollisionPair& pair : collisions) {
     Eigen::Vector3d pa, pb;
     const double d = CapsuleDistance(model, pair.first, pair.second, &pa, &pb);
@@ -203,46 +238,40 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
     const Eigen::Vector3d diff = pa - pb;
     if (diff.norm() < 1e-9) continue;  // Axes crossing: no direction to push along.
     const Eigen::Vector3d nrm = diff.normalized();
-    const Eigen::Vector3d pa_F = PointInFrame(model, pair.first.frame, pa),
-                          pb_F = PointInFrame(model, pair.second.frame, pb);
-    const Eigen::MatrixXd J =
-        model.PointJacobian(pair.first.frame, pa_F) - model.PointJacobian(pair.second.frame, pb_F);
-    const double jdv = nrm.dot(model.PointJdotV(pair.first.frame, pa_F) -
-                               model.PointJdotV(pair.second.frame, pb_F));
-    const double ddot = nrm.dot(J * v);
+    const FrameId fa = pair.first.frame_id.Resolve(model, pair.first.frame);
+    const FrameId fb = pair.second.frame_id.Resolve(model, pair.second.frame);
+    const Eigen::Vector3d pa_F = PointInFrame(model, fa, pa), pb_F = PointInFrame(model, fb, pb);
+    model.CalcPointJacobian(fa, pa_F, Jc_);
+    model.CalcPointJacobian(fb, pb_F, Jd_);
+    Jc_ -= Jd_;  // J = J_a − J_b
+    const double jdv = nrm.dot(model.CalcPointJdotV(fa, pa_F) - model.CalcPointJdotV(fb, pb_F));
+    const Eigen::Vector3d Jv = Jc_ * v;
+    const double ddot = nrm.dot(Jv);
     // Closer than the safety distance the pair may not get closer (ḋ ≥ 0); it is not asked to
     // separate within one period. Bodies pressed together by a contact (an arm between the
     // torso and the ground, side_fall at rest) cannot, and asking made the QP infeasible with
     // the torque limits at every tick (193 of side_fall's 284 solves under stiff).
     const double ddot_min = std::min(
         0.0, DampedSpeed(d, s.collision_interaction, s.collision_safety, s.collision_damping));
-    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
-    row.head(nv) = nrm.transpose() * J;
-    in_rows.push_back(row);
-    in_lo.push_back((ddot_min - ddot) / s.dt - jdv);
-    in_hi.push_back(kInf);
+    qp.C.row(in).setZero();
+    qp.C.row(in).head(nv).noalias() = nrm.transpose() * Jc_;
+    qp.c_lower(in) = (ddot_min - ddot) / s.dt - jdv;
+    qp.c_upper(in) = kInf;
+    ++in;
   }
-
-  auto stack = [n](const std::vector<Eigen::RowVectorXd>& rows) {
-    Eigen::MatrixXd A(static_cast<Eigen::Index>(rows.size()), n);
-    for (size_t r = 0; r < rows.size(); ++r) A.row(static_cast<Eigen::Index>(r)) = rows[r];
-    return A;
-  };
-  auto vec = [](const std::vector<double>& x) {
-    return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())).eval();
-  };
-  qp.A_eq = stack(eq_rows);
-  qp.b_eq = vec(eq_rhs);
-  qp.C = stack(in_rows);
-  qp.c_lower = vec(in_lo);
-  qp.c_upper = vec(in_hi);
-  out.num_equalities = static_cast<int>(eq_rows.size());
-  out.num_inequalities = static_cast<int>(in_rows.size());
+  // Drop the collision rows not used (resizing down keeps the rows above: conservativeResize).
+  if (in < num_in) {
+    qp.C.conservativeResize(in, n);
+    qp.c_lower.conservativeResize(in);
+    qp.c_upper.conservativeResize(in);
+  }
+  out.num_equalities = eq;
+  out.num_inequalities = in;
 
   // Bounds: joint velocity limits and damped joint position limits on q̈; λ ≥ 0.
-  qp.x_lower = Eigen::VectorXd::Constant(n, -kInf);
-  qp.x_upper = Eigen::VectorXd::Constant(n, kInf);
-  const Eigen::VectorXd q = model.joint_q(), qd = model.joint_qd();
+  qp.x_lower.setConstant(n, -kInf);
+  qp.x_upper.setConstant(n, kInf);
+  const Eigen::VectorXd &q = model.joint_q(), &qd = model.joint_qd();
   const Eigen::VectorXd &lo = model.joint_lower(), &hi = model.joint_upper(),
                         &vmax = model.joint_velocity_limit();
   const bool per_joint =
@@ -262,7 +291,6 @@ WbcProblem WholeBodyQp::Build(const RobotModel& model, const std::vector<const t
     qp.x_upper(off + j) = a_hi;
   }
   if (nl > 0) qp.x_lower.tail(nl).setZero();
-  return out;
 }
 
 Eigen::VectorXd WholeBodyQp::JointAccelerations(const RobotModel& model, const WbcProblem& /*p*/,

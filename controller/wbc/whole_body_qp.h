@@ -30,6 +30,7 @@ struct SupportContact {
   std::vector<Eigen::Vector3d> points_W;  ///< Up to 3 representative points, world.
   Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();
   double friction = 0.6;
+  tasks::FrameCache frame_id{};  ///< `frame` resolved at the first build.
 };
 
 /// A capsule fixed on a body: the segment a–b (frame coordinates) swept by a sphere of radius r.
@@ -37,6 +38,7 @@ struct Capsule {
   std::string frame;
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   double radius = 0.05;
+  tasks::FrameCache frame_id{};  ///< `frame` resolved at the first use.
 };
 
 struct CollisionPair {
@@ -77,7 +79,12 @@ class WholeBodyQp {
   explicit WholeBodyQp(WbcSettings settings) : settings_(settings) {}
   const WbcSettings& settings() const { return settings_; }
 
-  /// The QP at the model's current state.
+  /// The QP at the model's current state, into `out`: once `out` and this builder have seen a
+  /// problem of the same sizes, a build allocates only where the contact set grows.
+  void Build(const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
+             const std::vector<SupportContact>& contacts,
+             const std::vector<CollisionPair>& collisions, WbcProblem& out) const;
+  /// The same into a new problem.
   WbcProblem Build(const RobotModel& model, const std::vector<const tasks::Task*>& tasks,
                    const std::vector<SupportContact>& contacts,
                    const std::vector<CollisionPair>& collisions) const;
@@ -87,10 +94,21 @@ class WholeBodyQp {
                                             const Eigen::VectorXd& x);
 
  private:
+  /// A task's terms and products, kept between builds (Build is not reentrant).
+  struct TaskScratch {
+    tasks::TaskTerms terms;
+    Eigen::VectorXd a, w;
+    Eigen::MatrixXd WJ;
+  };
   WbcSettings settings_;
+  mutable std::vector<TaskScratch> terms_;
+  mutable std::vector<Eigen::MatrixXd> point_J_;  ///< Per contact point, 3 × nv.
+  mutable std::vector<Eigen::Vector3d> point_Jdv_;
+  mutable Eigen::MatrixXd Jc_, Jd_;
 };
 
 /// A world point in a frame's coordinates (for the frame's point Jacobians).
+Eigen::Vector3d PointInFrame(const RobotModel& model, FrameId frame, const Eigen::Vector3d& p_W);
 Eigen::Vector3d PointInFrame(const RobotModel& model, const std::string& frame,
                              const Eigen::Vector3d& p_W);
 

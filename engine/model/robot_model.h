@@ -35,11 +35,12 @@ class RobotModel {
   virtual const Eigen::VectorXd& joint_velocity_limit() const = 0;
   virtual double total_mass() const = 0;
 
-  /// All generalized speeds v (nv), in the layout above.
-  virtual Eigen::VectorXd generalized_velocity() const = 0;
+  /// All generalized speeds v (nv), in the layout above. The three state views return storage
+  /// the model keeps and refills at each call: copy what must outlive a change of state.
+  virtual const Eigen::VectorXd& generalized_velocity() const = 0;
   /// Joint positions and speeds at the current state.
-  virtual Eigen::VectorXd joint_q() const = 0;
-  virtual Eigen::VectorXd joint_qd() const = 0;
+  virtual const Eigen::VectorXd& joint_q() const = 0;
+  virtual const Eigen::VectorXd& joint_qd() const = 0;
 
   /// The frame of this name; an invalid id when there is none.
   virtual FrameId FindFrame(const std::string& frame) const = 0;

@@ -155,11 +155,13 @@ void World::Impl::AddJoint(size_t b, SimTK::MobilizedBodyIndex index,
   servo_joints.push_back({index, effort});
   const auto over = spec.robot.armature.find(j.name);
   const double armature = over != spec.robot.armature.end() ? over->second : j.armature;
+  joint_armature.push_back(0);
   if (armature > 0) {
 #ifdef SimTK_SIMBODY_HAS_ARMATURE
     // Reflected rotor inertia on the joint's own diagonal of M (the patched articulated-body
     // pass, engine/simbody/armature.patch; docs/engine.md).
     matter.updMobilizedBody(index).setArmature(0, armature);
+    joint_armature.back() = armature;
 #else
     armature_ignored = true;
 #endif
@@ -250,8 +252,10 @@ void World::Impl::SetInitialState() {
   }
   system.realize(s, SimTK::Stage::Velocity);
 
-  model = std::make_unique<SimbodyRobotModel>(matter, robot, mobods, spec.sim.gravity,
-                                              spec.robot.effort_scale);
+  model = std::make_unique<SimbodyRobotModel>(
+      matter, robot, mobods, spec.sim.gravity, spec.robot.effort_scale,
+      Eigen::Map<const Eigen::VectorXd>(joint_armature.data(),
+                                        static_cast<Eigen::Index>(joint_armature.size())));
   initial_state = s;
   system.realize(initial_state, SimTK::Stage::Velocity);  // A copied State has its cache reset.
   model->set_state(&initial_state);
@@ -328,8 +332,11 @@ SimTK::Rotation World::Impl::LevelSupport(SimTK::State& s, SimTK::Rotation R_WB)
 }
 
 // Default stiff gains scaled by each joint's inertia at the initial posture, then overrides.
+// The joint's diagonal of M is Simbody's own (set-up code: its allocations do not matter), so
+// that the simulated servos do not depend on how the controller's model computes M.
 void World::Impl::SetInitialGains() {
-  const Eigen::MatrixXd H = model->MassMatrix();
+  SimTK::Matrix H;
+  matter.calcM(initial_state, H);
   const int off = model->joint_velocity_offset();
   for (size_t j = 0; j < joints.size(); ++j) {
     const auto& name = joints[j].desc->name;

@@ -32,6 +32,7 @@ struct World::Impl {
   std::vector<SimTK::MobilizedBodyIndex> mobods;  ///< Per robot body.
   std::vector<JointSlot> joints;                  ///< Per movable joint.
   std::vector<double> effort_limits;              ///< Per movable joint, after effort scale.
+  std::vector<double> joint_armature;  ///< Per movable joint, as simulated (0: none or ignored).
   bool armature_ignored = false;  ///< The robot has armature this Simbody cannot model.
   std::vector<std::string> notes;  ///< For the report (Recording::notes).
   std::vector<std::string> contact_bodies;

@@ -81,6 +81,7 @@ void KinematicRobotModel::SetState(const Pose& X_WBase, const Eigen::VectorXd& j
     throw std::invalid_argument("KinematicRobotModel: state of the wrong size");
   q_ = joint_q;
   v_ = v;
+  qd_ = v.tail(num_joints());
   Kinematics(X_WBase, q_, X_W_);
   // Velocities and the accelerations at v̇ = 0, from the root out (each body's origin is its
   // joint's, a prismatic joint's moved along the axis).

@@ -40,9 +40,9 @@ class KinematicRobotModel final : public RobotModel {
   const Eigen::VectorXd& joint_effort() const override { return effort_; }
   const Eigen::VectorXd& joint_velocity_limit() const override { return velocity_; }
   double total_mass() const override { return total_mass_; }
-  Eigen::VectorXd generalized_velocity() const override { return v_; }
-  Eigen::VectorXd joint_q() const override { return q_; }
-  Eigen::VectorXd joint_qd() const override { return v_.tail(num_joints()); }
+  const Eigen::VectorXd& generalized_velocity() const override { return v_; }
+  const Eigen::VectorXd& joint_q() const override { return q_; }
+  const Eigen::VectorXd& joint_qd() const override { return qd_; }
 
   FrameId FindFrame(const std::string& frame) const override;
   void CalcMassMatrix(Eigen::MatrixXd& H) const override;
@@ -82,7 +82,7 @@ class KinematicRobotModel final : public RobotModel {
   std::map<std::string, int> frame_index_;
 
   // The state, and what it gives per body (world frame).
-  Eigen::VectorXd q_, v_;
+  Eigen::VectorXd q_, v_, qd_;
   std::vector<Pose> X_W_;
   std::vector<Eigen::Vector3d> w_, v_origin_, alpha_, a_origin_;  ///< ω, v, and v̇ = 0 biases.
 };

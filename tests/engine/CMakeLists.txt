@@ -28,3 +28,19 @@ if(UKEMI_SIMBODY_RELEASE)
 else()
   message(STATUS "armature_operator_tests not built: Debian's Simbody has no armature")
 endif()
+
+# SimbodyRobotModel's queries against Simbody's own calls: includes Simbody, so C++17 like the
+# engine's Simbody files (engine/CMakeLists.txt), NDEBUG as Simbody's build has it.
+add_executable(simbody_model_tests simbody_robot_model_test.cc)
+set_target_properties(simbody_model_tests PROPERTIES CXX_STANDARD 17)
+if(NOT UKEMI_SIMBODY_RELEASE)
+  target_compile_options(simbody_model_tests PRIVATE -UNDEBUG)
+endif()
+target_link_libraries(simbody_model_tests PRIVATE ukemi_engine ukemi_warnings SimTKsimbody SimTKmath
+                      SimTKcommon GTest::gtest_main)
+target_include_directories(simbody_model_tests PRIVATE ${UKEMI_SOURCE_DIR})
+get_target_property(_simbody_inc SimTKcommon INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(simbody_model_tests SYSTEM PRIVATE ${_simbody_inc})
+target_compile_definitions(simbody_model_tests PRIVATE
+  UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}" UKEMI_TEST_SHARED_DIR="${UKEMI_SHARED_DIR}")
+gtest_discover_tests(simbody_model_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;engine")

@@ -42,9 +42,9 @@ class OneJointModel final : public RobotModel {
   const Eigen::VectorXd& joint_effort() const override { return effort_; }
   const Eigen::VectorXd& joint_velocity_limit() const override { return vmax_; }
   double total_mass() const override { return 1; }
-  Eigen::VectorXd generalized_velocity() const override { return qd_; }
-  Eigen::VectorXd joint_q() const override { return q_; }
-  Eigen::VectorXd joint_qd() const override { return qd_; }
+  const Eigen::VectorXd& generalized_velocity() const override { return qd_; }
+  const Eigen::VectorXd& joint_q() const override { return q_; }
+  const Eigen::VectorXd& joint_qd() const override { return qd_; }
   void CalcMassMatrix(Eigen::MatrixXd& H) const override { H.setConstant(1, 1, inertia_); }
   void CalcBias(Eigen::VectorXd& c) const override { c.setConstant(1, bias_); }
   FrameId FindFrame(const std::string&) const override { return {}; }

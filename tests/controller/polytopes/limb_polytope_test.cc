@@ -37,7 +37,8 @@ namespace {
 // at the end of link 2. H, c, J, J̇v in closed form.
 class TwoLinkArm : public RobotModel {
  public:
-  TwoLinkArm(double q1, double q2, double qd1, double qd2) : q_(q1, q2), qd_(qd1, qd2) {
+  TwoLinkArm(double q1, double q2, double qd1, double qd2)
+      : q_(Eigen::Vector2d(q1, q2)), qd_(Eigen::Vector2d(qd1, qd2)) {
     names_ = {"shoulder", "elbow"};
     lower_ = Eigen::Vector2d::Constant(-3.0);
     upper_ = Eigen::Vector2d::Constant(3.0);
@@ -56,9 +57,9 @@ class TwoLinkArm : public RobotModel {
   const Eigen::VectorXd& joint_effort() const override { return effort_; }
   const Eigen::VectorXd& joint_velocity_limit() const override { return vlim_; }
   double total_mass() const override { return m1 + m2; }
-  Eigen::VectorXd generalized_velocity() const override { return qd_; }
-  Eigen::VectorXd joint_q() const override { return q_; }
-  Eigen::VectorXd joint_qd() const override { return qd_; }
+  const Eigen::VectorXd& generalized_velocity() const override { return qd_; }
+  const Eigen::VectorXd& joint_q() const override { return q_; }
+  const Eigen::VectorXd& joint_qd() const override { return qd_; }
   void CalcMassMatrix(Eigen::MatrixXd& H) const override {
     const double c2 = std::cos(q_(1));
     H.resize(2, 2);
@@ -108,7 +109,7 @@ class TwoLinkArm : public RobotModel {
   }
 
  private:
-  Eigen::Vector2d q_, qd_;
+  Eigen::VectorXd q_, qd_;
   std::vector<std::string> names_;
   Eigen::VectorXd lower_, upper_, effort_, vlim_;
 };
