@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "image/bitmap_font.h"
 #include "image/png_writer.h"
 #include "report/atomic_write.h"
 
@@ -16,15 +17,14 @@ namespace {
 
 constexpr Rgb kBlack{0, 0, 0};
 constexpr Rgb kWhite{255, 255, 255};
-constexpr int kTextScale = 2;  // 6×10 px glyphs, 8 px advance
+constexpr int kTextScale = 2;  // 10×16 px glyphs (descenders included), 12 px advance
 constexpr int kTickLength = 5;
 
 void SetPixel(Image& image, int x, int y, Rgb color) { image.Fill(x, y, 1, 1, color); }
 
 Rgb PixelAt(const Image& image, int x, int y) {
-  const size_t i =
-      (static_cast<size_t>(y) * static_cast<size_t>(image.width()) + static_cast<size_t>(x)) * 3;
-  return {image.pixels()[i], image.pixels()[i + 1], image.pixels()[i + 2]};
+  const std::uint8_t* p = image.at(x, y);
+  return {p[0], p[1], p[2]};
 }
 
 Rgb Blend(Rgb below, Rgb over, double opacity) {
@@ -167,8 +167,8 @@ void DrawLegend(Image& image, const Frame& f, const Plot& plot) {
   if (entries.empty()) return;
   int text_width = 0;
   for (const LegendEntry& e : entries)
-    text_width = std::max(text_width, Image::TextWidth(e.name, kTextScale));
-  const int row_height = Image::TextHeight(kTextScale) + 6;
+    text_width = std::max(text_width, TextWidth(e.name, kTextScale));
+  const int row_height = TextHeight(kTextScale) + 6;
   const int w = 6 + 20 + 6 + text_width + 6, h = 6 + row_height * static_cast<int>(entries.size());
   const int x = f.right - 6 - w, y = f.top + 6;
   image.Fill(x, y, w, h, kWhite);
@@ -180,10 +180,10 @@ void DrawLegend(Image& image, const Frame& f, const Plot& plot) {
   for (size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
     const int ry = y + 6 + row_height * static_cast<int>(i);
-    const int mid = ry + Image::TextHeight(kTextScale) / 2;
+    const int mid = ry + TextHeight(kTextScale) / 2;
     switch (e.kind) {
       case LegendEntry::Kind::kRegion:
-        image.Fill(x + 6, ry, 20, Image::TextHeight(kTextScale), Blend(kWhite, e.color, e.opacity));
+        image.Fill(x + 6, ry, 20, TextHeight(kTextScale), Blend(kWhite, e.color, e.opacity));
         break;
       case LegendEntry::Kind::kLine:
       case LegendEntry::Kind::kSeriesLine: {
@@ -195,7 +195,7 @@ void DrawLegend(Image& image, const Frame& f, const Plot& plot) {
         Stamp(image, inside, x + 16, mid, std::max(e.thickness, 3), e.color);
         break;
     }
-    image.Text(x + 32, ry, e.name, kBlack, kTextScale);
+    DrawText(image, x + 32, ry, e.name, kBlack, kTextScale);
   }
 }
 
@@ -235,9 +235,8 @@ Frame Layout(const Plot& plot) {
   const std::vector<double> y_ticks = Ticks(f.y_min, f.y_max);
   int label_width = 0;
   for (double v : y_ticks)
-    label_width =
-        std::max(label_width, Image::TextWidth(TickLabel(v, TickStep(y_ticks)), kTextScale));
-  const int text_h = Image::TextHeight(kTextScale);
+    label_width = std::max(label_width, TextWidth(TickLabel(v, TickStep(y_ticks)), kTextScale));
+  const int text_h = TextHeight(kTextScale);
   f.left = 10 + label_width + 4 + kTickLength;
   f.top = 12 + (plot.title.empty() ? 0 : text_h + 10) + (plot.y.label.empty() ? 0 : text_h + 8);
   f.right = plot.width - 1 - 24;
@@ -297,29 +296,30 @@ Image Render(const Plot& plot) {
   image.Fill(f.left, f.bottom, f.right - f.left + 1, 1, kBlack);
   image.Fill(f.left, f.top, 1, f.bottom - f.top + 1, kBlack);
   image.Fill(f.right, f.top, 1, f.bottom - f.top + 1, kBlack);
-  const int text_h = Image::TextHeight(kTextScale);
+  const int text_h = TextHeight(kTextScale);
   const std::vector<double> x_ticks = Ticks(f.x_min, f.x_max), y_ticks = Ticks(f.y_min, f.y_max);
   for (double v : x_ticks) {
     const int col = f.Column(v);
     image.Fill(col, f.bottom + 1, 1, kTickLength, kBlack);
     const std::string label = TickLabel(v, TickStep(x_ticks));
-    image.Text(col - Image::TextWidth(label, kTextScale) / 2 + 1, f.bottom + kTickLength + 4, label,
-               kBlack, kTextScale);
+    DrawText(image, col - TextWidth(label, kTextScale) / 2 + 1, f.bottom + kTickLength + 4, label,
+             kBlack, kTextScale);
   }
   for (double v : y_ticks) {
     const int row = f.Row(v);
     image.Fill(f.left - kTickLength, row, kTickLength, 1, kBlack);
     const std::string label = TickLabel(v, TickStep(y_ticks));
-    image.Text(f.left - kTickLength - 4 - Image::TextWidth(label, kTextScale) + 2, row - text_h / 2,
-               label, kBlack, kTextScale);
+    DrawText(image, f.left - kTickLength - 4 - TextWidth(label, kTextScale) + 2, row - text_h / 2,
+             label, kBlack, kTextScale);
   }
   if (!plot.title.empty())
-    image.Text((plot.width - Image::TextWidth(plot.title, kTextScale)) / 2, 12, plot.title, kBlack,
-               kTextScale);
+    DrawText(image, (plot.width - TextWidth(plot.title, kTextScale)) / 2, 12, plot.title, kBlack,
+             kTextScale);
   if (!plot.x.label.empty())
-    image.Text((f.left + f.right - Image::TextWidth(plot.x.label, kTextScale)) / 2,
-               f.bottom + kTickLength + 4 + text_h + 8, plot.x.label, kBlack, kTextScale);
-  if (!plot.y.label.empty()) image.Text(10, f.top - text_h - 8, plot.y.label, kBlack, kTextScale);
+    DrawText(image, (f.left + f.right - TextWidth(plot.x.label, kTextScale)) / 2,
+             f.bottom + kTickLength + 4 + text_h + 8, plot.x.label, kBlack, kTextScale);
+  if (!plot.y.label.empty())
+    DrawText(image, 10, f.top - text_h - 8, plot.y.label, kBlack, kTextScale);
   if (plot.legend) DrawLegend(image, f, plot);
   return image;
 }

@@ -2,9 +2,10 @@
 // Line plots as PNG (docs/plots.md): named series of (x, y) points drawn as lines or markers,
 // dashed horizontal reference lines (e.g. joint limits), filled regions given by a predicate
 // (e.g. where a constraint is violated in a parameter plane), axes with ticks and labels, a
-// title and a legend. Drawn on the sweep maps' raster (image/image.h: its bitmap font, its
-// 1×1 Fill as the pixel setter) and saved with its PNG writer, atomically. Deterministic: the
-// same Plot gives the same bytes. No anti-aliasing, so a point lands on a computable pixel.
+// title and a legend. Drawn on the one raster (image/image.h: its 1×1 Fill as the pixel setter),
+// labelled in the one bitmap font (image/bitmap_font.h) and saved with the PNG writer, atomically.
+// Deterministic: the same Plot gives the same bytes. No anti-aliasing, so a point lands on a
+// computable pixel.
 #include <functional>
 #include <string>
 #include <vector>

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 
+#include "image/bitmap_font.h"
 #include "image/image.h"
 #include "image/png_writer.h"
 #include "report/atomic_write.h"
@@ -19,6 +20,7 @@ namespace {
 constexpr size_t kMaxCells = 200;
 constexpr Rgb kWhite{255, 255, 255}, kBlack{20, 20, 20}, kGrey{190, 190, 190};
 constexpr Rgb kPass{46, 160, 67}, kFail{214, 39, 40};
+constexpr int kTextScale = 2;
 
 /// The cells along one varied key.
 class Axis {
@@ -109,20 +111,23 @@ Image Draw(const Axis& x, const Axis* y, const std::vector<Rgb>& colors, const s
            const std::vector<std::pair<Rgb, std::string>>& legend) {
   const int nx = static_cast<int>(x.size()), ny = y ? static_cast<int>(y->size()) : 1;
   const int cw = std::clamp(640 / nx, 2, 48), ch = y ? std::clamp(420 / ny, 2, 48) : 40;
-  const int th = Image::TextHeight();
+  const int th = TextHeight(kTextScale);
   int ylabel = 0;
   if (y)
-    for (const std::string& l : y->labels()) ylabel = std::max(ylabel, Image::TextWidth(l));
+    for (const std::string& l : y->labels()) ylabel = std::max(ylabel, TextWidth(l, kTextScale));
   int xlabel = 0;
-  for (const std::string& l : x.labels()) xlabel = std::max(xlabel, Image::TextWidth(l));
+  for (const std::string& l : x.labels()) xlabel = std::max(xlabel, TextWidth(l, kTextScale));
   int legend_w = 0;
-  for (const auto& [c, text] : legend) legend_w = std::max(legend_w, 16 + Image::TextWidth(text));
-  const int left = 16 + ylabel, top = 24 + (y ? th + 8 : 0);
-  const int width = std::max(left + nx * cw + 24 + legend_w + 16, Image::TextWidth(title) + 32);
+  for (const auto& [c, text] : legend)
+    legend_w = std::max(legend_w, 16 + TextWidth(text, kTextScale));
+  const int below_title = 8 + th + 6;  // The y axis's name, else the grid.
+  const int left = 16 + ylabel, top = below_title + (y ? th + 8 : 0);
+  const int width =
+      std::max(left + nx * cw + 24 + legend_w + 16, TextWidth(title, kTextScale) + 32);
   const int legend_h = static_cast<int>(legend.size()) * (th + 8);
   const int height = std::max(top + ny * ch + 8 + th + 10 + th + 16, top + legend_h + 8);
   Image img(width, height, kWhite);
-  img.Text(16, 8, title, kBlack);
+  DrawText(img, 16, 8, title, kBlack, kTextScale);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       img.Fill(left + i * cw, top + (ny - 1 - j) * ch, std::max(1, cw - (cw > 4 ? 1 : 0)),
@@ -133,24 +138,25 @@ Image Draw(const Axis& x, const Axis* y, const std::vector<Rgb>& colors, const s
     const int cx = left + i * cw + cw / 2;
     img.Fill(cx, bottom, 1, 4, kBlack);
     const std::string& l = x.labels().empty() ? std::string() : x.labels()[static_cast<size_t>(i)];
-    img.Text(std::max(0, cx - Image::TextWidth(l) / 2), bottom + 6, l, kBlack);
+    DrawText(img, std::max(0, cx - TextWidth(l, kTextScale) / 2), bottom + 6, l, kBlack,
+             kTextScale);
   }
-  img.Text(left, bottom + 6 + th + 8, x.name(), kBlack);
+  DrawText(img, left, bottom + 6 + th + 8, x.name(), kBlack, kTextScale);
   if (y) {
     const int every_y = std::max(1, (th + 4 + ch - 1) / ch);
     for (int j = 0; j < ny; j += every_y) {
       const int cy = top + (ny - 1 - j) * ch + ch / 2;
       img.Fill(left - 4, cy, 4, 1, kBlack);
       const std::string& l = y->labels()[static_cast<size_t>(j)];
-      img.Text(left - 6 - Image::TextWidth(l), cy - th / 2, l, kBlack);
+      DrawText(img, left - 6 - TextWidth(l, kTextScale), cy - th / 2, l, kBlack, kTextScale);
     }
-    img.Text(16, 24, y->name(), kBlack);
+    DrawText(img, 16, below_title, y->name(), kBlack, kTextScale);
   }
   int ly = top;
   const int lx = left + nx * cw + 24;
   for (const auto& [color, text] : legend) {
     img.Fill(lx, ly, 10, 10, color);
-    img.Text(lx + 16, ly, text, kBlack);
+    DrawText(img, lx + 16, ly, text, kBlack, kTextScale);
     ly += th + 8;
   }
   return img;

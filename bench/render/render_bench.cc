@@ -119,13 +119,13 @@ void BM_RenderFrame(benchmark::State& state) {
   std::unique_ptr<FrameComposer> composer;
   const RenderStatus st = FrameComposer::Create(runs, Spec(), &composer);
   if (!st.ok()) return state.SkipWithError(st.message.c_str());
-  RgbImage image;
+  Image image;
   composer->Compose(0, &image);  // First draw compiles llvmpipe's shaders.
   int k = 0;
   const double cpu0 = ProcessCpuSeconds(RUSAGE_SELF);
   for (auto _ : state) {
     composer->Compose((k++ % 91) / 30.0, &image);
-    benchmark::DoNotOptimize(image.rgb.data());
+    benchmark::DoNotOptimize(image.pixels().data());
   }
   state.counters["cpu_ms_per_frame"] = 1e3 * (ProcessCpuSeconds(RUSAGE_SELF) - cpu0) / k;
   state.counters["triangles"] = static_cast<double>(composer->num_triangles());
@@ -137,7 +137,7 @@ void BM_EncodeFrame(benchmark::State& state) {
   const BenchScene& s = Scene(static_cast<int>(state.range(0)));
   if (!s.error.empty()) return state.SkipWithError(s.error.c_str());
   const VideoSpec spec = Spec();
-  std::vector<RgbImage> frames(static_cast<size_t>(CountFrames(kDuration, spec.fps)));
+  std::vector<Image> frames(static_cast<size_t>(CountFrames(kDuration, spec.fps)));
   {
     const std::vector<RenderInputs> runs = {{s.robot, s.surfaces, s.rec, "adaptive", "bench"}};
     std::unique_ptr<FrameComposer> composer;
@@ -153,7 +153,7 @@ void BM_EncodeFrame(benchmark::State& state) {
     RenderStatus st =
         FfmpegPipe::Start(FfmpegPipe::Format::kMp4, spec.width, spec.height, spec.fps, path, &pipe);
     if (!st.ok()) return state.SkipWithError(st.message.c_str());
-    for (const RgbImage& f : frames) pipe->Write(f);
+    for (const Image& f : frames) pipe->Write(f);
     st = pipe->Finish();
     if (!st.ok()) return state.SkipWithError(st.message.c_str());
   }

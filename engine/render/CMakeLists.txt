@@ -2,7 +2,6 @@
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 add_library(ukemi_render
-  bitmap_font.cc
   camera_view.cc
   egl_context.cc
   ffmpeg_pipe.cc
@@ -16,5 +15,5 @@ add_library(ukemi_render
 )
 target_include_directories(ukemi_render PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_render
-  PUBLIC ukemi_engine Eigen3::Eigen
+  PUBLIC ukemi_engine ukemi_image Eigen3::Eigen
   PRIVATE ukemi_warnings OpenGL::OpenGL OpenGL::EGL)

@@ -242,7 +242,7 @@ void EglContext::Clear(float r, float g, float b) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
-void EglContext::ReadRgb(RgbImage* image) {
+void EglContext::ReadRgb(Image* image) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, h_->fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   const size_t row = static_cast<size_t>(width_) * 3;
@@ -250,8 +250,7 @@ void EglContext::ReadRgb(RgbImage* image) {
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, h_->rows.data());
   image->Resize(width_, height_);
   for (int y = 0; y < height_; ++y) {  // GL rows are bottom-up.
-    std::memcpy(image->rgb.data() + row * static_cast<size_t>(y),
-                h_->rows.data() + row * static_cast<size_t>(height_ - 1 - y), row);
+    std::memcpy(image->at(0, y), h_->rows.data() + row * static_cast<size_t>(height_ - 1 - y), row);
   }
   BindFramebuffer();
 }

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "engine/render/render_status.h"
-#include "engine/render/rgb_image.h"
+#include "image/image.h"
 
 namespace ukemi {
 
@@ -31,7 +31,7 @@ class EglContext {
   /// Clears the whole framebuffer (colour to this colour, depth, stencil).
   void Clear(float r, float g, float b);
   /// Reads the frame back into `image` (top row first).
-  void ReadRgb(RgbImage* image);
+  void ReadRgb(Image* image);
   /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   const std::string& renderer() const { return renderer_; }
   int width() const { return width_; }

@@ -128,11 +128,11 @@ RenderStatus FfmpegPipe::Start(Format format, int width, int height, double fps,
   return {};
 }
 
-bool FfmpegPipe::Write(const RgbImage& frame) {
+bool FfmpegPipe::Write(const Image& frame) {
   if (write_failed_) return false;
   const auto t0 = Clock::now();
-  const std::uint8_t* data = frame.rgb.data();
-  size_t left = frame.rgb.size();
+  const std::uint8_t* data = frame.pixels().data();
+  size_t left = frame.pixels().size();
   while (left > 0) {
     const ssize_t n = send(fd_, data, left, MSG_NOSIGNAL);
     if (n < 0) {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "engine/render/render_status.h"
-#include "engine/render/rgb_image.h"
+#include "image/image.h"
 
 namespace ukemi {
 
@@ -36,7 +36,7 @@ class FfmpegPipe {
   FfmpegPipe& operator=(const FfmpegPipe&) = delete;
 
   /// Sends one frame (same size as Start's). False if ffmpeg has stopped reading.
-  bool Write(const RgbImage& frame);
+  bool Write(const Image& frame);
   /// Closes the input, waits for ffmpeg, and renames the result into place. On failure the
   /// message quotes ffmpeg's own error output.
   RenderStatus Finish();

@@ -1,17 +1,16 @@
 #include "engine/render/frame_composer.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <mutex>
 
-#include "engine/render/bitmap_font.h"
 #include "engine/render/camera_view.h"
 #include "engine/render/frame_schedule.h"
 #include "engine/render/mesh_cache.h"
 #include "engine/render/scene_renderer.h"
+#include "image/bitmap_font.h"
 
 namespace ukemi {
 namespace {
@@ -20,7 +19,8 @@ constexpr double kArrowLengthPerWeight = 0.5;  // [m] of arrow per robot weight 
 constexpr double kArrowMaxLength = 1.5;        // [m]
 constexpr double kArrowMinForce = 1.0;         // [N]: below this no arrow.
 constexpr double kGravity = 9.81;              // [m/s²]: only scales the arrows.
-constexpr std::array<std::uint8_t, 3> kTextColor{255, 255, 255};
+constexpr Rgb kTextColor{255, 255, 255};
+constexpr Rgb kTextOutline{20, 20, 20};  // Legible on the sky, the floor and the robot.
 
 // Meshes stay loaded for the process: a video and its snapshots read each file once.
 MeshCache& SharedMeshCache() {
@@ -220,7 +220,7 @@ void FrameComposer::LayOutTiles() {
   }
 }
 
-void FrameComposer::Compose(double t, RgbImage* image) {
+void FrameComposer::Compose(double t, Image* image) {
   gl_->BindFramebuffer();
   if (tiles_.size() > 1) gl_->Clear(0.15f, 0.15f, 0.15f);  // Grid cells left empty.
   for (auto& tile : tiles_) {
@@ -254,9 +254,9 @@ void FrameComposer::Compose(double t, RgbImage* image) {
     const int scale = std::max(1, (r.height + 120) / 240);
     const int margin = 2 * scale;
     for (size_t i = 0; i < lines.size(); ++i) {
-      DrawText(image, r.x + margin + scale,
-               r.y + margin + scale + static_cast<int>(i) * kGlyphCellHeight * scale, scale,
-               lines[i], kTextColor);
+      DrawText(*image, r.x + margin + scale,
+               r.y + margin + scale + static_cast<int>(i) * kGlyphCellHeight * scale, lines[i],
+               kTextColor, scale, kTextOutline);
     }
   }
 }

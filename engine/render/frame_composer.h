@@ -9,8 +9,8 @@
 #include "engine/render/egl_context.h"
 #include "engine/render/render_inputs.h"
 #include "engine/render/render_status.h"
-#include "engine/render/rgb_image.h"
 #include "engine/render/video_spec.h"
+#include "image/image.h"
 
 namespace ukemi {
 
@@ -23,7 +23,7 @@ class FrameComposer {
   ~FrameComposer();
 
   /// Draws the frame at simulated time t [s] into `image` (spec.width × spec.height).
-  void Compose(double t, RgbImage* image);
+  void Compose(double t, Image* image);
   /// The latest end time of the runs [s].
   double end_time() const { return end_time_; }
   /// GL_RENDERER of the context.

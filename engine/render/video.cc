@@ -32,7 +32,7 @@ RenderStatus EncodeVideo(const std::vector<RenderInputs>& runs, const VideoSpec&
                          &pipe);
   if (!st.ok()) return st;
   const int frames = CountFrames(composer->end_time(), spec.fps);
-  RgbImage image;
+  Image image;
   double render_s = 0;
   int written = 0;
   for (int k = 0; k < frames; ++k) {
@@ -62,7 +62,7 @@ RenderStatus RenderComparisonVideo(const std::vector<RenderInputs>& runs, const 
   return EncodeVideo(runs, spec, mp4_path);
 }
 
-RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t, RgbImage* image) {
+RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t, Image* image) {
   std::unique_ptr<FrameComposer> composer;
   RenderStatus st = FrameComposer::Create({in}, spec, &composer);
   if (!st.ok()) return st;
@@ -77,7 +77,7 @@ RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t
 RenderStatus RenderSnapshot(const RenderInputs& in, const VideoSpec& spec, double t,
                             const std::string& png_path) {
   if (RenderStatus st = FfmpegPipe::CheckAvailable(); !st.ok()) return st;
-  RgbImage image;
+  Image image;
   RenderStatus rendered = RenderImage(in, spec, t, &image);
   if (!rendered.ok()) return rendered;
   std::unique_ptr<FfmpegPipe> pipe;

@@ -12,8 +12,8 @@
 
 #include "engine/render/render_inputs.h"
 #include "engine/render/render_status.h"
-#include "engine/render/rgb_image.h"
 #include "engine/render/video_spec.h"
+#include "image/image.h"
 
 namespace ukemi {
 
@@ -33,6 +33,6 @@ RenderStatus RenderComparisonVideo(const std::vector<RenderInputs>& runs, const 
                                    const std::string& mp4_path);
 
 /// The frame at simulated time t as pixels (what RenderSnapshot encodes), for tests and tools.
-RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t, RgbImage* image);
+RenderStatus RenderImage(const RenderInputs& in, const VideoSpec& spec, double t, Image* image);
 
 }  // namespace ukemi

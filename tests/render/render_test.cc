@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/render/bitmap_font.h"
 #include "engine/render/egl_context.h"
 #include "engine/render/ffmpeg_pipe.h"
 #include "engine/render/frame_schedule.h"
@@ -34,14 +33,14 @@ bool IsRobotColour(const std::uint8_t* p) {
 }
 bool IsArrowColour(const std::uint8_t* p) { return p[0] > 150 && p[1] > 100 && p[2] < 0.5 * p[1]; }
 
-Mask RobotPixels(const RgbImage& image) {
+Mask RobotPixels(const Image& image) {
   Mask m;
-  m.width = image.width;
-  m.height = image.height;
-  m.bits.resize(static_cast<size_t>(image.width * image.height));
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      m.bits[static_cast<size_t>(y * image.width + x)] = IsRobotColour(image.at(x, y)) ? 1 : 0;
+  m.width = image.width();
+  m.height = image.height();
+  m.bits.resize(static_cast<size_t>(image.width() * image.height()));
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      m.bits[static_cast<size_t>(y * image.width() + x)] = IsRobotColour(image.at(x, y)) ? 1 : 0;
     }
   }
   return m;
@@ -67,9 +66,9 @@ std::vector<Pose> SamplePoses(const Recording& rec, size_t sample) {
           rec.body_poses.begin() + static_cast<long>((sample + 1) * nb)};
 }
 
-RgbImage Render(const TestScene& s, const VideoSpec& spec, double t,
-                const std::string& strategy = "adaptive") {
-  RgbImage image;
+Image Render(const TestScene& s, const VideoSpec& spec, double t,
+             const std::string& strategy = "adaptive") {
+  Image image;
   const RenderStatus st = RenderImage({s.robot, s.surfaces, s.rec, strategy}, spec, t, &image);
   EXPECT_TRUE(st.ok()) << st.message;
   return image;
@@ -132,20 +131,6 @@ TEST(FrameScheduleTest, PicksTheSampleAtOrBefore) {
   EXPECT_EQ(SampleAtOrBefore(t, 9.0), 3u);
 }
 
-TEST(BitmapFontTest, DrawsGlyphPixels) {
-  RgbImage image;
-  image.Resize(20, 12);
-  std::fill(image.rgb.begin(), image.rgb.end(), 128);
-  DrawText(&image, 1, 1, 1, "T", {255, 255, 255});
-  // 'T': the top row is lit across five columns, then only the middle column.
-  for (int x = 1; x <= 5; ++x) EXPECT_EQ(image.at(x, 1)[0], 255) << x;
-  EXPECT_EQ(image.at(3, 5)[0], 255);
-  EXPECT_EQ(image.at(2, 5)[0], 20);  // Outline beside the stem.
-  EXPECT_EQ(image.at(1, 5)[0], 128);
-  EXPECT_EQ(image.at(15, 8)[0], 128);  // Untouched.
-  EXPECT_EQ(TextWidth("abc", 2), 36);
-}
-
 TEST(RenderTest, StoredMaskIsTheAnalyticProjection) {
   // Guards against a stale data file: regenerate it with render_mask_tool (docs/video.md).
   const TestScene s = MakeTestScene();
@@ -159,13 +144,13 @@ TEST(RenderTest, StoredMaskIsTheAnalyticProjection) {
 
 TEST(RenderTest, ImageIsNotBlank) {
   const TestScene s = MakeTestScene();
-  const RgbImage image = Render(s, s.spec, 0.15);
-  ASSERT_EQ(image.width, 160);
-  ASSERT_EQ(image.height, 120);
+  const Image image = Render(s, s.spec, 0.15);
+  ASSERT_EQ(image.width(), 160);
+  ASSERT_EQ(image.height(), 120);
   std::set<std::array<int, 3>> colours;
   int sky = 0, ground = 0, box = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
       const std::uint8_t* p = image.at(x, y);
       colours.insert({p[0] / 8, p[1] / 8, p[2] / 8});
       if (p[2] > p[0] + 10 && p[2] > 180) ++sky;
@@ -193,19 +178,19 @@ TEST(RenderTest, RobotSilhouetteMatchesStoredMask) {
 
 TEST(RenderTest, IsDeterministic) {
   const TestScene s = MakeTestScene();
-  EXPECT_EQ(Render(s, s.spec, 0.3).rgb, Render(s, s.spec, 0.3).rgb);
+  EXPECT_EQ(Render(s, s.spec, 0.3).pixels(), Render(s, s.spec, 0.3).pixels());
 }
 
 TEST(RenderTest, RobotCastsAShadow) {
   const TestScene s = MakeTestScene();
   TestScene away = MakeTestScene();
   for (Pose& X : away.rec.body_poses) X.p.x() += 100;  // Robot far outside the view.
-  const RgbImage with = Render(s, s.spec, 0.1), without = Render(away, away.spec, 0.1);
+  const Image with = Render(s, s.spec, 0.1), without = Render(away, away.spec, 0.1);
   const Mask robot = RobotPixels(with);
   int darker = 0;
-  for (int y = 0; y < with.height; ++y) {
-    for (int x = 0; x < with.width; ++x) {
-      if (robot.bits[static_cast<size_t>(y * with.width + x)]) continue;
+  for (int y = 0; y < with.height(); ++y) {
+    for (int x = 0; x < with.width(); ++x) {
+      if (robot.bits[static_cast<size_t>(y * with.width() + x)]) continue;
       if (with.at(x, y)[1] < 0.8 * without.at(x, y)[1]) ++darker;
     }
   }
@@ -225,10 +210,10 @@ TEST(RenderTest, OverlayShowsTextTopLeftOnly) {
   const TestScene s = MakeTestScene();
   VideoSpec on = s.spec;
   on.overlay = true;
-  const RgbImage plain = Render(s, s.spec, 0.3), text = Render(s, on, 0.3, "oneshot");
+  const Image plain = Render(s, s.spec, 0.3), text = Render(s, on, 0.3, "oneshot");
   int white = 0, changed_outside = 0;
-  for (int y = 0; y < text.height; ++y) {
-    for (int x = 0; x < text.width; ++x) {
+  for (int y = 0; y < text.height(); ++y) {
+    for (int x = 0; x < text.width(); ++x) {
       const bool differs = std::memcmp(plain.at(x, y), text.at(x, y), 3) != 0;
       // Three lines of at most 17 characters from (3, 3), with a one-pixel outline.
       const bool in_box = x < 3 + 6 * 17 + 1 && y < 3 + 3 * 9 + 1;
@@ -244,10 +229,10 @@ TEST(RenderTest, ContactForceArrowsDrawnWhenAsked) {
   const TestScene s = MakeTestScene();
   VideoSpec arrows = s.spec;
   arrows.contact_force_arrows = true;
-  auto count = [](const RgbImage& image) {
+  auto count = [](const Image& image) {
     int n = 0;
-    for (int y = 0; y < image.height; ++y)
-      for (int x = 0; x < image.width; ++x) n += IsArrowColour(image.at(x, y)) ? 1 : 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) n += IsArrowColour(image.at(x, y)) ? 1 : 0;
     return n;
   };
   EXPECT_GT(count(Render(s, arrows, 0.1)), 8);   // Sample 1: one robot weight on the torso.
@@ -268,11 +253,11 @@ TEST(RenderTest, ContactArrowsStartAtRecordedContactPoints) {
   s.rec.contacts = {c};
   VideoSpec arrows = s.spec;
   arrows.contact_force_arrows = true;
-  auto arrow_pixels = [](const RgbImage& image) {
+  auto arrow_pixels = [](const Image& image) {
     Mask m = RobotPixels(image);
-    for (int y = 0; y < image.height; ++y)
-      for (int x = 0; x < image.width; ++x)
-        m.bits[static_cast<size_t>(y * image.width + x)] = IsArrowColour(image.at(x, y)) ? 1 : 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        m.bits[static_cast<size_t>(y * image.width() + x)] = IsArrowColour(image.at(x, y)) ? 1 : 0;
     return m;
   };
   EXPECT_EQ(arrow_pixels(Render(s, arrows, 0.1)).Count(), 0);  // No contact at sample 1.
@@ -360,7 +345,7 @@ TEST(RenderTest, SnapshotPngHoldsTheRenderedPixels) {
   const size_t n = std::fread(bytes.data(), 1, bytes.size(), f);
   std::fclose(f);
   bytes.resize(n);
-  EXPECT_EQ(bytes, Render(s, s.spec, 0.15, "zero").rgb);
+  EXPECT_EQ(bytes, Render(s, s.spec, 0.15, "zero").pixels());
 }
 
 TEST(RenderTest, DisabledEglGivesTheDocumentedMessage) {
@@ -385,7 +370,7 @@ TEST(RenderDeathTest, NoEglVendorGivesTheDocumentedMessage) {
         setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/ukemi_no_vendor.json", 1);
         setenv("__EGL_VENDOR_LIBRARY_DIRS", "/nonexistent", 1);
         const TestScene s = MakeTestScene();
-        RgbImage image;
+        Image image;
         const RenderStatus st = RenderImage({s.robot, s.surfaces, s.rec, ""}, s.spec, 0, &image);
         std::fprintf(stderr, "%s\n", st.message.c_str());
         std::exit(st.error == RenderError::kNoEglDevice ? 0 : 1);
@@ -425,7 +410,7 @@ TEST(RenderTest, BadInputsAreReported) {
   EXPECT_EQ(RenderVideo({s.robot, s.surfaces, s.rec, ""}, odd, TempPath("odd.mp4")).message,
             "H.264 yuv420p needs an even width and height, got 161x120");
   Recording empty;
-  RgbImage image;
+  Image image;
   EXPECT_EQ(RenderImage({s.robot, s.surfaces, empty, "zero"}, s.spec, 0, &image).message,
             "the 'zero' recording is empty (no samples)");
   s.robot.bodies[1].visuals[0].shape.kind = ShapeKind::kMesh;

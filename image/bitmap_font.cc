@@ -1,9 +1,11 @@
-#include "engine/render/bitmap_font.h"
+#include "image/bitmap_font.h"
 
-#include <algorithm>
+#include <cstdint>
 
 namespace ukemi {
 namespace {
+
+constexpr int kGlyphWidth = 5;  // Font pixels; the cell's sixth column is spacing.
 
 // Printable ASCII 0x20..0x7E, five columns each, bit 0 the top row (8 rows: descenders use bit 7).
 constexpr std::uint8_t kGlyphs[95][5] = {
@@ -63,15 +65,15 @@ const std::uint8_t* Glyph(char c) {
 }
 
 bool On(const std::uint8_t* glyph, int col, int row) {
-  return col >= 0 && col < 5 && row >= 0 && row < 8 && ((glyph[col] >> row) & 1) != 0;
+  return col >= 0 && col < kGlyphWidth && row >= 0 && row < kGlyphHeight &&
+         ((glyph[col] >> row) & 1) != 0;
 }
 
-void FillSquare(RgbImage* image, int x, int y, int scale, const std::array<std::uint8_t, 3>& rgb) {
-  const int x0 = std::max(x, 0), x1 = std::min(x + scale, image->width);
-  const int y0 = std::max(y, 0), y1 = std::min(y + scale, image->height);
-  for (int yy = y0; yy < y1; ++yy) {
-    for (int xx = x0; xx < x1; ++xx) std::copy(rgb.begin(), rgb.end(), image->at(xx, yy));
-  }
+bool NextToOn(const std::uint8_t* glyph, int col, int row) {
+  for (int dc = -1; dc <= 1; ++dc)
+    for (int dr = -1; dr <= 1; ++dr)
+      if (On(glyph, col + dc, row + dr)) return true;
+  return false;
 }
 
 }  // namespace
@@ -80,38 +82,18 @@ int TextWidth(const std::string& text, int scale) {
   return static_cast<int>(text.size()) * kGlyphCellWidth * scale;
 }
 
-void DrawText(RgbImage* image, int x, int y, int scale, const std::string& text,
-              const std::array<std::uint8_t, 3>& rgb) {
-  constexpr std::array<std::uint8_t, 3> kOutline{20, 20, 20};
-  for (int pass = 0; pass < 2; ++pass) {
+void DrawText(Image& image, int x, int y, const std::string& text, Rgb color, int scale,
+              std::optional<Rgb> outline) {
+  // The outline of the whole text first, so that it never covers a neighbouring glyph's stroke.
+  for (int pass = outline ? 0 : 1; pass < 2; ++pass) {
     for (size_t k = 0; k < text.size(); ++k) {
       const std::uint8_t* g = Glyph(text[k]);
       const int gx = x + static_cast<int>(k) * kGlyphCellWidth * scale;
-      for (int col = -1; col <= 5; ++col) {
-        for (int row = -1; row <= 8; ++row) {
-          bool draw = false;
-          if (pass == 1) {
-            draw = On(g, col, row);
-          } else {
-            for (int dc = -1; dc <= 1 && !draw; ++dc) {
-              for (int dr = -1; dr <= 1 && !draw; ++dr) draw = On(g, col + dc, row + dr);
-            }
-          }
-          if (draw)
-            FillSquare(image, gx + col * scale, y + row * scale, scale, pass == 1 ? rgb : kOutline);
-        }
-      }
-    }
-  }
-}
-
-void DarkenRect(RgbImage* image, int x, int y, int w, int h, double factor) {
-  const int x0 = std::max(x, 0), x1 = std::min(x + w, image->width);
-  const int y0 = std::max(y, 0), y1 = std::min(y + h, image->height);
-  for (int yy = y0; yy < y1; ++yy) {
-    for (int xx = x0; xx < x1; ++xx) {
-      std::uint8_t* p = image->at(xx, yy);
-      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(p[c] * factor);
+      for (int col = -1; col <= kGlyphWidth; ++col)
+        for (int row = -1; row <= kGlyphHeight; ++row)
+          if (pass == 1 ? On(g, col, row) : NextToOn(g, col, row))
+            image.Fill(gx + col * scale, y + row * scale, scale, scale,
+                       pass == 1 ? color : *outline);
     }
   }
 }
