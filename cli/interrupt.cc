@@ -6,18 +6,25 @@
 namespace ukemi {
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-extern "C" void OnSigint(int) {
-  g_interrupted.store(true);
-  std::signal(SIGINT, SIG_DFL);
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void OnInterrupt(int sig) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, sig);           // The first signal is the one reported.
+  for (const int s : kSignals) std::signal(s, SIG_DFL);  // async-signal-safe (POSIX).
 }
 
 }  // namespace
 
-void InstallInterruptHandler() { std::signal(SIGINT, OnSigint); }
+void InstallInterruptHandler() {
+  for (const int s : kSignals) std::signal(s, OnInterrupt);
+}
 
-bool InterruptRequested() { return g_interrupted.load(); }
+bool InterruptRequested() { return g_signal.load() != 0; }
+
+int InterruptSignal() { return g_signal.load(); }
 
 }  // namespace ukemi

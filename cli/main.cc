@@ -7,6 +7,7 @@
 #include "cli/command_options.h"
 #include "cli/compare_command.h"
 #include "cli/gains1d_command.h"
+#include "cli/interrupt.h"
 #include "cli/merge_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(StrategiesHelp() +
              "Exit codes: 0 all expectations held, 1 an expectation failed, 2 invalid input,\n"
-             "3 runtime failure, 130 interrupted. See docs/cli.md and docs/outputs.md.");
+             "3 runtime failure, 128 + signal interrupted (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP).\n"
+             "See docs/cli.md and docs/outputs.md.");
   ukemi::CommandOptions run, check, compare, sweep, merge;
 
   CLI::App* run_cmd = app.add_subcommand("run", "Simulate, check expectations, write outputs");
@@ -127,5 +129,9 @@ int main(int argc, char** argv) {
   else if (*merge_cmd) code = ukemi::MergeCommand(merge);
   else if (*gains1d_cmd) code = ukemi::Gains1dCommand(gains1d);
   std::fflush(stdout);
+  // Interrupted: 128 + the signal, as a shell reports a process the signal ended (130 for
+  // Ctrl-C, 143 for SIGTERM, 129 for SIGHUP), with the outputs written and marked incomplete.
+  if (code == ukemi::ExitCode::kInterrupted && ukemi::InterruptSignal() != 0)
+    return 128 + ukemi::InterruptSignal();
   return static_cast<int>(code);
 }
