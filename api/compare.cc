@@ -51,6 +51,24 @@ Comparison Compare(const std::string& scene_path, const CompareOptions& options)
       }
     c.out_dir = DefaultOutDir(name);
   }
+  // The folders are checked before anything is simulated.
+  bool any_valid = false;
+  for (const LoadedScene& s : scenes) any_valid = any_valid || s.ok();
+  if (any_valid) {
+    std::string error;
+    c.claim = ClaimOutputFolder(c.out_dir, "compare", error);
+    for (size_t i = 0; i < n && c.claim; ++i) {
+      if (!scenes[i].ok()) continue;
+      error = RunFolderProblem((fs::path(c.out_dir) / Slugify(options.strategies[i])).string());
+      if (!error.empty()) c.claim.reset();
+    }
+    if (!c.claim) {
+      c.messages = "error: cannot write the outputs: " + error + "\n";
+      c.code = ExitCode::kRuntimeFailure;
+      return c;
+    }
+  }
+  c.run_plots = options.plots;
   c.runs.resize(n);
   c.run_dirs.resize(n);
   if (options.observer) {
@@ -78,6 +96,7 @@ Comparison Compare(const std::string& scene_path, const CompareOptions& options)
         }
         OutputOptions outputs;
         outputs.out_dir = (fs::path(c.out_dir) / Slugify(strategy)).string();
+        outputs.plots = options.plots;
         run = SimulateAndWrite(scenes[i], options.observer, i, outputs, c.run_dirs[i]);
       },
       [&](size_t i) {
@@ -114,7 +133,8 @@ PlotStatus WriteComparisonPlots(const Comparison& c) {
     for (size_t i = 0; i < c.runs.size(); ++i) {
       const RunResult& r = c.runs[i];
       if (!r.simulated || !r.robot) continue;
-      if (!c.run_dirs[i].empty()) WriteRunPlots(c.run_dirs[i], r.recording, *r.robot);
+      if (!c.run_dirs[i].empty() && !c.run_plots)
+        WriteRunPlots(c.run_dirs[i], r.recording, *r.robot);
       runs.push_back(StrategyRecording{c.strategies[i], &r.recording, &*r.robot});
     }
     status.files = WriteComparePlots(c.out_dir, runs);

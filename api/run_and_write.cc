@@ -6,7 +6,8 @@
 namespace ukemi {
 
 RunResult SimulateAndWrite(const LoadedScene& scene, RunObserver* observer, size_t index,
-                           const OutputOptions& outputs, std::string& written_dir) {
+                           const OutputOptions& outputs, std::string& written_dir,
+                           const RunFolderExtras& extras) {
   written_dir.clear();
   if (!scene.ok()) return Simulate(scene);
   RunOptions options;
@@ -17,9 +18,8 @@ RunResult SimulateAndWrite(const LoadedScene& scene, RunObserver* observer, size
   RunResult result = Simulate(scene, options);
   if (observer) observer->RunEnded(index);
   if (!result.simulated) return result;
-  const OutputStatus written = WriteOutputs(result, outputs);
-  result.messages += written.messages;
-  if (!written.ok) result.code = WorseExitCode(result.code, ExitCode::kRuntimeFailure);
+  const OutputStatus written = WriteRunFolder(result, outputs, extras);
+  RecordOutputStatus(result, written);
   written_dir = written.out_dir;
   return result;
 }

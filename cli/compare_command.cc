@@ -30,6 +30,7 @@ ExitCode CompareCommand(const CommandOptions& options) {
   compare.strategies = options.strategies;
   compare.out_dir = options.out;
   compare.jobs = options.jobs;
+  compare.plots = options.plots;
   compare.observer = &status;
   compare.on_run = [&status](size_t, const RunResult& run) {
     status.PrintAbove([&] { PrintToStderr(run.messages); });
@@ -37,6 +38,10 @@ ExitCode CompareCommand(const CommandOptions& options) {
   const Comparison comparison = Compare(options.scenes.front(), compare);
   status.Close();
   ExitCode code = comparison.code;
+  if (comparison.runs.empty()) {  // The folder cannot be written: nothing was simulated.
+    PrintToStderr(comparison.messages);
+    return code;
+  }
 
   std::fputs(FormatComparison(comparison).c_str(), stdout);
   const OutputStatus json = WriteComparisonJson(comparison);

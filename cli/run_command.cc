@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <memory>
 
 #include "cli/interrupt.h"
 #include "cli/status_line.h"
@@ -11,7 +12,6 @@
 #include "ukemi/out_dirs.h"
 #include "ukemi/outputs.h"
 #include "ukemi/parallel.h"
-#include "ukemi/plots.h"
 #include "ukemi/simulate.h"
 
 namespace ukemi {
@@ -24,10 +24,10 @@ struct Outcome {
   std::string out_dir;  ///< Empty when nothing was written.
 };
 
-/// Simulates a valid scene as run `index` of `status`, writes its outputs (and with `plots`
-/// its plots; one that cannot be written is a runtime failure, exit code 3), then frees the
-/// recording: only the report is kept for the table and --junit.
-Outcome RunOne(const LoadedScene& scene, size_t index, const OutputOptions& outputs, bool plots,
+/// Simulates a valid scene as run `index` of `status`, writes its outputs (with `plots`, its
+/// plots too: a folder that cannot be written whole is a runtime failure, exit code 3), then
+/// frees the recording: only the report is kept for the table and --junit.
+Outcome RunOne(const LoadedScene& scene, size_t index, const OutputOptions& outputs,
                StatusLine& status) {
   Outcome o;
   status.RunStarted(index, scene.scenario->name, scene.scenario->world.sim.duration_s);
@@ -36,21 +36,35 @@ Outcome RunOne(const LoadedScene& scene, size_t index, const OutputOptions& outp
   o.result = Simulate(scene, options);
   status.RunEnded(index);
   RunResult& r = o.result;
-  if (r.simulated) {
-    const OutputStatus written = WriteOutputs(r, outputs);
-    r.messages += written.messages;
-    if (!written.ok) r.code = WorseExitCode(r.code, ExitCode::kRuntimeFailure);
-    o.out_dir = written.out_dir;
-    if (plots && !o.out_dir.empty()) {
-      const PlotStatus plotted = WritePlots(r, o.out_dir);
-      r.messages += plotted.messages;
-      if (!plotted.ok) r.code = WorseExitCode(r.code, ExitCode::kRuntimeFailure);
-    }
-  }
+  if (r.simulated) o.out_dir = WriteRunOutputs(r, outputs).out_dir;
   r.recording = Recording{};
   r.robot.reset();
   r.scenario.reset();
   return o;
+}
+
+/// Claims every valid scene's folder (and checks --junit FILE) before anything is simulated.
+/// Prints each place that cannot be written; false when one cannot.
+bool ClaimOutputs(const std::vector<LoadedScene>& scenes, const std::vector<std::string>& dirs,
+                  const std::string& junit, std::vector<std::shared_ptr<OutputClaim>>& claims) {
+  bool ok = true;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    if (!scenes[i].ok()) continue;
+    std::string error;
+    std::shared_ptr<OutputClaim> claim = ClaimRunFolder(dirs[i], error);
+    if (!claim) {
+      PrintToStderr(
+          fmt::format("error: cannot write the outputs of {}: {}\n", scenes[i].path, error));
+      ok = false;
+    }
+    claims.push_back(std::move(claim));
+  }
+  std::string error;
+  if (!junit.empty() && !CheckOutputFile(junit, error)) {
+    PrintToStderr(fmt::format("error: cannot write {}: {}\n", junit, error));
+    ok = false;
+  }
+  return ok;
 }
 
 }  // namespace
@@ -84,6 +98,19 @@ ExitCode RunCommand(const CommandOptions& options) {
     valid += scenes.back().ok() ? 1 : 0;
   }
   const std::vector<std::string> dirs = SceneOutDirs(scenes, options.out);
+  // Unwritable places are found before anything is simulated: nothing runs then (exit 3, or 2
+  // when a scene is invalid too, after its diagnostics).
+  std::vector<std::shared_ptr<OutputClaim>> claims;
+  if (valid > 0 && !ClaimOutputs(scenes, dirs, options.junit, claims)) {
+    ExitCode code = ExitCode::kRuntimeFailure;
+    for (const LoadedScene& scene : scenes)
+      if (!scene.ok()) {
+        const RunResult invalid = Simulate(scene);
+        PrintToStderr(invalid.messages);
+        code = WorseExitCode(code, invalid.code);
+      }
+    return code;
+  }
   StatusLine status(!options.quiet && StatusLine::StderrIsTerminal());
   status.RunsPlanned(static_cast<size_t>(valid));
   const bool unicode = StdoutIsUnicodeTerminal();
@@ -103,8 +130,9 @@ ExitCode RunCommand(const CommandOptions& options) {
           r.report.scenario = scene.scenario->name;
           r.messages = scene.path + ": not run (interrupted)\n";
         } else {
-          outcomes[i] = RunOne(scene, i, OutputOptions{dirs[i], options.video, snapshots},
-                               options.plots, status);
+          OutputOptions outputs{dirs[i], options.video, snapshots};
+          outputs.plots = options.plots;
+          outcomes[i] = RunOne(scene, i, outputs, status);
         }
       },
       [&](size_t i) {

@@ -4,6 +4,7 @@
 // OUT/compare.json, the plots overlaying the strategies and the side-by-side video.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct CompareOptions {
   /// scenario name (the file's stem when no run's scenario is valid).
   std::string out_dir;
   int jobs = 1;  ///< Strategies simulated at once (RunInOrder, parallel.h).
+  /// Each run's plots are written with its folder (as `ukemi run --plots`), before it is moved
+  /// into place; WriteComparisonPlots then writes only the overlays.
+  bool plots = false;
   /// Sees each simulation (index: the strategy's position); may stop them. Not owned; null:
   /// none.
   RunObserver* observer = nullptr;
@@ -34,8 +38,17 @@ struct CompareOptions {
 
 /// The runs of a comparison, in strategy order.
 struct Comparison {
-  ExitCode code = ExitCode::kOk;  ///< The worst of the runs' codes (WorseExitCode).
-  std::string out_dir;            ///< Where compare.json and the overlays go.
+  /// The worst of the runs' codes (WorseExitCode); kRuntimeFailure with no runs when the folder
+  /// cannot be written (`messages`).
+  ExitCode code = ExitCode::kOk;
+  std::string out_dir;  ///< Where compare.json and the overlays go.
+  /// Checked before anything is simulated: why OUT or a run's folder in it cannot be written
+  /// ("error: cannot write the outputs: ..."); nothing was simulated then.
+  std::string messages;
+  /// OUT claimed (its lock OUT/compare.lock) until the comparison is destroyed: keeps a second
+  /// process from writing it meanwhile.
+  std::shared_ptr<OutputClaim> claim;
+  bool run_plots = false;  ///< CompareOptions::plots: each run's plots are in its folder.
   std::vector<std::string> strategies;
   /// One per strategy. A simulated run keeps its recording, robot and scenario (the table's
   /// knee stop, the plots, the video); its `messages` include output warnings and errors.
@@ -45,9 +58,10 @@ struct Comparison {
   std::vector<std::string> run_dirs;  ///< Each run's output folder; "" when none was written.
 };
 
-/// Loads the scene once per strategy and simulates each run, writing its summary.json,
-/// timeseries.csv and junit.xml. Never throws for bad input: an invalid scene gives runs with
-/// kInvalidInput and their diagnostics. Empty `strategies`: an empty comparison.
+/// Loads the scene once per strategy, claims OUT (ClaimOutputFolder) and checks each run's
+/// folder in it before simulating anything, then simulates each run, writing its summary.json,
+/// timeseries.csv and junit.xml (WriteRunOutputs). Never throws for bad input: an invalid scene
+/// gives runs with kInvalidInput and their diagnostics. Empty `strategies`: an empty comparison.
 Comparison Compare(const std::string& scene_path, const CompareOptions& options);
 
 /// The first run's scenario name on a line, then the table of `ukemi compare`: a column per
@@ -59,7 +73,8 @@ std::string FormatComparison(const Comparison& comparison);
 /// "complete", "metrics"}]}, docs/outputs.md). messages: "error: cannot write compare.json: ...".
 OutputStatus WriteComparisonJson(const Comparison& comparison);
 
-/// Each simulated run's plots into its folder (WritePlots), then the overlays into OUT:
+/// Each simulated run's plots into its folder (WritePlots; not when comparison.run_plots: they
+/// are there already), then the overlays into OUT:
 /// plot_knee.png, plot_imu_z.png and, for a strategy "adaptive", its gains and torques.
 /// `files`: the overlays written.
 PlotStatus WriteComparisonPlots(const Comparison& comparison);

@@ -250,6 +250,61 @@ TEST(WriteOutputs, WritesTheThreeFilesOfASimulatedRunOnly) {
   EXPECT_NE(n.messages.find("was not simulated"), std::string::npos) << n.messages;
 }
 
+TEST(WriteOutputs, ReplacesARunsFolderWholeAndNothingElse) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "ukemi_api_outputs_replace";
+  fs::remove_all(dir);
+  const RunResult r = Simulate(LoadSceneText(Standing("controller stiff"), kName));
+  ASSERT_EQ(r.code, ExitCode::kOk) << r.messages;
+  fs::create_directories(dir / "run");
+  std::ofstream(dir / "run" / "plot_old.png") << "an earlier run's plot";
+  EXPECT_EQ(RunFolderProblem((dir / "run").string()), "");
+  ASSERT_TRUE(WriteOutputs(r, {(dir / "run").string(), "", {}}).ok);
+  EXPECT_FALSE(fs::exists(dir / "run" / "plot_old.png"));
+  EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
+
+  // A folder that holds something no run writes is not replaced.
+  fs::create_directories(dir / "mine");
+  std::ofstream(dir / "mine" / "notes.txt") << "mine";
+  const std::string problem = RunFolderProblem((dir / "mine").string());
+  EXPECT_NE(problem.find("notes.txt"), std::string::npos) << problem;
+  const OutputStatus refused = WriteOutputs(r, {(dir / "mine").string(), "", {}});
+  EXPECT_FALSE(refused.ok);
+  EXPECT_EQ(refused.error, problem);
+  EXPECT_TRUE(fs::exists(dir / "mine" / "notes.txt"));
+  EXPECT_FALSE(fs::exists(dir / "mine" / "summary.json"));
+  EXPECT_NE(RunFolderProblem(".").find("name a folder"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(WriteRunOutputs, AFailureMakesTheRunAnIncompleteRuntimeFailure) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "ukemi_api_outputs_fail";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "file") << "x";
+  RunResult r = Simulate(LoadSceneText(Standing("controller stiff"), kName));
+  ASSERT_EQ(r.code, ExitCode::kOk) << r.messages;
+  const OutputStatus s = WriteRunOutputs(r, {(dir / "file" / "run").string(), "", {}});
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.error.find("Not a directory"), std::string::npos) << s.error;
+  EXPECT_EQ(r.code, ExitCode::kRuntimeFailure);
+  EXPECT_FALSE(r.report.complete);
+  EXPECT_FALSE(r.report.passed());
+  EXPECT_EQ(r.report.failure, "outputs not written: " + s.error);
+  EXPECT_NE(r.messages.find("error: cannot write the outputs: "), std::string::npos);
+  EXPECT_EQ(FormatSummary(r).find("PASSED"), std::string::npos) << FormatSummary(r);
+
+  std::string error;
+  EXPECT_FALSE(ClaimRunFolder((dir / "file" / "run").string(), error));
+  EXPECT_NE(error.find("Not a directory"), std::string::npos) << error;
+  EXPECT_FALSE(CheckOutputFile((dir / "file" / "junit.xml").string(), error));
+  EXPECT_FALSE(CheckOutputFile(dir.string(), error));
+  EXPECT_NE(error.find("is a folder"), std::string::npos) << error;
+  const std::shared_ptr<OutputClaim> claim = ClaimRunFolder((dir / "run").string(), error);
+  EXPECT_TRUE(claim) << error;
+  EXPECT_TRUE(fs::exists(dir / "run.lock"));
+  fs::remove_all(dir);
+}
+
 TEST(Simulate, TwoThreadsTwoWorldsSameResult) {
   const LoadedScene scene = LoadSceneText(Standing("controller stiff"), kName);
   RunResult a, b;

@@ -1,7 +1,7 @@
 # Faults (issue "Outputs that never lie"): what the tool does when it is signalled, interrupted,
 # or cannot write; label `faults`. Runs the built binary.
 if(TARGET ukemi)
-  add_executable(ukemi_fault_tests signals_test.cc)
+  add_executable(ukemi_fault_tests signals_test.cc outputs_test.cc)
   target_include_directories(ukemi_fault_tests PRIVATE ${UKEMI_SOURCE_DIR})
   target_compile_definitions(ukemi_fault_tests PRIVATE
     UKEMI_EXE="$<TARGET_FILE:ukemi>"
@@ -9,6 +9,9 @@ if(TARGET ukemi)
   target_link_libraries(ukemi_fault_tests
     PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main ukemi_warnings)
   add_dependencies(ukemi_fault_tests ukemi)
+  # gtest_discover_tests keeps one label only ("e2e;faults" became "e2e"): `faults` is given to
+  # every test of this folder instead.
   gtest_discover_tests(ukemi_fault_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 180 LABELS "e2e;faults")
+    PROPERTIES TIMEOUT 180 LABELS e2e)
+  set_property(DIRECTORY PROPERTY LABELS faults)
 endif()
