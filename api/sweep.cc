@@ -1,7 +1,9 @@
 #include "ukemi/sweep.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <charconv>
 #include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -61,39 +63,82 @@ SweepRunOutcome RunOne(const SweepState& state, const SweepOptions& options, con
   result.ran = true;
   const std::string label = fmt::format("run {} ({})", index, DescribeRunValues(record));
   if (!scene.ok()) {
+    // A folder with only its run.json, moved into place whole like every run's folder.
     const std::string diagnostics = scene.FormatDiagnostics();
     record.exit_code = static_cast<int>(ExitCode::kInvalidInput);
     record.messages = diagnostics;
     result.message = label + ": invalid scenario:\n" + diagnostics;
-  } else {
-    std::string written;
-    const RunResult run = SimulateAndWrite(scene, options.observer, index, {dir, "", {}}, written);
-    std::error_code ec;
-    if (!options.timeseries) fs::remove(fs::path(dir) / "timeseries.csv", ec);
-    record.exit_code = static_cast<int>(run.code);
-    record.passed = run.code == ExitCode::kOk;
-    record.messages = run.messages;
-    if (run.code == ExitCode::kInterrupted) {
-      result.code = run.code;
-      return result;  // Not finished: no record, a resumed sweep runs it again.
+    result.code = ExitCode::kInvalidInput;
+    std::string error = RunFolderProblem(dir);
+    if (error.empty()) {
+      try {
+        StagedFolder stage(dir, false);
+        try {
+          WriteRunRecord((fs::path(stage.path()) / "run.json").string(), record);
+          stage.Commit();
+        } catch (const std::exception& e) {
+          error = stage.Shown(e.what());
+        }
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
     }
-    if (run.code == ExitCode::kExpectationFailed) {
-      int failed = 0;
-      for (const ExpectationResult& e : run.report.expectations) failed += e.passed ? 0 : 1;
-      result.message = fmt::format("{}: FAILED {} of {} expectations\n", label, failed,
-                                   run.report.expectations.size());
-    } else if (run.code != ExitCode::kOk) {
-      result.message = label + ": " + run.messages;
+    if (!error.empty()) {
+      result.message += fmt::format("{}: error: cannot write run.json: {}\n", label, error);
+      result.code = ExitCode::kRuntimeFailure;
     }
+    return result;
   }
-  result.code = static_cast<ExitCode>(record.exit_code);
-  try {
-    WriteRunRecord((fs::path(dir) / "run.json").string(), record);
-  } catch (const std::exception& e) {
-    result.message += fmt::format("{}: error: cannot write run.json: {}\n", label, e.what());
-    result.code = ExitCode::kRuntimeFailure;
+  OutputOptions outputs;
+  outputs.out_dir = dir;
+  outputs.timeseries = options.timeseries;
+  RunFolderExtras extras;
+  extras.remove_stale = false;  // PrepareSweep did, for runs/ as a whole.
+  extras.files = [&record](const RunResult& run) {
+    std::vector<std::pair<std::string, std::string>> files;
+    if (run.code == ExitCode::kInterrupted) return files;  // Not finished: run again on resume.
+    RunRecord r = record;
+    r.exit_code = static_cast<int>(run.code);
+    r.passed = run.code == ExitCode::kOk;
+    r.messages = run.messages;
+    files.emplace_back("run.json", RunRecordJson(r));
+    return files;
+  };
+  std::string written;
+  const RunResult run = SimulateAndWrite(scene, options.observer, index, outputs, written, extras);
+  result.code = run.code;
+  if (run.code == ExitCode::kInterrupted) return result;
+  if (run.code == ExitCode::kExpectationFailed) {
+    int failed = 0;
+    for (const ExpectationResult& e : run.report.expectations) failed += e.passed ? 0 : 1;
+    result.message = fmt::format("{}: FAILED {} of {} expectations\n", label, failed,
+                                 run.report.expectations.size());
+  } else if (run.code != ExitCode::kOk) {
+    result.message = label + ": " + run.messages;
   }
   return result;
+}
+
+/// Removes the temporaries of this shard's run folders (runs/<i>.tmp.<pid>...) left by dead
+/// processes: one reading of runs/ instead of one per run.
+void RemoveStaleRunFolders(const SweepState& state) {
+  const fs::path runs = fs::path(state.out_dir) / "runs";
+  const Shard shard = ToShard(state.shard);
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(runs, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    long pid = 0;
+    const size_t dot = name.find('.');
+    if (!IsTemporaryName(name, pid) || dot == 0 || dot == std::string::npos) continue;
+    size_t index = 0;
+    const auto parsed = std::from_chars(name.data(), name.data() + dot, index);
+    if (parsed.ec != std::errc() || parsed.ptr != name.data() + dot || !shard.Holds(index))
+      continue;
+    if (ProcessIsAlive(pid) && pid != static_cast<long>(::getpid())) continue;
+    stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
 }
 
 void WriteShardStatus(const SweepState& state, const SweepStatus& status) {
@@ -150,8 +195,19 @@ SweepState PrepareSweep(const std::string& scene_path, const SweepOptions& optio
       plan.Id(state.scenario, SetPairs(options.load.sets), base.scenario->controller.strategy);
   state.out_dir = options.out_dir.empty() ? DefaultOutDir(state.scenario) : options.out_dir;
 
-  // This shard's runs; those an earlier invocation finished are kept.
+  // The folder is claimed before anything is simulated (and before its runs are read): an
+  // unwritable folder fails at once, and a second process cannot run the same shard into it.
   const Shard shard = ToShard(options.shard);
+  std::string claim_error;
+  state.claim = ClaimOutputFolder(state.out_dir, "shard-" + shard.Name(), claim_error);
+  if (!state.claim) {
+    state.messages += "error: cannot write the outputs: " + claim_error + "\n";
+    state.code = ExitCode::kRuntimeFailure;
+    return state;
+  }
+  RemoveStaleRunFolders(state);
+
+  // This shard's runs; those an earlier invocation finished conclusively are kept.
   for (size_t i = 0; i < plan.runs(); ++i) {
     if (!shard.Holds(i)) continue;
     ++state.in_shard;
@@ -171,7 +227,7 @@ SweepState PrepareSweep(const std::string& scene_path, const SweepOptions& optio
       state.code = ExitCode::kInvalidInput;
       return state;
     }
-    if (r && r->finished()) {
+    if (r && r->conclusive()) {
       ++state.finished_before;
       state.failed_before += r->passed ? 0 : 1;
       state.code_before = WorseExitCode(state.code_before, static_cast<ExitCode>(r->exit_code));

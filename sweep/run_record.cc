@@ -10,7 +10,7 @@
 
 namespace ukemi {
 
-void WriteRunRecord(const std::string& path, const RunRecord& r) {
+std::string RunRecordJson(const RunRecord& r) {
   nlohmann::ordered_json j;
   j["sweep_id"] = r.sweep_id;
   j["scenario"] = r.scenario;
@@ -28,7 +28,11 @@ void WriteRunRecord(const std::string& path, const RunRecord& r) {
   j["exit_code"] = r.exit_code;
   j["passed"] = r.passed;
   j["messages"] = r.messages;
-  WriteFileAtomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+void WriteRunRecord(const std::string& path, const RunRecord& r) {
+  WriteFileAtomically(path, RunRecordJson(r));
 }
 
 std::optional<RunRecord> ReadRunRecord(const std::string& path, std::string& error) {

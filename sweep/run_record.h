@@ -1,7 +1,9 @@
 #pragma once
 // DIR/runs/<index>/run.json: which sweep a run belongs to, its index and varied values, and how
-// it ended. Written last (atomically), after the run's own outputs: a run folder with a
-// run.json whose exit code is not 130 is finished, and a resumed sweep skips it.
+// it ended. Written with the run's own outputs into the run's folder before that is moved into
+// place (docs/outputs.md "Sweeps"): a run folder with a run.json is finished (merge counts it);
+// a resumed sweep skips it when its outcome is conclusive (exit code 0, 1 or 2) and runs it
+// again after a runtime failure.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -23,8 +25,16 @@ struct RunRecord {
   bool passed = false;   ///< Complete and every expectation held.
   std::string messages;  ///< What the run printed (diagnostics of an invalid run).
 
+  /// Counted by merge (every exit code but an interruption's, which has no run.json anyway).
   bool finished() const { return exit_code != 130; }
+  /// The run's own verdict (passed, failed an expectation, invalid scenario): a resumed sweep
+  /// keeps it. A runtime failure (3: a diverging simulation, outputs not written) or an
+  /// interruption is run again.
+  bool conclusive() const { return exit_code == 0 || exit_code == 1 || exit_code == 2; }
 };
+
+/// The text of run.json.
+std::string RunRecordJson(const RunRecord& record);
 
 /// Writes `record` to `path` atomically (throws std::runtime_error on failure).
 void WriteRunRecord(const std::string& path, const RunRecord& record);

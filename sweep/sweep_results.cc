@@ -41,8 +41,13 @@ std::optional<SweepResults> CollectSweepResults(const std::vector<std::string>& 
     std::error_code ec;
     if (!fs::is_directory(root, ec)) continue;
     std::vector<fs::path> folders;
-    for (const fs::directory_entry& e : fs::directory_iterator(root, ec))
-      if (e.is_directory()) folders.push_back(e.path());
+    for (const fs::directory_entry& e : fs::directory_iterator(root, ec)) {
+      // runs/<index> only: not a run folder being written (runs/<index>.tmp.<pid>).
+      const std::string name = e.path().filename().string();
+      if (e.is_directory() && !name.empty() &&
+          name.find_first_not_of("0123456789") == std::string::npos)
+        folders.push_back(e.path());
+    }
     std::sort(folders.begin(), folders.end());
     for (const fs::path& folder : folders) {
       const fs::path record_path = folder / "run.json";

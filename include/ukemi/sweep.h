@@ -5,6 +5,7 @@
 // left, RunSweep runs it; MergeSweep (sweep_merge.h) makes the sweep's files.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "engine/common/error.h"
 #include "ukemi/load_options.h"
 #include "ukemi/loaded_scene.h"
+#include "ukemi/outputs.h"
 #include "ukemi/run_observer.h"
 
 namespace ukemi {
@@ -33,7 +35,7 @@ struct SweepOptions {
   LoadOptions load;     ///< How the scene (and each run, with its `--set` values) is read.
   std::string out_dir;  ///< Empty: DefaultOutDir() of the scenario name.
   SweepShard shard;
-  bool timeseries = true;  ///< false: each run's timeseries.csv is removed (--no-timeseries).
+  bool timeseries = true;  ///< false: no run writes a timeseries.csv (--no-timeseries).
   int jobs = 1;            ///< Runs simulated at once.
   /// Sees each run (index: the run's); false from RunAdvanced interrupts it (no run.json: a
   /// resumed sweep runs it again). Not owned; null: none.
@@ -43,7 +45,8 @@ struct SweepOptions {
 /// A planned sweep and what is left of it in the output folder.
 struct SweepState {
   /// kOk: ready to run; kInvalidInput: the scene is invalid, varies nothing, or the folder
-  /// holds another sweep's runs.
+  /// holds another sweep's runs; kRuntimeFailure: the folder cannot be written (read-only, a
+  /// path through a file, the same shard being written by another process; in `messages`).
   ExitCode code = ExitCode::kOk;
   /// To print first, as is: the scene's diagnostics (warnings too) and, when it has no `vary`
   /// line, that error with a hint.
@@ -61,9 +64,15 @@ struct SweepState {
   size_t failed_before = 0;           ///< of which this many did not pass,
   ExitCode code_before = ExitCode::kOk;  ///< with this worst exit code.
   std::vector<size_t> todo;              ///< The run indices left, in order.
+  /// OUT claimed for this shard (lock OUT/shard-K-of-N.lock) while the state lives: a second
+  /// process running the same shard into OUT is refused (kRuntimeFailure).
+  std::shared_ptr<OutputClaim> claim;
 };
 
-/// Loads the scene, plans its runs and reads the run.json files of OUT/runs/. Never throws.
+/// Loads the scene, plans its runs, claims OUT (ClaimOutputFolder: created, locked for this
+/// shard), removes this shard's stale run-folder temporaries and reads the run.json files of
+/// OUT/runs/: runs with a conclusive record (exit code 0, 1, 2) are kept, the others are to run.
+/// Never throws.
 SweepState PrepareSweep(const std::string& scene_path, const SweepOptions& options);
 
 /// One run of RunSweep.

@@ -2,7 +2,7 @@
 // exit code 3 with the system's reason and nothing that says PASSED or complete; a run's folder
 // is complete or absent, also after kill -9, and stale temporaries go with the next run; a
 // second writer of the same folder is refused; unwritable places are found before anything is
-// simulated.
+// simulated; a sweep writes no time series with --no-timeseries and runs its failed runs again.
 //
 // The full and read-only disks are small tmpfs mounts made by the test (it runs as root in CI);
 // where mounting is not allowed, those tests are skipped, saying so.
@@ -282,6 +282,18 @@ TEST_F(OutputFaultTest, ASecondWriterOfTheSameFolderIsRefused) {
   EXPECT_FALSE(fs::exists(dir_ / "run.lock"));
 }
 
+TEST_F(OutputFaultTest, ASecondSweepOfTheSameShardIsRefused) {
+  const fs::path out = dir_ / "sweep";
+  const pid_t first = Start({"sweep", kSweep, "--jobs", "1", "--out", out.string()}, "_first");
+  LetItSimulate(first);
+  const ProcessResult second = Ukemi(Sweep({"--out", out.string()}));
+  EXPECT_EQ(second.code, 3) << second.err;
+  EXPECT_NE(second.err.find("is being written by another process"), std::string::npos)
+      << second.err;
+  kill(first, SIGINT);
+  EXPECT_EQ(Wait(first), 130);
+}
+
 // --- 5. Unwritable places are found before simulating ---------------------------------------
 
 TEST_F(OutputFaultTest, AnOutThroughAFileFailsBeforeSimulating) {
@@ -302,6 +314,15 @@ TEST_F(OutputFaultTest, AnOutThroughAFileFailsBeforeSimulating) {
   EXPECT_FALSE(fs::exists(dir_ / "ok"));
 }
 
+TEST_F(OutputFaultTest, ASweepIntoAFileFailsBeforeSimulating) {
+  std::ofstream(dir_ / "file") << "x\n";
+  const ProcessResult r = Ukemi(Sweep({"--out", (dir_ / "file" / "sweep").string()}));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("run 0"), std::string::npos) << "simulated anyway: " << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
 TEST_F(OutputFaultTest, AReadOnlyFolderFailsBeforeSimulating) {
   std::string why;
   if (!Mount("ro", "ro,size=64k", why)) GTEST_SKIP() << why;
@@ -311,13 +332,70 @@ TEST_F(OutputFaultTest, AReadOnlyFolderFailsBeforeSimulating) {
         std::vector<std::string>{"run", kDrop, "--out", (dir_ / "ok").string(), "--junit",
                                  ro + "/junit.xml"},
         std::vector<std::string>{"compare", kDrop, "--strategies", "stiff,zero", "--out",
-                                 ro + "/compare"}}) {
+                                 ro + "/compare"},
+        Sweep({"--out", ro + "/sweep"})}) {
     const ProcessResult r = Ukemi(args);
     EXPECT_EQ(r.code, 3) << args[0] << " " << args.back() << ": " << r.err;
     EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "") << "simulated anyway: " << r.out;
     EXPECT_EQ(r.err.find("run 0"), std::string::npos) << "simulated anyway: " << r.err;
   }
+}
+
+// --- 4. Sweeps -------------------------------------------------------------------------------
+
+TEST_F(OutputFaultTest, NoTimeseriesWritesNoTimeSeries) {
+  // A disk too small for one run's time series (about 600 KB) but not for the rest.
+  std::string why;
+  if (!Mount("small", "size=200k", why)) GTEST_SKIP() << why;
+  const fs::path out = dir_ / "small" / "sweep";
+  const ProcessResult r =
+      Ukemi(Sweep({"--shard", "0/6", "--no-timeseries", "--out", out.string()}));
+  EXPECT_EQ(r.code, 1) << r.err;  // Run 6 fails an expectation (1000 N); nothing else fails.
+  EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
+  for (const char* run : {"0", "6"}) {
+    EXPECT_EQ(Entries(out / "runs" / run),
+              (std::vector<std::string>{"junit.xml", "run.json", "summary.json"}))
+        << run;
+  }
+}
+
+TEST_F(OutputFaultTest, ASweepRunsItsFailedRunsAgainOnResume) {
+  std::string why;
+  if (!Mount("small", "size=200k", why)) GTEST_SKIP() << why;
+  const fs::path out = dir_ / "small" / "sweep";
+  // Every run's time series is too large for the disk: both runs of the shard fail to write.
+  const ProcessResult full = Ukemi(Sweep({"--shard", "0/6", "--out", out.string()}));
+  EXPECT_EQ(full.code, 3) << full.err;
+  EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
+  Remount("small", "size=16m");
+  const ProcessResult resumed = Ukemi(Sweep({"--shard", "0/6", "--out", out.string()}));
+  EXPECT_EQ(resumed.code, 1) << resumed.err;  // Run 6 fails an expectation (1000 N).
+  EXPECT_NE(resumed.out.find("2 in this shard, 2 to run"), std::string::npos) << resumed.out;
+  for (const auto& [run, code] : {std::pair{"0", 0}, std::pair{"6", 1}}) {
+    EXPECT_TRUE(fs::exists(out / "runs" / run / "timeseries.csv")) << run;
+    const nlohmann::json record =
+        nlohmann::json::parse(ReadWholeFile(out / "runs" / run / "run.json"));
+    EXPECT_EQ(record["exit_code"], code) << run;
+  }
+}
+
+TEST_F(OutputFaultTest, ASweepRunsARuntimeFailureAgainOnResume) {
+  const fs::path out = dir_ / "sweep";
+  ASSERT_EQ(Ukemi(Sweep({"--shard", "0/12", "--out", out.string()})).code, 0);
+  // As a run that diverged would have left it.
+  const fs::path record = out / "runs" / "0" / "run.json";
+  nlohmann::json j = nlohmann::json::parse(ReadWholeFile(record));
+  j["exit_code"] = 3;
+  j["passed"] = false;
+  std::ofstream(record) << j.dump(2);
+  const ProcessResult resumed = Ukemi(Sweep({"--shard", "0/12", "--out", out.string()}));
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("1 in this shard, 1 to run"), std::string::npos) << resumed.out;
+  EXPECT_EQ(nlohmann::json::parse(ReadWholeFile(record))["exit_code"], 0);
+  // A conclusive run is kept.
+  const ProcessResult again = Ukemi(Sweep({"--shard", "0/12", "--out", out.string()}));
+  EXPECT_NE(again.out.find("(1 finished before), 0 to run"), std::string::npos) << again.out;
 }
 
 }  // namespace

@@ -81,6 +81,18 @@ TEST(SweepMerge, InterruptedRunsAreNotFinished) {
   EXPECT_EQ(results->missing, (std::vector<size_t>{4}));
 }
 
+TEST(SweepMerge, RunFoldersBeingWrittenAreNotRuns) {
+  // runs/4 is being written (or its writer was killed): only its temporary folder exists.
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  fs::rename(tmp.Sub("a/runs/4"), tmp.Sub("a/runs/4.tmp.12345"));
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  EXPECT_EQ(results->missing, (std::vector<size_t>{4}));
+}
+
 TEST(SweepMerge, RefusesMixedSweeps) {
   TempDir tmp;
   SyntheticSweep one, other;
