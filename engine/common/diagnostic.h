@@ -6,6 +6,7 @@
 //   hint: durations take a unit: ms, s
 // Shared by the scenario language (dsl/) and the robot loader (engine/robot/).
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ukemi {
@@ -30,8 +31,15 @@ struct Diagnostic {
 };
 
 /// Renders `d` as `file:line:col: error: message`, then the source line and a caret line
-/// (when the line is known), then `hint: ...` (when there is one). Ends with a newline.
+/// (when the line is known), then `hint: ...` (when there is one). Ends with a newline. What
+/// comes from the user's files is shown through Printable, the caret under the character it
+/// points at as shown (a `\x1b` is four columns wide, a `°` one).
 std::string FormatDiagnostic(const Diagnostic& d);
+
+/// `text` safe for a terminal: printable ASCII, tabs, newlines and valid UTF-8 as they are;
+/// NUL, ESC and every other control byte, DEL, the C1 controls and bytes that are not UTF-8 as
+/// `\xNN` (lowercase hex, one escape per byte): `"a\0b"` -> `a\x00b`.
+std::string Printable(std::string_view text);
 
 /// Returns line `line` (1-based) of `text`, without its newline; empty if out of range.
 std::string LineOf(const std::string& text, int line);

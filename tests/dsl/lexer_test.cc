@@ -116,16 +116,18 @@ TEST(Lexer, ErrorsBecomeInvalidTokens) {
             "f.fall:1:3: error: unexpected character '@'\n  a @ \"open\n    ^\n"
             "f.fall:1:5: error: unterminated string\n  a @ \"open\n      ^~~~~\n"
             "  hint: close it with '\"' on the same line\n"
-            "f.fall:2:3: error: unexpected byte 0x01\n  b \x01 1e999\n    ^\n"
-            "f.fall:2:5: error: number '1e999' is out of range\n  b \x01 1e999\n"
-            "      ^~~~~\n");
+            // The control byte is echoed escaped, and the caret after it moves by its width.
+            "f.fall:2:3: error: unexpected byte 0x01\n  b \\x01 1e999\n    ^~~~\n"
+            "f.fall:2:5: error: number '1e999' is out of range\n  b \\x01 1e999\n"
+            "         ^~~~~\n");
 }
 
 TEST(Lexer, Utf8CharacterIsOneError) {
   const Lexed l = Lex("tilt 10\xC2\xB0\n");
   EXPECT_EQ(Kinds(l.tokens), "w(tilt) n(10) BAD NL END ");
   EXPECT_EQ(l.diags,
-            "f.fall:1:8: error: unexpected character '\xC2\xB0'\n  tilt 10\xC2\xB0\n         ^~\n"
+            // Two bytes, one column: one caret.
+            "f.fall:1:8: error: unexpected character '\xC2\xB0'\n  tilt 10\xC2\xB0\n         ^\n"
             "  hint: write angles with a unit word: 10 deg\n");
 }
 

@@ -1,4 +1,5 @@
 add_executable(engine_tests
+  diagnostic_test.cc
   urdf_loader_test.cc
   contact_spheres_test.cc
   contact_test.cc

@@ -1,7 +1,8 @@
 # Faults (issue "Outputs that never lie"): what the tool does when it is signalled, interrupted,
-# or cannot write; label `faults`. Runs the built binary.
+# or cannot write, and what it prints for bad bytes, bad flags and bad URDFs; label `faults`.
+# Runs the built binary.
 if(TARGET ukemi)
-  add_executable(ukemi_fault_tests signals_test.cc)
+  add_executable(ukemi_fault_tests signals_test.cc diagnostics_test.cc)
   target_include_directories(ukemi_fault_tests PRIVATE ${UKEMI_SOURCE_DIR})
   target_compile_definitions(ukemi_fault_tests PRIVATE
     UKEMI_EXE="$<TARGET_FILE:ukemi>"

@@ -1,0 +1,159 @@
+// Faults (issue "Outputs that never lie"): diagnostics stay readable. A NUL, an ESC or a byte
+// that is not UTF-8 in a scenario, an included file or a URDF is echoed escaped with the caret
+// under it, and every later diagnostic still comes; the numeric flags of every command say
+// what they accept; the URDF errors urdfdom reports without a position get one. Runs the built
+// binary on crafted files and checks stderr exactly and the exit code 2.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/common/process_output.h"
+
+namespace ukemi {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::string_literals;
+using test::ProcessResult;
+using test::ReadWholeFile;
+
+const std::string kScene = UKEMI_TEST_SOURCE_DIR "/scenes/drop_1m.fall";
+const std::string kHelp = "Run with --help for more information.\n";
+
+class DiagnosticsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ukemi_diagnostics_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Writes `text` (any bytes) to `name` in the test folder.
+  void Write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+  }
+
+  /// Runs `ukemi ARGS` in the test folder (so that the files' names are printed as given).
+  ProcessResult Ukemi(const std::vector<std::string>& args) const {
+    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    const pid_t pid = fork();
+    if (pid == 0) {
+      if (chdir(dir_.c_str()) != 0) _exit(126);
+      dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
+      dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
+      std::vector<char*> argv = {const_cast<char*>(UKEMI_EXE)};
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(UKEMI_EXE, argv.data());
+      _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ProcessResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = ReadWholeFile(out);
+    r.err = ReadWholeFile(err);
+    return r;
+  }
+
+  /// `ukemi ARGS` must fail with exit 2 and exactly `err` on stderr.
+  void ExpectInvalid(const std::vector<std::string>& args, const std::string& err) const {
+    const ProcessResult r = Ukemi(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err, err);
+  }
+
+  fs::path dir_;
+};
+
+// --- Bytes in the user's files ---------------------------------------------------------------
+
+TEST_F(DiagnosticsTest, NulDoesNotCutOffTheCaretOrTheLaterErrors) {
+  Write("nul_then_errors.fall",
+        "scenario \"nul then errors\"\n"
+        "ground frict\0ion 0.8\n"s
+        "simulate 3 q\n"
+        "mattress mat size (1, 1, 0.1) m at (0, 0, 0) s\n");
+  ExpectInvalid({"check", "nul_then_errors.fall"},
+                "nul_then_errors.fall:2:13: error: unexpected byte 0x00\n"
+                "  ground frict\\x00ion 0.8\n"
+                "              ^~~~\n"
+                "nul_then_errors.fall:3:12: error: expected a duration (ms, s), got 'q'\n"
+                "  simulate 3 q\n"
+                "             ^\n"
+                "nul_then_errors.fall:4:46: error: expected a length (mm, cm, m), got 's'\n"
+                "  mattress mat size (1, 1, 0.1) m at (0, 0, 0) s\n"
+                "                                               ^\n"
+                "  hint: 's' is a duration\n");
+}
+
+TEST_F(DiagnosticsTest, NulInAStringIsEscapedInTheMessageToo) {
+  Write("nul_path.fall", "scenario \"x\"\nrobot \"a\0b.urdf\"\nsimulate 3 q\n"s);
+  const ProcessResult r = Ukemi({"check", "nul_path.fall"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nul_path.fall:2:7: error: cannot find robot file 'a\\x00b.urdf'\n"
+                       "  robot \"a\\x00b.urdf\"\n"
+                       "        ^~~~~~~~~~~~~\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("nul_path.fall:3:12: error: expected a duration (ms, s), got 'q'\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\0'), std::string::npos);
+}
+
+TEST_F(DiagnosticsTest, EscapeSequencesAreNotSentToTheTerminal) {
+  Write("esc.fall",
+        "scenario \"esc\"\n"
+        "ground friction 0.8 \x1b[2J\n"
+        "simulate 3 q  # \x1b[31mred\n");
+  ExpectInvalid({"check", "esc.fall"},
+                "esc.fall:2:21: error: unexpected byte 0x1B\n"
+                "  ground friction 0.8 \\x1b[2J\n"
+                "                      ^~~~\n"
+                "esc.fall:3:12: error: expected a duration (ms, s), got 'q'\n"
+                "  simulate 3 q  # \\x1b[31mred\n"
+                "             ^\n");
+}
+
+TEST_F(DiagnosticsTest, IncludedFileWithABadByte) {
+  Write("main.fall", "scenario \"inc\"\ninclude \"part.fall\"\nsimulate 3 s\n");
+  Write("part.fall", "# part\nground friction \xff 0.8\nground frction 0.8\n");
+  ExpectInvalid({"check", "main.fall"},
+                "part.fall:2:17: error: unexpected byte 0xFF\n"
+                "  ground friction \\xff 0.8\n"
+                "                  ^~~~\n"
+                "part.fall:3:8: error: unknown property 'frction' for 'ground'\n"
+                "  ground frction 0.8\n"
+                "         ^~~~~~~\n"
+                "  hint: did you mean 'friction'?\n");
+}
+
+TEST_F(DiagnosticsTest, ControlByteInAUrdfLine) {
+  Write("robot.fall", "scenario \"u\"\nrobot \"ctl.urdf\"\nsimulate 1 s\n");
+  Write("ctl.urdf",
+        "<?xml version=\"1.0\"?>\n"
+        "<robot name=\"ctl\">\n"
+        "  <link name=\"base\"/>\n"
+        "  <joint name=\"j\x1b[1m\" type=\"hinge\"><parent link=\"base\"/><child "
+        "link=\"base\"/></joint>\n"
+        "</robot>\n");
+  ExpectInvalid({"check", "robot.fall"},
+                "ctl.urdf:4:28: error: unknown joint type 'hinge' for joint 'j\\x1b[1m'\n"
+                "    <joint name=\"j\\x1b[1m\" type=\"hinge\"><parent link=\"base\"/><child "
+                "link=\"base\"/></joint>\n"
+                "                                ^~~~~~~\n"
+                "  hint: expected revolute, continuous, prismatic or fixed\n");
+}
+
+}  // namespace
+}  // namespace ukemi
