@@ -81,6 +81,69 @@ bool ParseDoubles(const char* text, int n, double* out) {
   return !(is >> rest);
 }
 
+/// "base, thigh, shin": the file's link names for a hint, at most eight.
+std::string LinkList(const std::vector<std::string>& links) {
+  std::string out;
+  for (size_t i = 0; i < links.size() && i < 8; ++i) out += (i ? ", " : "") + links[i];
+  if (links.size() > 8) out += ", ... (" + std::to_string(links.size()) + " links)";
+  return out;
+}
+
+/// What urdfdom rejects with a message but no position: a joint's parent or child link that is
+/// missing or not a <link> of the file, a revolute or prismatic joint without <limit>, a limit
+/// without effort or velocity, or with a value that is not a number.
+void PrevalidateJoints(const TiXmlElement* robot, Context& ctx) {
+  std::vector<std::string> links;
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link"))
+    if (l->Attribute("name")) links.emplace_back(l->Attribute("name"));
+  const std::set<std::string> known(links.begin(), links.end());
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "?";
+    for (const char* end : {"parent", "child"}) {
+      const TiXmlElement* e = j->FirstChildElement(end);
+      const char* link = e ? e->Attribute("link") : nullptr;
+      if (link == nullptr) {
+        ctx.Error(ctx.At(e ? e : j), "joint '" + name + "' has no " + end + " link",
+                  std::string("expected <") + end + " link=\"LINK\"/> inside <joint>");
+      } else if (!known.count(link)) {
+        ctx.Error(ctx.At(e, std::string("\"") + link + "\""),
+                  "joint '" + name + "': " + end + " link '" + link + "' does not exist",
+                  links.empty() ? std::string("the file has no <link> elements")
+                                : "expected one of the file's links: " + LinkList(links));
+      }
+    }
+    const char* type = j->Attribute("type");
+    const bool revolute = type && std::string(type) == "revolute";
+    const bool prismatic = type && std::string(type) == "prismatic";
+    const TiXmlElement* limit = j->FirstChildElement("limit");
+    const std::string example =
+        prismatic
+            ? "<limit lower=\"-0.1\" upper=\"0.1\" effort=\"100\" velocity=\"0.5\"/> (m, N, m/s)"
+            : "<limit lower=\"-1.57\" upper=\"1.57\" effort=\"50\" velocity=\"5\"/> (rad, N*m, "
+              "rad/s)";
+    if (limit == nullptr) {
+      if (revolute || prismatic)
+        ctx.Error(ctx.At(j, "<joint"), std::string(type) + " joint '" + name + "' has no <limit>",
+                  "expected " + example + " inside <joint>");
+      continue;
+    }
+    for (const char* key : {"lower", "upper", "effort", "velocity"}) {
+      const char* value = limit->Attribute(key);
+      const bool required = std::string(key) == "effort" || std::string(key) == "velocity";
+      double v = 0;
+      if (value == nullptr && required)
+        ctx.Error(ctx.At(limit), "joint '" + name + "': <limit> has no " + key,
+                  "expected " + example);
+      else if (value != nullptr && !ParseDoubles(value, 1, &v))
+        ctx.Error(ctx.At(limit, std::string("\"") + value + "\""),
+                  "joint '" + name + "': limit " + key + " '" + value + "' is not a number",
+                  "expected " + example);
+    }
+  }
+}
+
 /// Checks what urdfdom does not: joint types, masses, inertias, meshes. Positions for all.
 void Prevalidate(const TiXmlElement* robot, Context& ctx) {
   static const std::set<std::string> kJointTypes = {"revolute", "continuous", "prismatic",
@@ -100,6 +163,7 @@ void Prevalidate(const TiXmlElement* robot, Context& ctx) {
                 "') is not supported", "only the root link floats; use revolute, continuous, prismatic or fixed");
     }
   }
+  PrevalidateJoints(robot, ctx);
   for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
     const std::string name = l->Attribute("name") ? l->Attribute("name") : "?";
     if (const TiXmlElement* in = l->FirstChildElement("inertial")) {

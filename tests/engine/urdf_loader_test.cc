@@ -121,12 +121,89 @@ TEST(UrdfLoader, MissingMesh) {
   EXPECT_NE(e.find("mesh.urdf:6:52: error: link 'b': mesh file 'package://nowhere/m.stl' not found"), std::string::npos) << e;
 }
 
+const char* kLinkB =
+    "  <link name=\"b\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" "
+    "iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n";
+
+// urdfdom rejects these with its own text and no position ("Joint [j] is of type REVOLUTE but
+// it does not specify limits", "Failed to build tree: child link [shin] of joint [j] not
+// found"); the loader finds them first and points at them.
 TEST(UrdfLoader, RevoluteWithoutLimit) {
-  const std::string e = ErrorOf("limit.urdf", std::string(kLinkHead) +
-                                "  <link name=\"b\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n"
-                                "  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"b\"/></joint>\n"
-                                "</robot>\n");
-  EXPECT_NE(e.find("error: "), std::string::npos) << e;
+  EXPECT_EQ(
+      ErrorOf("limit.urdf", std::string(kLinkHead) + kLinkB +
+                                "  <joint name=\"j\" type=\"revolute\"><parent "
+                                "link=\"base\"/><child link=\"b\"/></joint>\n"
+                                "</robot>\n"),
+      "limit.urdf:7:3: error: revolute joint 'j' has no <limit>\n"
+      "    <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"b\"/></joint>\n"
+      "    ^~~~~~\n"
+      "  hint: expected <limit lower=\"-1.57\" upper=\"1.57\" effort=\"50\" velocity=\"5\"/> "
+      "(rad, N*m, rad/s) inside <joint>\n");
+}
+
+TEST(UrdfLoader, PrismaticWithoutLimit) {
+  EXPECT_EQ(
+      ErrorOf("slider.urdf", std::string(kLinkHead) + kLinkB +
+                                 "  <joint name=\"s\" type=\"prismatic\">\n"
+                                 "    <parent link=\"base\"/><child link=\"b\"/>\n"
+                                 "  </joint>\n"
+                                 "</robot>\n"),
+      "slider.urdf:7:3: error: prismatic joint 's' has no <limit>\n"
+      "    <joint name=\"s\" type=\"prismatic\">\n"
+      "    ^~~~~~\n"
+      "  hint: expected <limit lower=\"-0.1\" upper=\"0.1\" effort=\"100\" velocity=\"0.5\"/> "
+      "(m, N, m/s) inside <joint>\n");
+}
+
+TEST(UrdfLoader, ChildLinkThatDoesNotExist) {
+  EXPECT_EQ(ErrorOf("child.urdf", std::string(kLinkHead) + kLinkB +
+                                      "  <joint name=\"j\" type=\"fixed\">\n"
+                                      "    <parent link=\"base\"/>\n"
+                                      "    <child link=\"shin\"/>\n"
+                                      "  </joint>\n"
+                                      "</robot>\n"),
+            "child.urdf:9:17: error: joint 'j': child link 'shin' does not exist\n"
+            "      <child link=\"shin\"/>\n"
+            "                  ^~~~~~\n"
+            "  hint: expected one of the file's links: base, b\n");
+}
+
+TEST(UrdfLoader, ParentLinkMissingOrUnknown) {
+  EXPECT_EQ(
+      ErrorOf("parent.urdf", std::string(kLinkHead) + kLinkB +
+                                 "  <joint name=\"j\" type=\"fixed\"><parent "
+                                 "link=\"torso\"/><child link=\"b\"/></joint>\n"
+                                 "  <joint name=\"k\" type=\"fixed\"><child link=\"b\"/></joint>\n"
+                                 "</robot>\n"),
+      "parent.urdf:7:45: error: joint 'j': parent link 'torso' does not exist\n"
+      "    <joint name=\"j\" type=\"fixed\"><parent link=\"torso\"/><child link=\"b\"/></joint>\n"
+      "                                              ^~~~~~~\n"
+      "  hint: expected one of the file's links: base, b\n"
+      "parent.urdf:8:3: error: joint 'k' has no parent link\n"
+      "    <joint name=\"k\" type=\"fixed\"><child link=\"b\"/></joint>\n"
+      "    ^\n"
+      "  hint: expected <parent link=\"LINK\"/> inside <joint>\n");
+}
+
+TEST(UrdfLoader, LimitWithoutEffortOrWithAWord) {
+  EXPECT_EQ(
+      ErrorOf(
+          "effort.urdf",
+          std::string(kLinkHead) + kLinkB +
+              "  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"b\"/>\n"
+              "    <limit lower=\"0\" upper=\"one\" velocity=\"1\"/>\n"
+              "  </joint>\n"
+              "</robot>\n"),
+      "effort.urdf:8:28: error: joint 'j': limit upper 'one' is not a number\n"
+      "      <limit lower=\"0\" upper=\"one\" velocity=\"1\"/>\n"
+      "                             ^~~~~\n"
+      "  hint: expected <limit lower=\"-1.57\" upper=\"1.57\" effort=\"50\" velocity=\"5\"/> "
+      "(rad, N*m, rad/s)\n"
+      "effort.urdf:8:5: error: joint 'j': <limit> has no effort\n"
+      "      <limit lower=\"0\" upper=\"one\" velocity=\"1\"/>\n"
+      "      ^\n"
+      "  hint: expected <limit lower=\"-1.57\" upper=\"1.57\" effort=\"50\" velocity=\"5\"/> "
+      "(rad, N*m, rad/s)\n");
 }
 
 TEST(UrdfLoader, PostureUnknownJoint) {

@@ -155,5 +155,47 @@ TEST_F(DiagnosticsTest, ControlByteInAUrdfLine) {
                 "  hint: expected revolute, continuous, prismatic or fixed\n");
 }
 
+// --- URDF errors with a position -------------------------------------------------------------
+
+const char* kUrdfHead =
+    "<?xml version=\"1.0\"?>\n"
+    "<robot name=\"bad\">\n"
+    "  <link name=\"base\"><inertial><mass value=\"1\"/>"
+    "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n"
+    "  <link name=\"thigh\"><inertial><mass value=\"1\"/>"
+    "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n";
+
+TEST_F(DiagnosticsTest, RevoluteJointWithoutLimit) {
+  Write("robot.fall", "scenario \"u\"\nrobot \"nolimit.urdf\"\nsimulate 1 s\n");
+  Write("nolimit.urdf", std::string(kUrdfHead) +
+                            "  <joint name=\"hip\" type=\"revolute\">\n"
+                            "    <parent link=\"base\"/>\n"
+                            "    <child link=\"thigh\"/>\n"
+                            "    <axis xyz=\"0 1 0\"/>\n"
+                            "  </joint>\n"
+                            "</robot>\n");
+  ExpectInvalid({"check", "robot.fall"},
+                "nolimit.urdf:5:3: error: revolute joint 'hip' has no <limit>\n"
+                "    <joint name=\"hip\" type=\"revolute\">\n"
+                "    ^~~~~~\n"
+                "  hint: expected <limit lower=\"-1.57\" upper=\"1.57\" effort=\"50\" "
+                "velocity=\"5\"/> (rad, N*m, rad/s) inside <joint>\n");
+}
+
+TEST_F(DiagnosticsTest, JointWhoseChildLinkDoesNotExist) {
+  Write("robot.fall", "scenario \"u\"\nrobot \"nochild.urdf\"\nsimulate 1 s\n");
+  Write("nochild.urdf", std::string(kUrdfHead) +
+                            "  <joint name=\"hip\" type=\"fixed\">\n"
+                            "    <parent link=\"base\"/>\n"
+                            "    <child link=\"thigh_link\"/>\n"
+                            "  </joint>\n"
+                            "</robot>\n");
+  ExpectInvalid({"check", "robot.fall"},
+                "nochild.urdf:7:17: error: joint 'hip': child link 'thigh_link' does not exist\n"
+                "      <child link=\"thigh_link\"/>\n"
+                "                  ^~~~~~~~~~~~\n"
+                "  hint: expected one of the file's links: base, thigh\n");
+}
+
 }  // namespace
 }  // namespace ukemi
