@@ -1,5 +1,8 @@
 #include "cli/command_options.h"
 
+#include <fmt/format.h>
+
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -40,8 +43,49 @@ std::optional<double> ParseTimeArgument(const std::string& text) {
   return value;
 }
 
+std::string CheckWholeNumber(const std::string& flag, const std::string& text, long long min,
+                             unsigned long long max) {
+  const std::string bad =
+      flag + " must be a whole number >= " + std::to_string(min) + ", got '" + text + "'";
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  if (first == last) return bad;
+  if (*first == '-') {
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(first, last, value);
+    if (end != last || (ec != std::errc() && ec != std::errc::result_out_of_range)) return bad;
+    if (ec == std::errc() && value >= min) return {};
+    return flag + " must be >= " + std::to_string(min) + ", got " + text;
+  }
+  unsigned long long value = 0;
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (end != last || (ec != std::errc() && ec != std::errc::result_out_of_range)) return bad;
+  if (ec == std::errc::result_out_of_range || value > max)
+    return flag + " must be <= " + std::to_string(max) + ", got " + text;
+  if (min > 0 && value < static_cast<unsigned long long>(min))
+    return flag + " must be >= " + std::to_string(min) + ", got " + text;
+  return {};
+}
+
+std::string CheckNumber(const std::string& flag, const std::string& text,
+                        std::optional<double> above) {
+  double value = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (first == last || end != last || ec == std::errc::invalid_argument)
+    return flag + " must be a number, got '" + text + "'";
+  if (ec == std::errc::result_out_of_range || !std::isfinite(value))
+    return flag + " must be a finite number, got '" + text + "'";
+  if (above && !(value > *above)) return fmt::format("{} must be > {}, got {}", flag, *above, text);
+  return {};
+}
+
 void PrintToStderr(const std::string& text) {
-  if (!text.empty()) std::fputs(text.c_str(), stderr);
+  // All of it: a NUL in a message must not cut off what follows.
+  if (!text.empty()) std::fwrite(text.data(), 1, text.size(), stderr);
 }
 
 void PrintUsageError(const std::string& message) {

@@ -36,6 +36,17 @@ std::optional<LoadOptions> MakeLoadOptions(const CommandOptions& options, std::s
 /// "0.8s", "800ms", "0.8" (seconds) → seconds; nullopt if malformed or negative.
 std::optional<double> ParseTimeArgument(const std::string& text);
 
+/// The checks of the numeric flags, for CLI11's `check`: "" when `text` is good, else the
+/// message, which names the flag (main.cc prints it as "ukemi: error: MESSAGE", exit 2).
+/// A whole number from `min` to `max`: "--jobs must be >= 1, got 0",
+/// "--jobs must be a whole number >= 1, got 'abc'", "--jobs must be <= 2147483647, got ...".
+std::string CheckWholeNumber(const std::string& flag, const std::string& text, long long min,
+                             unsigned long long max);
+/// A finite number, above `above` when that is given: "--mass must be > 0, got -1",
+/// "--v0 must be a finite number, got 'inf'".
+std::string CheckNumber(const std::string& flag, const std::string& text,
+                        std::optional<double> above = std::nullopt);
+
 /// Prints `text` (already newline-terminated) to stderr, if not empty.
 void PrintToStderr(const std::string& text);
 

@@ -1,6 +1,9 @@
 // The `ukemi` tool (docs/cli.md): run, check, compare and sweep scenario files; merge sweeps.
 #include <CLI/CLI.hpp>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include "cli/check_command.h"
@@ -23,18 +26,36 @@ std::string StrategiesHelp() {
   return text;
 }
 
+/// A CLI11 check: a whole number from `min` to `max` (CheckWholeNumber).
+std::function<std::string(const std::string&)> WholeNumber(const std::string& flag, long long min,
+                                                           unsigned long long max) {
+  return [=](const std::string& text) { return ukemi::CheckWholeNumber(flag, text, min, max); };
+}
+
+/// Every usage error as "ukemi: error: MESSAGE", like the commands' own (PrintUsageError).
+/// CLI11 puts the flag's name before a check's message ("--jobs: --jobs must be >= 1, got 0");
+/// ours name it already, so the prefix goes.
+std::string UsageFailure(const CLI::App*, const CLI::Error& e) {
+  std::string text = e.what();
+  const size_t colon = text.find(": ");
+  if (colon != std::string::npos && colon > 0 &&
+      text.compare(colon + 2, colon + 1, text.substr(0, colon) + " ") == 0)
+    text.erase(0, colon + 2);
+  return "ukemi: error: " + text + "\nRun with --help for more information.\n";
+}
+
 void AddCommon(CLI::App& cmd, ukemi::CommandOptions& o) {
   cmd.add_option("--set", o.sets, "Override a scenario setting after reading the file")
       ->type_name("KEY=VALUE")
       ->take_all();
   cmd.add_flag("-q,--quiet", o.quiet, "No progress bar; tables only for failures");
   cmd.add_option("-j,--jobs", o.jobs, "Scenes (or strategies) simulated in parallel")
-      ->check(CLI::PositiveNumber)
+      ->check(WholeNumber("--jobs", 1, INT_MAX), "POSITIVE")
       ->default_val(1);
   cmd.add_option("--vary", o.variations, "Add a sweep dimension: 'KEY from A to B step S'")
       ->type_name("'KEY ...'");
   cmd.add_option("--max-runs", o.max_runs, "Allow a sweep of more runs than 1000000")
-      ->check(CLI::PositiveNumber)
+      ->check(WholeNumber("--max-runs", 1, UINT64_MAX), "POSITIVE")
       ->type_name("N");
 }
 
@@ -43,6 +64,7 @@ void AddCommon(CLI::App& cmd, ukemi::CommandOptions& o) {
 int main(int argc, char** argv) {
   CLI::App app{"ukemi: simulate humanoid falls from scenario files and check expectations"};
   app.require_subcommand(1);
+  app.failure_message(UsageFailure);
   app.footer(StrategiesHelp() +
              "Exit codes: 0 all expectations held, 1 an expectation failed, 2 invalid input,\n"
              "3 runtime failure, 128 + signal interrupted (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP).\n"

@@ -197,5 +197,71 @@ TEST_F(DiagnosticsTest, JointWhoseChildLinkDoesNotExist) {
                 "  hint: expected one of the file's links: base, thigh\n");
 }
 
+// --- Numeric flags ---------------------------------------------------------------------------
+
+TEST_F(DiagnosticsTest, JobsMustBeAtLeastOneInEveryCommand) {
+  const std::vector<std::vector<std::string>> commands = {
+      {"run", kScene},
+      {"check", kScene},
+      {"compare", kScene, "--strategies", "stiff,zero"},
+      {"sweep", kScene}};
+  for (std::vector<std::string> args : commands) {
+    SCOPED_TRACE(args[0]);
+    args.insert(args.end(), {"--jobs", "0"});
+    ExpectInvalid(args, "ukemi: error: --jobs must be >= 1, got 0\n" + kHelp);
+    args.back() = "-3";
+    ExpectInvalid(args, "ukemi: error: --jobs must be >= 1, got -3\n" + kHelp);
+    args.back() = "two";
+    ExpectInvalid(args, "ukemi: error: --jobs must be a whole number >= 1, got 'two'\n" + kHelp);
+    args.back() = "1.5";
+    ExpectInvalid(args, "ukemi: error: --jobs must be a whole number >= 1, got '1.5'\n" + kHelp);
+    args.back() = "99999999999";
+    ExpectInvalid(args, "ukemi: error: --jobs must be <= 2147483647, got 99999999999\n" + kHelp);
+  }
+  // The short form names the flag the same way.
+  ExpectInvalid({"check", kScene, "-j", "0"}, "ukemi: error: --jobs must be >= 1, got 0\n" + kHelp);
+}
+
+TEST_F(DiagnosticsTest, MaxRunsMustBeAtLeastOneInEveryCommand) {
+  for (const std::string command : {"run", "check", "compare", "sweep"}) {
+    SCOPED_TRACE(command);
+    std::vector<std::string> args = {command, kScene, "--max-runs", "0"};
+    if (command == "compare") args.insert(args.end(), {"--strategies", "stiff,zero"});
+    ExpectInvalid(args, "ukemi: error: --max-runs must be >= 1, got 0\n" + kHelp);
+  }
+  ExpectInvalid({"sweep", kScene, "--max-runs", "lots"},
+                "ukemi: error: --max-runs must be a whole number >= 1, got 'lots'\n" + kHelp);
+  ExpectInvalid({"sweep", kScene, "--max-runs", "99999999999999999999"},
+                "ukemi: error: --max-runs must be <= 18446744073709551615, got "
+                "99999999999999999999\n" +
+                    kHelp);
+}
+
+TEST_F(DiagnosticsTest, Gains1dNumbers) {
+  const std::vector<std::string> good = {"gains1d", "--mass", "1",      "--v0", "-5",
+                                         "--zmin",  "-0.5",   "--fmax", "60"};
+  const auto with = [&](const std::string& flag, const std::string& value) {
+    std::vector<std::string> args = good;
+    bool replaced = false;
+    for (size_t i = 0; i + 1 < args.size(); ++i)
+      if (args[i] == flag) args[i + 1] = value, replaced = true;
+    if (!replaced) args.insert(args.end(), {flag, value});
+    return args;
+  };
+  ExpectInvalid(with("--mass", "0"), "ukemi: error: --mass must be > 0, got 0\n" + kHelp);
+  ExpectInvalid(with("--mass", "-1"), "ukemi: error: --mass must be > 0, got -1\n" + kHelp);
+  ExpectInvalid(with("--mass", "one"),
+                "ukemi: error: --mass must be a number, got 'one'\n" + kHelp);
+  ExpectInvalid(with("--mass", "inf"),
+                "ukemi: error: --mass must be a finite number, got 'inf'\n" + kHelp);
+  ExpectInvalid(with("--fmax", "0"), "ukemi: error: --fmax must be > 0, got 0\n" + kHelp);
+  ExpectInvalid(with("--v0", "nan"),
+                "ukemi: error: --v0 must be a finite number, got 'nan'\n" + kHelp);
+  ExpectInvalid(with("--zmin", "low"),
+                "ukemi: error: --zmin must be a number, got 'low'\n" + kHelp);
+  ExpectInvalid(with("--zmax", "1e999"),
+                "ukemi: error: --zmax must be a finite number, got '1e999'\n" + kHelp);
+}
+
 }  // namespace
 }  // namespace ukemi
