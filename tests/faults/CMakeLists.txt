@@ -10,6 +10,14 @@ if(TARGET ukemi)
   target_link_libraries(ukemi_fault_tests
     PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main ukemi_warnings)
   add_dependencies(ukemi_fault_tests ukemi)
+  # A list passed through gtest_discover_tests' PROPERTIES loses all but its first element
+  # (CMake 3.25: LABELS "e2e;faults" gave the label e2e only, and `ctest -L faults` ran
+  # nothing), so the labels are set from the discovered test list afterwards.
   gtest_discover_tests(ukemi_fault_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 180 LABELS "e2e;faults")
+    TEST_LIST ukemi_fault_tests_list
+    PROPERTIES TIMEOUT 180)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fault_labels.cmake
+    "set_tests_properties(\${ukemi_fault_tests_list} PROPERTIES LABELS \"e2e;faults\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/fault_labels.cmake)
 endif()
