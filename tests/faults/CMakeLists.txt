@@ -1,7 +1,8 @@
 # Faults (issue "Outputs that never lie"): what the tool does when it is signalled, interrupted,
-# or cannot write; label `faults`. Runs the built binary.
+# or cannot write, and what it prints for bad bytes, bad flags and bad URDFs; label `faults`.
+# Runs the built binary.
 if(TARGET ukemi)
-  add_executable(ukemi_fault_tests signals_test.cc outputs_test.cc)
+  add_executable(ukemi_fault_tests signals_test.cc outputs_test.cc diagnostics_test.cc)
   target_include_directories(ukemi_fault_tests PRIVATE ${UKEMI_SOURCE_DIR})
   target_compile_definitions(ukemi_fault_tests PRIVATE
     UKEMI_EXE="$<TARGET_FILE:ukemi>"
@@ -9,9 +10,14 @@ if(TARGET ukemi)
   target_link_libraries(ukemi_fault_tests
     PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main ukemi_warnings)
   add_dependencies(ukemi_fault_tests ukemi)
-  # gtest_discover_tests keeps one label only ("e2e;faults" became "e2e"): `faults` is given to
-  # every test of this folder instead.
+  # A list passed through gtest_discover_tests' PROPERTIES loses all but its first element
+  # (CMake 3.25: LABELS "e2e;faults" gave the label e2e only, and `ctest -L faults` ran
+  # nothing), so the labels are set from the discovered test list afterwards.
   gtest_discover_tests(ukemi_fault_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 180 LABELS e2e)
-  set_property(DIRECTORY PROPERTY LABELS faults)
+    TEST_LIST ukemi_fault_tests_list
+    PROPERTIES TIMEOUT 180)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fault_labels.cmake
+    "set_tests_properties(\${ukemi_fault_tests_list} PROPERTIES LABELS \"e2e;faults\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/fault_labels.cmake)
 endif()
