@@ -215,11 +215,14 @@ void ScenarioBuilder::ApplyJoint(const Statement& s) {
   const std::string& name = std::get<std::string>(name_prop->value.data);
   RobotSpec& r = scenario_.world.robot;
   RobotNameRef::Kind kind = RobotNameRef::Kind::kJoint;
-  if (const Quantity* q = s.Get<Quantity>("angle")) {
-    scenario_.joint_overrides[name] = q->si;
-    r.posture[name] = q->si;
-    kind = q->dim == Dimension::kLength ? RobotNameRef::Kind::kPrismaticJoint
-                                        : RobotNameRef::Kind::kRevoluteJoint;
+  if (const Property* angle = s.Find("angle")) {
+    if (const Quantity* q = std::get_if<Quantity>(&angle->value.data)) {
+      scenario_.joint_overrides[name] = q->si;
+      r.posture[name] = q->si;
+      kind = q->dim == Dimension::kLength ? RobotNameRef::Kind::kPrismaticJoint
+                                          : RobotNameRef::Kind::kRevoluteJoint;
+      scenario_.joint_override_refs[name] = Ref(kind, name, angle->value.where);
+    }
   }
   if (const Quantity* v = s.Get<Quantity>("velocity")) {
     r.joint_velocity[name] = v->si;
@@ -462,7 +465,7 @@ void ScenarioBuilder::AddExpectation(const Statement& s) {
   if (e.limit2) out.limit2 = std::get<Quantity>(e.limit2->data).si;
   for (const NameValue& b : e.bodies) {
     out.bodies.push_back(b.name);
-    scenario_.robot_names.push_back(Ref(RobotNameRef::Kind::kBody, b.name, b.where));
+    scenario_.robot_names.push_back(Ref(RobotNameRef::Kind::kContactBody, b.name, b.where));
   }
   for (const NameValue& n : e.strategies) out.strategies.push_back(n.name);
   scenario_.expectations.push_back(std::move(out));

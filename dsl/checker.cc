@@ -147,6 +147,20 @@ void Checker::CheckTimeline() {
                         "push ends at " + Seconds(t0 + Si(duration->value)) + ", after " + ends,
                         "shorten or move the push, or lengthen 'simulate'");
       }
+    } else if (s.kind == StatementKind::kSimulate) {
+      // The last `record every` (singular statements merge): a period longer than the run
+      // records only t = 0, and every metric and expectation would be read off that sample.
+      const Property* every = s.Find("record_every");
+      if (!every || Si(every->value) <= end) continue;
+      bool last = true;
+      for (const Statement* t = &s + 1; t != ast_.statements.data() + ast_.statements.size(); ++t)
+        if (t->kind == StatementKind::kSimulate && t->Find("record_every")) last = false;
+      if (last)
+        reporter_.Error(every->value.where,
+                        "recording every " + Seconds(Si(every->value)) +
+                            " is longer than the simulation (" + Seconds(end) +
+                            "): only t = 0 would be recorded",
+                        "record more often (the default is every 1 ms), or lengthen 'simulate'");
     } else if (s.kind == StatementKind::kImpulse || s.kind == StatementKind::kSnapshot) {
       const Property* time = s.Find("time");
       if (time && Si(time->value) > end)
@@ -251,6 +265,13 @@ void Checker::CheckExpectations() {
       reporter_.Error(e.limit2->where, "the interval is empty: its upper bound '" +
                                            Text(*e.limit2) + "' is below its lower bound '" +
                                            Text(*e.limit) + "'");
+    } else if (e.limit2 && form && form->unit == Dimension::kDuration && Si(*e.limit2) > end &&
+               !(e.limit && Si(*e.limit) > end)) {  // A lower bound after the end says it all.
+      // An interval that reaches past the end claims times the run never simulates.
+      reporter_.Error(e.limit2->where,
+                      "the interval ends at " + Seconds(Si(*e.limit2)) +
+                          ", after the simulation ends (" + Seconds(end) + ")",
+                      "end it by " + Seconds(end) + ", or lengthen 'simulate'");
     }
   }
 }

@@ -1,4 +1,9 @@
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
 
 #include "dsl/parse.h"
 #include "dsl/robot_names.h"
@@ -42,6 +47,73 @@ std::string FindPosture(const RobotNameRef& ref, const std::string& urdf, Diagno
   return "";
 }
 
+/// Line `n` of the file at `path` ("" when it cannot be read), for a diagnostic's caret.
+std::string FileLine(const std::string& path, int n) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return LineOf(text.str(), n);
+}
+
+/// Where a joint's initial position is written: a row of the posture file or a `joint` value.
+struct PostureSource {
+  SourceLocation where;
+  std::string source_line;
+  bool from_posture_file = false;
+};
+
+std::string JointValue(const JointDescription& j, double x) {
+  char buf[48];
+  if (j.type == JointType::kPrismatic)
+    std::snprintf(buf, sizeof buf, "%g m", x);
+  else
+    std::snprintf(buf, sizeof buf, "%g deg", x * 180 / std::numbers::pi);
+  return buf;
+}
+
+std::string SiValue(const JointDescription& j, double x) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.9g %s", x, j.type == JointType::kPrismatic ? "m" : "rad");
+  return buf;
+}
+
+/// Reports every joint whose initial position lies outside its URDF limits (a joint that starts
+/// in its mechanical stop is thrown out of it by the stop's contact, or, far outside, makes the
+/// integrator crawl), at the line that sets it.
+void CheckPostureLimits(const Scenario& scenario, const RobotDescription& robot,
+                        const std::map<std::string, double>& posture,
+                        const std::map<std::string, PostureSource>& sources,
+                        DiagnosticList& diags) {
+  constexpr double kTolerance = 1e-9;  // Rounding of a posture file written near a limit.
+  for (const auto& [name, q] : posture) {
+    const int b = robot.FindJoint(name);
+    const auto source = sources.find(name);
+    if (b < 0 || source == sources.end()) continue;  // Unknown joints are reported elsewhere.
+    const JointDescription& j = robot.bodies[static_cast<size_t>(b)].joint;
+    if (!j.has_limits) continue;
+    const auto ref = scenario.joint_override_refs.find(name);
+    if (ref != scenario.joint_override_refs.end() &&
+        (ref->second.kind == RobotNameRef::Kind::kPrismaticJoint) !=
+            (j.type == JointType::kPrismatic))
+      continue;  // Given a value of the wrong kind: CheckRobotNames reports it.
+    if (std::isfinite(q) && q >= j.lower - kTolerance && q <= j.upper + kTolerance) continue;
+    const PostureSource& at = source->second;
+    diags.Error(at.where,
+                "joint '" + name + "' starts at " + JointValue(j, q) + ", outside its limits [" +
+                    JointValue(j, j.lower) + ", " + JointValue(j, j.upper) + "]",
+                "the URDF limits " + name + " to [" + SiValue(j, j.lower) + ", " +
+                    SiValue(j, j.upper) + "]; start it within them (a joint that starts " +
+                    "beyond its stop is thrown back by the stop)",
+                at.source_line);
+    if (at.from_posture_file && scenario.posture)
+      diags.Add({Severity::kNote,
+                 scenario.posture->where,
+                 "posture '" + scenario.posture->name + "' is chosen here",
+                 {},
+                 scenario.posture->source_line});
+  }
+}
+
 }  // namespace
 
 std::optional<RobotDescription> ResolveScenario(Scenario& scenario, DiagnosticList& diags) {
@@ -58,19 +130,31 @@ std::optional<RobotDescription> ResolveScenario(Scenario& scenario, DiagnosticLi
   }
   const int before = diags.error_count();
   std::map<std::string, double> posture;
+  std::map<std::string, PostureSource> sources;
   if (scenario.posture) {
     const std::string file = FindPosture(*scenario.posture, spec.urdf_path, diags);
     if (!file.empty()) {
       try {
-        posture = LoadPosture(file, robot);
+        // LoadPosture's rows, with where each is written.
+        for (const JointTableRow& row :
+             ReadJointTable(file, robot, 1, 1, "'JOINT VALUE' (radians or metres)")) {
+          posture[row.joint] = row.values[0];
+          sources[row.joint] = {row.where, FileLine(file, row.where.line), true};
+        }
       } catch (const InputError& e) {
         Merge(e, diags);
       }
     }
   }
-  for (const auto& [joint, q] : scenario.joint_overrides) posture[joint] = q;
+  for (const auto& [joint, q] : scenario.joint_overrides) {
+    posture[joint] = q;
+    if (const auto ref = scenario.joint_override_refs.find(joint);
+        ref != scenario.joint_override_refs.end())
+      sources[joint] = {ref->second.where, ref->second.source_line, false};
+  }
   spec.posture = posture;
   CheckRobotNames(scenario, robot, diags);
+  CheckPostureLimits(scenario, robot, posture, sources, diags);
   if (diags.error_count() > before) return std::nullopt;
   return robot;
 }

@@ -25,6 +25,14 @@ std::vector<std::string> BodyNames(const RobotDescription& robot, bool frames) {
   return names;
 }
 
+/// The bodies that carry collision geometry (the only ones that touch anything), in body order.
+std::vector<std::string> ContactBodyNames(const RobotDescription& robot) {
+  std::vector<std::string> names;
+  for (const BodyDescription& b : robot.bodies)
+    if (!b.collisions.empty()) Add(names, b.name);
+  return names;
+}
+
 const JointDescription* AnyJoint(const RobotDescription& robot, const std::string& name) {
   for (const BodyDescription& b : robot.bodies)
     if (b.joint.name == name) return &b.joint;
@@ -48,6 +56,25 @@ bool CheckRobotNames(const Scenario& scenario, const RobotDescription& robot,
           Report(diags, ref, who + "body '" + ref.name + "'",
                  NameHint(ref.name, BodyNames(robot, false), "bodies"));
         break;
+      case Kind::kContactBody: {
+        const int body = robot.FindBody(ref.name);
+        if (body < 0) {
+          Report(diags, ref, who + "body '" + ref.name + "'",
+                 NameHint(ref.name, BodyNames(robot, false), "bodies"));
+        } else if (robot.bodies[static_cast<size_t>(body)].collisions.empty()) {
+          const std::vector<std::string> touching = ContactBodyNames(robot);
+          const std::string& owner = robot.bodies[static_cast<size_t>(body)].name;
+          Report(diags, ref,
+                 "body '" + ref.name + "'" +
+                     (owner != ref.name ? " (merged into '" + owner + "')" : "") + " of robot '" +
+                     robot.name +
+                     "' has no collision geometry: it never touches anything, so it has no "
+                     "contacts to measure",
+                 touching.empty() ? "robot '" + robot.name + "' has no collision geometry at all"
+                                  : "bodies with collision geometry: " + JoinNames(touching));
+        }
+        break;
+      }
       case Kind::kBodyOrFrame:
         if (robot.FindBody(ref.name) < 0 && !robot.FindFrame(ref.name))
           Report(diags, ref, who + "body or frame '" + ref.name + "'",

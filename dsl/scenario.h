@@ -90,7 +90,8 @@ struct ExpectationSpec {
 /// (dsl/parse.h) checks it against the loaded robot, with a did-you-mean hint.
 struct RobotNameRef {
   enum class Kind {
-    kBody,            ///< A body or a merged link (first contact, max contact force).
+    kBody,            ///< A body or a merged link.
+    kContactBody,     ///< One with collision geometry (first contact, max contact force).
     kBodyOrFrame,     ///< A body, merged link or named frame (push, impulse).
     kFrame,           ///< A named frame (imu).
     kJoint,           ///< A movable joint (gains).
@@ -117,6 +118,9 @@ struct Scenario {
   /// `joint NAME = q` values [rad or m], applied over the posture file by ResolveScenario.
   /// world.robot.posture holds them already (without the posture file) after parsing.
   std::map<std::string, double> joint_overrides;
+  /// Where each joint_overrides value is written (the `30 deg` of `joint NAME = 30 deg` or of
+  /// `--set joint.NAME=30 deg`; the last one), for ResolveScenario's joint-limit check.
+  std::map<std::string, RobotNameRef> joint_override_refs;
   /// Every body, joint and frame name the scenario uses, for ResolveScenario.
   std::vector<RobotNameRef> robot_names;
   /// The `vary` lines, then `--vary`, in order: the dimensions of `ukemi sweep` (one run of the

@@ -134,6 +134,61 @@ TEST(CheckDiagnostic, EmptyInterval) {
 )");
 }
 
+TEST(CheckDiagnostic, IntervalEndsAfterTheEnd) {
+  // Only the lower bound was checked: [0.1 s, 5 s] of a 0.3 s run claimed times never simulated.
+  const dsl_test::Parsed p =
+      dsl_test::Parse(kRobotLine + "simulate 0.3 s\nexpect first impact within [0.1 s, 5 s]\n");
+  EXPECT_FALSE(p.scenario.has_value());
+  EXPECT_EQ(p.text(),
+            R"(t.fall:3:36: error: the interval ends at 5 s, after the simulation ends (0.3 s)
+  expect first impact within [0.1 s, 5 s]
+                                     ^~~
+  hint: end it by 0.3 s, or lengthen 'simulate'
+)");
+}
+
+TEST(CheckDiagnostic, IntervalAfterTheEndIsOneError) {
+  const dsl_test::Parsed p =
+      dsl_test::Parse(kRobotLine + "simulate 1 s\nexpect first impact within [2 s, 3 s]\n");
+  EXPECT_FALSE(p.scenario.has_value());
+  EXPECT_EQ(p.text(), R"(t.fall:3:29: error: expectation time 2 s is after the simulation ends (1 s)
+  expect first impact within [2 s, 3 s]
+                              ^~~
+  hint: lengthen 'simulate' or ask for an earlier time
+)");
+}
+
+TEST(CheckDiagnostic, IntervalUpToTheEndPasses) {
+  EXPECT_EQ(
+      dsl_test::Errors(kRobotLine + "simulate 1 s\nexpect first impact within [0.1 s, 1 s]\n"), "");
+  // A --set duration that shortens the run makes the interval an error, at its line.
+  ParseOptions o = dsl_test::Options();
+  o.overrides = {{"duration", "0.5 s"}};
+  EXPECT_NE(dsl_test::Errors(kRobotLine + "expect first impact within [0.1 s, 1 s]\n", o)
+                .find("t.fall:2:36: error: the interval ends at 1 s, after the simulation ends "
+                      "(0.5 s)"),
+            std::string::npos);
+}
+
+TEST(CheckDiagnostic, RecordPeriodLongerThanTheRun) {
+  // Recorded only t = 0: "simulated 0 s", an IMU peak of 1e-16 m/s^2, every expectation passed.
+  const dsl_test::Parsed p =
+      dsl_test::Parse(kRobotLine + "simulate 0.3 s record every 1 s\nsimulate accuracy 1e-4\n");
+  EXPECT_FALSE(p.scenario.has_value());
+  EXPECT_EQ(
+      p.text(),
+      R"(t.fall:2:29: error: recording every 1 s is longer than the simulation (0.3 s): only t = 0 would be recorded
+  simulate 0.3 s record every 1 s
+                              ^~~
+  hint: record more often (the default is every 1 ms), or lengthen 'simulate'
+)");
+  // Only the period that applies counts, and a period of the whole run still records its end.
+  EXPECT_EQ(dsl_test::Errors(kRobotLine +
+                             "simulate record every 1 s\nsimulate 0.3 s record every 1 ms\n"),
+            "");
+  EXPECT_EQ(dsl_test::Errors(kRobotLine + "simulate 0.3 s record every 0.3 s\n"), "");
+}
+
 TEST(CheckDiagnostic, ZeroNormal) {
   const dsl_test::Parsed p =
       dsl_test::Parse(kRobotLine + "plane p point (0, 0, 0) m normal (0, 0, 0)\n");

@@ -76,7 +76,7 @@ TEST(Expect, FirstContactOn) {
   EXPECT_EQ(e.bodies, (std::vector<std::string>{"R_foot", "L_foot"}));
   ASSERT_EQ(s.robot_names.size(), 2u);
   EXPECT_EQ(s.robot_names[1].name, "L_foot");
-  EXPECT_EQ(s.robot_names[1].kind, RobotNameRef::Kind::kBody);
+  EXPECT_EQ(s.robot_names[1].kind, RobotNameRef::Kind::kContactBody);
   EXPECT_EQ(s.robot_names[1].where.column, 34);
 }
 

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "tests/dsl/dsl_test_util.h"
 
 namespace ukemi {
@@ -27,6 +30,10 @@ RobotDescription HandRobot() {
   body("slide", 0, "slider", JointType::kPrismatic);
   body("head", 1, "head_fixed", JointType::kWeld);
   r.bodies[2].merged_links = {"R_foot"};
+  r.bodies[4].merged_links = {"visor"};
+  // Collision geometry on the torso and the shank (with its merged foot) only.
+  r.bodies[1].collisions = {CollisionSphere{"torso_c", Eigen::Vector3d::Zero(), 0.1}};
+  r.bodies[2].collisions = {CollisionSphere{"shank_c", Eigen::Vector3d::Zero(), 0.05}};
   r.frames.push_back(NamedFrame{"R_sole", 2, Pose{}});
   r.frames.push_back(NamedFrame{"imu", 0, Pose{}});
   return r;
@@ -60,7 +67,7 @@ TEST(RobotNames, UnknownPushedBody) {
             "  push torsoo force (1, 0, 0) N at 1 s for 0.1 s\n"
             "       ^~~~~~\n"
             "  hint: did you mean 'torso'? bodies and frames: waist, torso, R_shank, R_foot, "
-            "slide, head, R_sole, imu\n");
+            "slide, head, visor, R_sole, imu\n");
 }
 
 TEST(RobotNames, UnknownContactBodyIsNotAFrame) {
@@ -68,11 +75,36 @@ TEST(RobotNames, UnknownContactBodyIsNotAFrame) {
             "t.fall:2:26: error: robot 'hand' has no body 'R_sole'\n"
             "  expect first contact on {R_sole, L_foot}\n"
             "                           ^~~~~~\n"
-            "  hint: bodies: waist, torso, R_shank, R_foot, slide, head\n"
+            "  hint: bodies: waist, torso, R_shank, R_foot, slide, head, visor\n"
             "t.fall:2:34: error: robot 'hand' has no body 'L_foot'\n"
             "  expect first contact on {R_sole, L_foot}\n"
             "                                   ^~~~~~\n"
-            "  hint: did you mean 'R_foot'? bodies: waist, torso, R_shank, R_foot, slide, head\n");
+            "  hint: did you mean 'R_foot'? bodies: waist, torso, R_shank, R_foot, slide, head, "
+            "visor\n");
+}
+
+TEST(RobotNames, ContactBodyWithoutCollisionGeometry) {
+  // `max contact force` on a body that touches nothing measured "-" and failed after the run.
+  EXPECT_EQ(NameErrors("expect max contact force on head < 100 N\n"),
+            "t.fall:2:29: error: body 'head' of robot 'hand' has no collision geometry: it never "
+            "touches anything, so it has no contacts to measure\n"
+            "  expect max contact force on head < 100 N\n"
+            "                              ^~~~\n"
+            "  hint: bodies with collision geometry: torso, R_shank\n");
+}
+
+TEST(RobotNames, FirstContactSetNeedsCollisionGeometry) {
+  // R_foot is merged into R_shank, which has geometry; visor is merged into head, which has none.
+  EXPECT_EQ(NameErrors("expect first contact on {R_foot, visor}\n"),
+            "t.fall:2:34: error: body 'visor' (merged into 'head') of robot 'hand' has no "
+            "collision geometry: it never touches anything, so it has no contacts to measure\n"
+            "  expect first contact on {R_foot, visor}\n"
+            "                                   ^~~~~\n"
+            "  hint: bodies with collision geometry: torso, R_shank\n");
+}
+
+TEST(RobotNames, PushOnABodyWithoutCollisionGeometryIsFine) {
+  EXPECT_EQ(NameErrors("push head force (1, 0, 0) N at 1 s for 0.1 s\n"), "");
 }
 
 TEST(RobotNames, UnknownJoint) {
@@ -139,6 +171,92 @@ TEST(Resolve, UnknownPosture) {
             "  robot \"hrp4like/hrp4like.urdf\" posture half_siting\n"
             "                                         ^~~~~~~~~~~\n"
             "  hint: did you mean 'half_sitting'? postures found: half_sitting\n");
+}
+
+TEST(Resolve, NoCollisionGeometryOnTheRealRobot) {
+  Scenario s = MustParseFile(
+      "robot \"hrp4like/hrp4like.urdf\"\n"
+      "expect max contact force on neck_y_link < 400 N\n");
+  DiagnosticList diags;
+  EXPECT_FALSE(ResolveScenario(s, diags));
+  ASSERT_EQ(diags.error_count(), 1) << diags.Format();
+  EXPECT_EQ(diags.items()[0].message,
+            "body 'neck_y_link' of robot 'hrp4like' has no collision geometry: it never touches "
+            "anything, so it has no contacts to measure");
+  EXPECT_EQ(diags.items()[0].where.line, 2);
+  EXPECT_EQ(diags.items()[0].where.column, 29);
+  EXPECT_EQ(diags.items()[0].hint,
+            "bodies with collision geometry: waist, torso, L_upper_arm, L_forearm, L_hand, head, "
+            "R_upper_arm, R_forearm, R_hand, L_thigh, L_shank, L_foot, R_thigh, R_shank, R_foot");
+}
+
+/// The diagnostics of ResolveScenario on `text` (which must parse), formatted.
+std::string ResolveErrors(const std::string& text,
+                          const ParseOptions& options = dsl_test::Options(),
+                          const std::string& file = "t.fall") {
+  dsl_test::Parsed p = dsl_test::Parse(text, options, file);
+  EXPECT_TRUE(p.scenario) << p.text();
+  if (!p.scenario) return p.text();
+  DiagnosticList diags;
+  const bool resolved = ResolveScenario(*p.scenario, diags).has_value();
+  EXPECT_EQ(resolved, !diags.has_errors());
+  return diags.Format();
+}
+
+const std::string kKneeHint =
+    "  hint: the URDF limits R_KNEE_P to [0.0122173048 rad, 2.17642558 rad]; start it within "
+    "them (a joint that starts beyond its stop is thrown back by the stop)\n";
+
+TEST(Resolve, JointStartsOutsideItsLimits) {
+  EXPECT_EQ(ResolveErrors("robot \"hrp4like/hrp4like.urdf\" posture half_sitting\n"
+                          "joint R_KNEE_P = 150 deg\n"),
+            "t.fall:2:18: error: joint 'R_KNEE_P' starts at 150 deg, outside its limits [0.7 deg, "
+            "124.7 deg]\n"
+            "  joint R_KNEE_P = 150 deg\n"
+            "                   ^~~~~~~\n" +
+                kKneeHint);
+}
+
+TEST(Resolve, SetJointOutsideItsLimits) {
+  // Checked "ok" before, then the run crawled for minutes.
+  ParseOptions o = dsl_test::Options();
+  o.overrides = {{"joint.R_KNEE_P", "1e9 deg"}};
+  EXPECT_EQ(ResolveErrors("robot \"hrp4like/hrp4like.urdf\" posture half_sitting\n", o),
+            "--set:1:16: error: joint 'R_KNEE_P' starts at 1e+09 deg, outside its limits [0.7 "
+            "deg, 124.7 deg]\n"
+            "  joint.R_KNEE_P=1e9 deg\n"
+            "                 ^~~~~~~\n" +
+                kKneeHint);
+}
+
+TEST(Resolve, JointAtItsLimitsPasses) {
+  EXPECT_EQ(ResolveErrors("robot \"hrp4like/hrp4like.urdf\"\njoint R_KNEE_P = 2.17642558 rad\n"
+                          "joint L_KNEE_P = 0.0122173048 rad\n"),
+            "");
+}
+
+TEST(Resolve, PostureFileOutsideTheLimits) {
+  dsl_test::TempDir dir;
+  std::ifstream urdf(dsl_test::kRobots + "/hrp4like/hrp4like.urdf");
+  std::stringstream text;
+  text << urdf.rdbuf();
+  dir.Write("bot/hrp4like.urdf", text.str());
+  dir.Write("bot/bent.txt", "# too bent\nR_HIP_P -0.38\nR_KNEE_P 3.0\n");
+  const std::string scene = dir.path() + "/s.fall";
+  EXPECT_EQ(ResolveErrors("robot \"bot/hrp4like.urdf\" posture bent\n", dsl_test::Options(), scene),
+            dir.path() +
+                "/bot/bent.txt:3:1: error: joint 'R_KNEE_P' starts at 171.887 deg, "
+                "outside its limits [0.7 deg, 124.7 deg]\n"
+                "  R_KNEE_P 3.0\n"
+                "  ^~~~~~~~\n" +
+                kKneeHint + scene +
+                ":1:35: note: posture 'bent' is chosen here\n"
+                "  robot \"bot/hrp4like.urdf\" posture bent\n"
+                "                                    ^~~~\n");
+  // A `joint` line over the posture decides: the file's value no longer matters.
+  EXPECT_EQ(ResolveErrors("robot \"bot/hrp4like.urdf\" posture bent\njoint R_KNEE_P = 30 deg\n",
+                          dsl_test::Options(), scene),
+            "");
 }
 
 TEST(Resolve, UnknownBodyOnTheRealRobot) {
