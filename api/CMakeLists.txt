@@ -26,6 +26,7 @@ add_library(ukemi_api
   plots.cc
   run_and_write.cc
   check_scene.cc
+  prechecks.cc
   compare.cc
   sweep.cc
   sweep_merge.cc

@@ -13,6 +13,7 @@
 #include "sweep/shard.h"
 #include "sweep/sweep_outputs.h"
 #include "sweep/sweep_plan.h"
+#include "ukemi/check_scene.h"
 #include "ukemi/exit_code.h"
 #include "ukemi/out_dirs.h"
 #include "ukemi/parallel.h"
@@ -139,6 +140,14 @@ SweepState PrepareSweep(const std::string& scene_path, const SweepOptions& optio
                       ": error: nothing to sweep: the scenario has no 'vary' line\n"
                       "  hint: add one (vary push.1.start from 0.2 s to 0.6 s step 0.1 s), or "
                       "give --vary\n";
+    state.code = ExitCode::kInvalidInput;
+    return state;
+  }
+  // What `ukemi check` refuses (the robot's names and posture, the world, the controller, the
+  // sweep's first and last runs) is refused before any run folder is made.
+  if (const SceneCheck check = CheckScene(scene_path, options.load);
+      check.result.code != ExitCode::kOk) {
+    state.messages = check.result.messages;
     state.code = ExitCode::kInvalidInput;
     return state;
   }

@@ -31,12 +31,62 @@ std::string Boundary(const PushBoundary& b) {
   return "no run";
 }
 
+/// summary.json's metrics that are not numbers: a map of one would be all grey.
+const std::vector<std::string>& NonNumericMetrics() {
+  static const std::vector<std::string> kNames = {"joints_at_limit",     "first_impact_bodies",
+                                                  "max_excursion_joint", "qp_backend",
+                                                  "fall_type",           "landings"};
+  return kNames;
+}
+
+bool Contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
 }  // namespace
+
+const std::vector<std::string>& MapMetrics() {
+  static const std::vector<std::string> kNames = {"imu_peak_mps2",
+                                                  "imu_peak_z_mps2",
+                                                  "joint_limit_hits",
+                                                  "fall_detected_s",
+                                                  "first_impact_s",
+                                                  "first_impact_peak_force_n",
+                                                  "max_torque_ratio",
+                                                  "max_joint_excursion_rad",
+                                                  "final_com_speed_mps",
+                                                  "rest_time_s",
+                                                  "min_singularity_angle_deg",
+                                                  "control_ticks",
+                                                  "qp_solves",
+                                                  "qp_failures"};
+  return kNames;
+}
+
+std::string CheckMapMetric(const std::string& metric) {
+  if (Contains(MapMetrics(), metric)) return "";
+  std::string list;
+  for (const std::string& m : MapMetrics()) list += (list.empty() ? "" : ", ") + m;
+  if (Contains(NonNumericMetrics(), metric))
+    return "metric '" + metric +
+           "' is not a number: a map needs a numeric metric (numeric metrics: " + list + ")";
+  if (IsTimingMetric(metric))
+    return "metric '" + metric +
+           "' is a wall-clock timing, different in every run, which sweep.csv leaves out (numeric "
+           "metrics: " +
+           list + ")";
+  return "unknown metric '" + metric + "' for --metric (numeric metrics: " + list + ")";
+}
 
 MergeResult MergeSweep(const std::vector<std::string>& dirs, const std::string& out,
                        const std::string& metric) {
   MergeResult merged;
   merged.out_dir = out;
+  merged.error = CheckMapMetric(metric);
+  if (!merged.error.empty()) {
+    merged.code = ExitCode::kInvalidInput;
+    return merged;
+  }
   std::string error;
   std::optional<SweepResults> results;
   try {
@@ -49,13 +99,13 @@ MergeResult MergeSweep(const std::vector<std::string>& dirs, const std::string& 
     merged.error = error;
     return merged;
   }
-  const bool known = std::find(results->metric_keys.begin(), results->metric_keys.end(), metric) !=
-                     results->metric_keys.end();
-  if (!known && !results->metric_keys.empty()) {
+  if (!Contains(results->metric_keys, metric) && !results->metric_keys.empty()) {
+    // Runs written by a build that did not have this metric yet.
     std::string list;
-    for (const std::string& m : results->metric_keys) list += (list.empty() ? "" : ", ") + m;
+    for (const std::string& m : results->metric_keys)
+      if (Contains(MapMetrics(), m)) list += (list.empty() ? "" : ", ") + m;
     merged.code = ExitCode::kInvalidInput;
-    merged.error = "unknown metric '" + metric + "' for --metric (metrics: " + list + ")";
+    merged.error = "the runs have no metric '" + metric + "' for --metric (theirs: " + list + ")";
     return merged;
   }
   const std::vector<PushBoundary> boundaries = ComputePushBoundaries(*results);

@@ -5,6 +5,7 @@
 #include "cli/interrupt.h"
 #include "cli/status_line.h"
 #include "ukemi/compare.h"
+#include "ukemi/prechecks.h"
 
 namespace ukemi {
 
@@ -13,12 +14,13 @@ ExitCode CompareCommand(const CommandOptions& options) {
     PrintUsageError("compare takes exactly one scene");
     return ExitCode::kInvalidInput;
   }
-  if (options.strategies.empty()) {
-    PrintUsageError("--strategies needs at least one strategy");
+  std::string error;
+  const std::vector<std::string> strategies = ParseStrategyList(options.strategies, error);
+  if (strategies.empty()) {
+    PrintUsageError(error);
     return ExitCode::kInvalidInput;
   }
   InstallInterruptHandler();
-  std::string error;
   const std::optional<LoadOptions> load = MakeLoadOptions(options, error);
   if (!load) {
     PrintUsageError(error);
@@ -27,7 +29,7 @@ ExitCode CompareCommand(const CommandOptions& options) {
   StatusLine status(!options.quiet && StatusLine::StderrIsTerminal());
   CompareOptions compare;
   compare.load = *load;
-  compare.strategies = options.strategies;
+  compare.strategies = strategies;
   compare.out_dir = options.out;
   compare.jobs = options.jobs;
   compare.observer = &status;

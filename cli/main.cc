@@ -72,7 +72,6 @@ int main(int argc, char** argv) {
       ->type_name("SCENE");
   compare_cmd->add_option("--strategies", compare.strategies, "Comma-separated strategies")
       ->required()
-      ->delimiter(',')
       ->type_name("a,b,...");
   compare_cmd->add_option("-o,--out", compare.out, "Output folder (default results/<scenario>/)");
   compare_cmd->add_option("--video", compare.video, "Render the runs side by side into an MP4")

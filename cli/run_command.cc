@@ -12,6 +12,7 @@
 #include "ukemi/outputs.h"
 #include "ukemi/parallel.h"
 #include "ukemi/plots.h"
+#include "ukemi/prechecks.h"
 #include "ukemi/simulate.h"
 
 namespace ukemi {
@@ -81,6 +82,7 @@ ExitCode RunCommand(const CommandOptions& options) {
   int valid = 0;
   for (const std::string& path : options.scenes) {
     scenes.push_back(LoadScene(path, *load));
+    CheckSnapshotTimes(scenes.back(), snapshots, options.snapshots);
     valid += scenes.back().ok() ? 1 : 0;
   }
   const std::vector<std::string> dirs = SceneOutDirs(scenes, options.out);

@@ -8,6 +8,7 @@
 #include "cli/merge_command.h"
 #include "cli/status_line.h"
 #include "ukemi/sweep.h"
+#include "ukemi/sweep_merge.h"
 
 namespace ukemi {
 
@@ -16,6 +17,10 @@ ExitCode SweepCommand(const CommandOptions& options) {
   const std::optional<LoadOptions> load = MakeLoadOptions(options, error);
   if (!load) {
     PrintUsageError(error);
+    return ExitCode::kInvalidInput;
+  }
+  if (const std::string bad = CheckMapMetric(options.metric); !bad.empty()) {
+    PrintUsageError(bad);
     return ExitCode::kInvalidInput;
   }
   SweepOptions sweep;

@@ -42,8 +42,8 @@ struct SweepOptions {
 
 /// A planned sweep and what is left of it in the output folder.
 struct SweepState {
-  /// kOk: ready to run; kInvalidInput: the scene is invalid, varies nothing, or the folder
-  /// holds another sweep's runs.
+  /// kOk: ready to run; kInvalidInput: the scene is invalid (CheckScene), varies nothing, or
+  /// the folder holds another sweep's runs.
   ExitCode code = ExitCode::kOk;
   /// To print first, as is: the scene's diagnostics (warnings too) and, when it has no `vary`
   /// line, that error with a hint.
@@ -63,7 +63,10 @@ struct SweepState {
   std::vector<size_t> todo;              ///< The run indices left, in order.
 };
 
-/// Loads the scene, plans its runs and reads the run.json files of OUT/runs/. Never throws.
+/// Loads the scene, checks it as `ukemi check` does (CheckScene: its robot, names, posture,
+/// world and controller, and the sweep's first and last runs; invalid: kInvalidInput with the
+/// diagnostics in `messages`, nothing written), plans its runs and reads the run.json files of
+/// OUT/runs/. Never throws.
 SweepState PrepareSweep(const std::string& scene_path, const SweepOptions& options);
 
 /// One run of RunSweep.

@@ -16,6 +16,7 @@
 #include "ukemi/outputs.h"
 #include "ukemi/parallel.h"
 #include "ukemi/plots.h"
+#include "ukemi/prechecks.h"
 #include "ukemi/run_observer.h"
 #include "ukemi/run_options.h"
 #include "ukemi/run_result.h"
