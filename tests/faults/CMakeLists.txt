@@ -1,5 +1,8 @@
 # Faults (issue "Outputs that never lie"): what the tool does when it is signalled, interrupted,
 # or cannot write; label `faults`. Runs the built binary.
+# Every test of this folder is labelled `faults` (gtest_discover_tests keeps only the first
+# label of "e2e;faults", so `ctest -L faults` found none).
+set_property(DIRECTORY PROPERTY LABELS faults)
 if(TARGET ukemi)
   add_executable(ukemi_fault_tests signals_test.cc)
   target_include_directories(ukemi_fault_tests PRIVATE ${UKEMI_SOURCE_DIR})
