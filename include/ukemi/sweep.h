@@ -44,9 +44,10 @@ struct SweepOptions {
 
 /// A planned sweep and what is left of it in the output folder.
 struct SweepState {
-  /// kOk: ready to run; kInvalidInput: the scene is invalid, varies nothing, or the folder
-  /// holds another sweep's runs; kRuntimeFailure: the folder cannot be written (read-only, a
-  /// path through a file, the same shard being written by another process; in `messages`).
+  /// kOk: ready to run; kInvalidInput: the scene is invalid (CheckScene), varies nothing, or
+  /// the folder holds another sweep's runs; kRuntimeFailure: the folder cannot be written
+  /// (read-only, a path through a file, the same shard being written by another process; in
+  /// `messages`).
   ExitCode code = ExitCode::kOk;
   /// To print first, as is: the scene's diagnostics (warnings too) and, when it has no `vary`
   /// line, that error with a hint.
@@ -69,10 +70,12 @@ struct SweepState {
   std::shared_ptr<OutputClaim> claim;
 };
 
-/// Loads the scene, plans its runs, claims OUT (ClaimOutputFolder: created, locked for this
-/// shard), removes this shard's stale run-folder temporaries and reads the run.json files of
-/// OUT/runs/: runs with a conclusive record (exit code 0, 1, 2) are kept, the others are to run.
-/// Never throws.
+/// Loads the scene, checks it as `ukemi check` does (CheckScene: its robot, names, posture,
+/// world and controller, and the sweep's first and last runs; invalid: kInvalidInput with the
+/// diagnostics in `messages`, nothing written), plans its runs, claims OUT (ClaimOutputFolder:
+/// created, locked for this shard), removes this shard's stale run-folder temporaries and reads
+/// the run.json files of OUT/runs/: runs with a conclusive record (exit code 0, 1, 2) are kept,
+/// the others are to run. Never throws.
 SweepState PrepareSweep(const std::string& scene_path, const SweepOptions& options);
 
 /// One run of RunSweep.
