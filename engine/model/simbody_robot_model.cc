@@ -77,6 +77,7 @@ SimbodyRobotModel::SimbodyRobotModel(const SimTK::SimbodyMatterSubsystem& matter
   q_.resize(num_joints());
   qd_.resize(num_joints());
   composite_.resize(bodies_.size());
+  motion_.resize(static_cast<size_t>(nv_));
   wrench_.resize(bodies_.size());
   subtree_mass_.resize(bodies_.size());
   subtree_moment_.resize(bodies_.size());
@@ -175,21 +176,29 @@ void SimbodyRobotModel::CalcMassMatrix(Eigen::MatrixXd& H) const {
   }
   for (size_t b = n; b-- > 1;)
     if (bodies_[b].parent >= 0) composite_[static_cast<size_t>(bodies_[b].parent)] += composite_[b];
+  // Each speed's motion subspace once (the pairs below reuse an ancestor's for every descendant).
+  for (size_t b = 0; b < n; ++b) {
+    const Body& body = bodies_[b];
+    if (body.u < 0) continue;
+    const int nd = body.dofs == Dofs::kFree ? 6 : 1;
+    for (int k = 0; k < nd; ++k)
+      motion_[static_cast<size_t>(body.u + k)] = MotionColumn(static_cast<int>(b), k, P);
+  }
   for (size_t b = 0; b < n; ++b) {
     const Body& body = bodies_[b];
     if (body.u < 0) continue;
     const int nd = body.dofs == Dofs::kFree ? 6 : 1;
     for (int k = 0; k < nd; ++k) {
       const int bi = static_cast<int>(b);
-      const Spatial F = composite_[b] * MotionColumn(bi, k, P);
       const int i = body.u + k;
+      const Spatial F = composite_[b] * motion_[static_cast<size_t>(i)];
       for (int a = bi; a >= 0; a = bodies_[static_cast<size_t>(a)].parent) {
         const Body& anc = bodies_[static_cast<size_t>(a)];
         if (anc.u < 0) continue;
         const int na = anc.dofs == Dofs::kFree ? 6 : 1;
         for (int l = 0; l < na && (a != bi || l <= k); ++l) {
           const int j = anc.u + l;
-          H(i, j) = H(j, i) = MotionColumn(a, l, P).dot(F);
+          H(i, j) = H(j, i) = motion_[static_cast<size_t>(j)].dot(F);
         }
       }
     }

@@ -109,6 +109,7 @@ class SimbodyRobotModel final : public RobotModel {
   // The state views and the queries' work space, sized once: no allocation per tick.
   mutable Eigen::VectorXd v_, q_, qd_;
   mutable std::vector<Inertia6, Eigen::aligned_allocator<Inertia6>> composite_;
+  mutable std::vector<Spatial, Eigen::aligned_allocator<Spatial>> motion_;  ///< Per speed.
   mutable std::vector<SimTK::SpatialVec> wrench_;  ///< (moment at the body origin; force)
   mutable std::vector<double> subtree_mass_;
   mutable std::vector<SimTK::Vec3> subtree_moment_;  ///< Σ m c over the subtree, world.
