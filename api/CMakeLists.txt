@@ -26,11 +26,13 @@ add_library(ukemi_api
   plots.cc
   run_and_write.cc
   check_scene.cc
+  standing_checks.cc
   prechecks.cc
   compare.cc
   sweep.cc
   sweep_merge.cc
   gains1d.cc
+  robot_init.cc
 )
 set_target_properties(ukemi_api PROPERTIES EXPORT_NAME ukemi)
 target_include_directories(ukemi_api PUBLIC
@@ -40,7 +42,8 @@ target_include_directories(ukemi_api PUBLIC
 target_compile_definitions(ukemi_api PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
 target_link_libraries(ukemi_api
   PUBLIC ukemi_report ukemi_expect ukemi_dsl ukemi_controller ukemi_engine
-  PRIVATE ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_controller_gains ukemi_warnings
+  PRIVATE ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_controller_gains
+    ukemi_controller_robot ukemi_warnings
     fmt::fmt nlohmann_json::nlohmann_json)
 if(TARGET ukemi_render)
   target_link_libraries(ukemi_api PRIVATE ukemi_render)

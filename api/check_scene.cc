@@ -8,10 +8,23 @@
 
 namespace ukemi {
 
-SceneCheck CheckScene(const std::string& path, const LoadOptions& load, const RunOptions& run) {
+SceneCheck CheckScene(const std::string& path, const LoadOptions& load, const RunOptions& run,
+                      bool strict) {
   SceneCheck check;
   const LoadedScene scene = LoadScene(path, load);
   check.result = Check(scene, run);
+  if (strict && check.result.code == ExitCode::kOk) {
+    size_t warnings = 0;
+    for (const Diagnostic& d : check.result.diagnostics)
+      warnings += d.severity == Severity::kWarning ? 1 : 0;
+    if (warnings > 0) {
+      check.result.code = ExitCode::kInvalidInput;
+      check.result.messages += path + ": error: " + std::to_string(warnings) + " warning" +
+                               (warnings == 1 ? "" : "s") +
+                               ", and --strict makes warnings errors\n";
+      return check;
+    }
+  }
   check.sweep_runs = SweepRuns(scene);
   if (check.result.code != ExitCode::kOk || check.sweep_runs == 0) return check;
   // The sweep's first and last runs.

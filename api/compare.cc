@@ -106,18 +106,26 @@ Comparison Compare(const std::string& scene_path, const CompareOptions& options)
   return c;
 }
 
-std::string FormatComparison(const Comparison& c) {
-  if (c.runs.empty()) return "";
+namespace {
+
+std::vector<KneeStop> KneeStops(const Comparison& c) {
   std::vector<KneeStop> knee;
   for (const RunResult& r : c.runs)
-    knee.push_back(r.simulated ? KneeStopOf(r.recording) : KneeStop{});
-  return c.runs.front().report.scenario + "\n" + FormatStrategyTable(Entries(c), knee);
+    knee.push_back(r.simulated ? KneeStopOf(r.recording, r.roles) : KneeStop{});
+  return knee;
+}
+
+}  // namespace
+
+std::string FormatComparison(const Comparison& c) {
+  if (c.runs.empty()) return "";
+  return c.runs.front().report.scenario + "\n" + FormatStrategyTable(Entries(c), KneeStops(c));
 }
 
 OutputStatus WriteComparisonJson(const Comparison& c) {
   OutputStatus status;
   try {
-    WriteCompareJson((fs::path(c.out_dir) / "compare.json").string(), Entries(c));
+    WriteCompareJson((fs::path(c.out_dir) / "compare.json").string(), Entries(c), KneeStops(c));
     status.ok = true;
     status.out_dir = c.out_dir;
   } catch (const std::exception& e) {
@@ -134,8 +142,8 @@ PlotStatus WriteComparisonPlots(const Comparison& c) {
       const RunResult& r = c.runs[i];
       if (!r.simulated || !r.robot) continue;
       if (!c.run_dirs[i].empty() && !c.run_plots)
-        WriteRunPlots(c.run_dirs[i], r.recording, *r.robot);
-      runs.push_back(StrategyRecording{c.strategies[i], &r.recording, &*r.robot});
+        WriteRunPlots(c.run_dirs[i], r.recording, *r.robot, r.roles);
+      runs.push_back(StrategyRecording{c.strategies[i], &r.recording, &*r.robot, &r.roles});
     }
     status.files = WriteComparePlots(c.out_dir, runs);
     status.ok = true;

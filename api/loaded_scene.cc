@@ -38,8 +38,8 @@ ParseOptions ToParseOptions(const LoadOptions& options, std::vector<Diagnostic>&
 }
 
 template <typename ParseFn>
-LoadedScene Load(const std::string& path, const ParseOptions& parse, std::vector<Diagnostic> errors,
-                 ParseFn parse_fn) {
+LoadedScene Load(const std::string& path, const ParseOptions& parse, double timeout_s,
+                 std::vector<Diagnostic> errors, ParseFn parse_fn) {
   LoadedScene scene;
   scene.path = path;
   if (!errors.empty()) {
@@ -63,6 +63,7 @@ LoadedScene Load(const std::string& path, const ParseOptions& parse, std::vector
   scene.diagnostics = diags.items();
   scene.diagnostics.insert(scene.diagnostics.end(), thrown.begin(), thrown.end());
   if (scene.scenario && diags.has_errors()) scene.scenario.reset();
+  if (scene.scenario) scene.scenario->timeout_s = timeout_s;
   if (!scene.scenario && scene.diagnostics.empty()) {
     Diagnostic d;
     d.where.file = path;
@@ -89,14 +90,14 @@ std::string LoadedScene::FormatDiagnostics() const {
 LoadedScene LoadScene(const std::string& path, const LoadOptions& options) {
   std::vector<Diagnostic> errors;
   const ParseOptions parse = ToParseOptions(options, errors);
-  return Load(path, parse, std::move(errors), FromFile(path));
+  return Load(path, parse, options.timeout_s, std::move(errors), FromFile(path));
 }
 
 LoadedScene LoadSceneText(const std::string& text, const std::string& name,
                           const LoadOptions& options) {
   std::vector<Diagnostic> errors;
   const ParseOptions parse = ToParseOptions(options, errors);
-  return Load(name, parse, std::move(errors),
+  return Load(name, parse, options.timeout_s, std::move(errors),
               [&text, &name](const ParseOptions& p, DiagnosticList& diags) {
                 return ParseScenarioText(text, name, p, diags);
               });

@@ -149,7 +149,7 @@ OutputStatus WriteRunFolder(const RunResult& result, const OutputOptions& option
     if (extras.files)
       for (const auto& [name, content] : extras.files(result))
         WriteFileAtomically((dir / name).string(), content);
-    if (options.plots) WriteRunPlots(dir.string(), result.recording, *result.robot);
+    if (options.plots) WriteRunPlots(dir.string(), result.recording, *result.robot, result.roles);
     if (!result.recording.t.empty() && result.code != ExitCode::kInterrupted) {
       OutputOptions staged = options;
       staged.out_dir = dir.string();

@@ -13,7 +13,7 @@ PlotStatus WritePlots(const RunResult& result, const std::string& dir) {
   status.ok = true;
   if (!result.simulated || !result.robot) return status;
   try {
-    status.files = WriteRunPlots(dir, result.recording, *result.robot);
+    status.files = WriteRunPlots(dir, result.recording, *result.robot, result.roles);
   } catch (const std::exception& e) {
     status.ok = false;
     status.messages = fmt::format("error: cannot write the plots: {}\n", e.what());

@@ -8,11 +8,15 @@
 #include <memory>
 
 #include "api/control_hook_factory.h"
+#include "api/standing_checks.h"
+#include "controller/robot/fall_robot.h"
+#include "controller/robot/joint_roles.h"
 #include "dsl/parse.h"
 #include "dsl/suggest.h"
 #include "engine/world/world.h"
 #include "expect/evaluate_expectations.h"
 #include "ukemi/data_dirs.h"
+#include "ukemi/load_options.h"
 
 namespace ukemi {
 
@@ -88,7 +92,24 @@ struct Prepared {
   std::unique_ptr<World> world;
   std::unique_ptr<ControlHook> owned_hook;
   ControlHook* hook = nullptr;
+  /// The robot's fall-controller file, when it has one that reads (any strategy).
+  std::optional<fall::FallRobot> fall_robot;
 };
+
+/// The robot's fall-controller file read against the world's model; nullopt when there is
+/// none, or when it does not read (a strategy that needs it reports that error itself).
+std::optional<fall::FallRobot> ReadRobotFile(const Scenario& scenario, const World& world) {
+  const RobotSpec& robot = scenario.world.robot;
+  const std::string file = !robot.fall_controller_file.empty()
+                               ? robot.fall_controller_file
+                               : fall::FindFallRobotFile(robot.urdf_path, StandardRobotDirs());
+  if (file.empty()) return std::nullopt;
+  try {
+    return fall::ReadFallRobot(file, world.model());
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
 
 /// Resolves names, builds the world and the controller. False (and `result` invalid) when the
 /// scene cannot run; `result` keeps the warnings otherwise.
@@ -99,7 +120,11 @@ bool Prepare(const LoadedScene& scene, const RunOptions& options, Prepared& p, R
   try {
     p.robot = ResolveScenario(p.scenario, diags);
     if (p.robot) {
+      SimulationSettings& sim = p.scenario.world.sim;
+      sim.wall_timeout_s =
+          p.scenario.timeout_s < 0 ? DefaultTimeout(sim.duration_s) : p.scenario.timeout_s;
       p.world = std::make_unique<World>(*p.robot, p.scenario.world);
+      p.fall_robot = ReadRobotFile(p.scenario, *p.world);
       if (options.hook) {
         p.hook = options.hook;
       } else {
@@ -128,6 +153,7 @@ bool Prepare(const LoadedScene& scene, const RunOptions& options, Prepared& p, R
     MakeInvalid(result, all);
     return false;
   }
+  if (p.fall_robot) result.roles = JointRolesOf(*p.fall_robot, *p.robot);
   result.diagnostics.insert(result.diagnostics.end(), all.begin(), all.end());
   result.messages = Format(result.diagnostics);
   return true;
@@ -150,6 +176,11 @@ RunResult Check(const LoadedScene& scene, const RunOptions& options) {
   RunResult result;
   Prepared p;
   if (!Begin(scene, options, p, result)) return result;
+  const std::vector<Diagnostic> warnings =
+      StartWarnings(p.scenario, *p.world, p.fall_robot ? &*p.fall_robot : nullptr);
+  result.diagnostics.insert(result.diagnostics.end(), warnings.begin(), warnings.end());
+  result.messages = Format(result.diagnostics);
+  result.report.robot = MakeRobotReport(*p.robot, p.scenario.world.robot);
   p.owned_hook.reset();
   p.world.reset();
   result.robot = std::move(p.robot);
@@ -190,6 +221,7 @@ RunResult Simulate(const LoadedScene& scene, const RunOptions& options) {
   report.wall_time_s = rec.wall_time_s;
   report.metrics = ComputeMetrics(rec, MetricOptionsFor(p.scenario));
   report.expectations = EvaluateExpectations(p.scenario, rec, report.metrics, &*p.robot);
+  report.robot = MakeRobotReport(*p.robot, p.scenario.world.robot);
   for (const Diagnostic& d : p.robot->warnings) report.notes.push_back(d.message);
   report.notes.insert(report.notes.end(), rec.notes.begin(), rec.notes.end());
   for (const ControllerLog::Event& e : rec.controller.events) report.controller_events.push_back({e.time_s, e.what});

@@ -16,10 +16,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string Indices(const std::vector<size_t>& v, size_t shown = 20) {
+/// "1, 2, 5 to 9, ..." : the first `shown` missing indices, ranges of more than two as "A to B".
+std::string Indices(const std::vector<IndexRange>& ranges, size_t shown = 20) {
   std::string s;
-  for (size_t i = 0; i < v.size() && i < shown; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-  if (v.size() > shown) s += fmt::format(", ... ({} in all)", v.size());
+  size_t listed = 0;
+  for (const IndexRange& r : ranges) {
+    if (listed >= shown) {
+      s += ", ...";
+      break;
+    }
+    if (!s.empty()) s += ", ";
+    if (r.size() > 2) {
+      s += fmt::format("{} to {}", r.first, r.last);
+      listed += 2;
+    } else {
+      s += r.size() == 1 ? std::to_string(r.first) : fmt::format("{}, {}", r.first, r.last);
+      listed += r.size();
+    }
+  }
   return s;
 }
 
@@ -138,7 +152,7 @@ MergeResult MergeSweep(const std::vector<std::string>& dirs, const std::string& 
     merged.messages = fmt::format(
         "error: the sweep is incomplete: {} of {} runs missing: {}\n"
         "  run the shards that hold them (or resume the interrupted sweep), then merge again\n",
-        results->missing.size(), results->runs, Indices(results->missing));
+        results->missing_count, results->runs, Indices(results->missing));
     merged.code = WorseExitCode(merged.code, ExitCode::kInvalidInput);
   }
   return merged;

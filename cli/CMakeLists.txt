@@ -11,6 +11,7 @@ add_library(ukemi_cli
   sweep_command.cc
   merge_command.cc
   gains1d_command.cc
+  robot_command.cc
 )
 target_include_directories(ukemi_cli PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_cli

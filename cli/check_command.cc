@@ -18,16 +18,19 @@ ExitCode CheckCommand(const CommandOptions& options) {
   ExitCode code = ExitCode::kOk;
   RunInOrder(
       options.scenes.size(), options.jobs,
-      [&](size_t i) { checks[i] = CheckScene(options.scenes[i], *load); },
+      [&](size_t i) { checks[i] = CheckScene(options.scenes[i], *load, {}, options.strict); },
       [&](size_t i) {
         const RunResult& r = checks[i].result;
         code = WorseExitCode(code, r.code);
         PrintToStderr(r.messages);
         const size_t runs = checks[i].sweep_runs;
         const std::string sweep = runs ? ", " + std::to_string(runs) + " runs" : "";
-        if (r.code == ExitCode::kOk && !options.quiet)
+        if (r.code == ExitCode::kOk && !options.quiet) {
           std::printf("ok: %s (%s, strategy %s%s)\n", r.report.file.c_str(),
                       r.report.scenario.c_str(), r.report.strategy.c_str(), sweep.c_str());
+          if (!r.report.robot.armature.empty())
+            std::printf("  %s\n", r.report.robot.ArmatureLine().c_str());
+        }
         std::fflush(stdout);
       });
   return code;

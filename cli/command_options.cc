@@ -22,6 +22,15 @@ std::optional<LoadOptions> MakeLoadOptions(const CommandOptions& options, std::s
   load.strategy = options.strategy;
   load.variations = options.variations;
   load.max_runs = options.max_runs;
+  if (!options.timeout.empty()) {
+    const std::optional<double> t = ParseTimeArgument(options.timeout);
+    if (!t) {
+      error = "--timeout must be a time >= 0 (\"90s\", \"500ms\"; 0: none), got '" +
+              options.timeout + "'";
+      return std::nullopt;
+    }
+    load.timeout_s = *t;
+  }
   return load;
 }
 

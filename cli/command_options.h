@@ -21,16 +21,18 @@ struct CommandOptions {
   std::string junit;                     ///< --junit FILE (run).
   bool plots = false;                    ///< --plots (run, compare): PNG plots (docs/plots.md).
   bool quiet = false;
+  bool strict = false;  ///< --strict (check): warnings are errors (exit 2).
   int jobs = 1;
   std::vector<std::string> variations;   ///< --vary 'KEY ...' (sweep, check, run).
   std::uint64_t max_runs = 1000000;      ///< --max-runs N
   bool no_timeseries = false;            ///< --no-timeseries (sweep)
   std::string shard;                     ///< --shard K/N (sweep), as written.
   std::string metric = "imu_peak_mps2";  ///< --metric NAME (sweep, merge): the map's metric.
+  std::string timeout;                   ///< --timeout T, as written; empty: the default.
 };
 
-/// LoadOptions for these flags (--set, --strategy, --vary, --max-runs; the standard robot
-/// folders). Returns nullopt and sets `error` for a --set without '=' or with an empty key.
+/// LoadOptions for these flags (--set, --strategy, --vary, --max-runs, --timeout; the standard
+/// robot folders). Returns nullopt and sets `error` for a --set without '=' or with an empty key.
 std::optional<LoadOptions> MakeLoadOptions(const CommandOptions& options, std::string& error);
 
 /// "0.8s", "800ms", "0.8" (seconds) → seconds; nullopt if malformed or negative.

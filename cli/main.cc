@@ -12,6 +12,7 @@
 #include "cli/gains1d_command.h"
 #include "cli/interrupt.h"
 #include "cli/merge_command.h"
+#include "cli/robot_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "ukemi/exit_code.h"
@@ -57,6 +58,18 @@ void AddCommon(CLI::App& cmd, ukemi::CommandOptions& o) {
   cmd.add_option("--max-runs", o.max_runs, "Allow a sweep of more runs than 1000000")
       ->check(WholeNumber("--max-runs", 1, UINT64_MAX), "POSITIVE")
       ->type_name("N");
+  cmd.add_option("--timeout", o.timeout,
+                 "End a run still going after T of wall time (default 60 s + 60 s per simulated "
+                 "second; 0: never)")
+      ->check(
+          [](const std::string& text) {
+            return ukemi::ParseTimeArgument(text)
+                       ? std::string()
+                       : "--timeout must be a time >= 0 (\"90s\", \"500ms\"; 0: none), got '" +
+                             text + "'";
+          },
+          "TIME")
+      ->type_name("T");
 }
 
 }  // namespace
@@ -86,6 +99,7 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "Parse and validate without simulating");
   check_cmd->add_option("scenes", check.scenes, "Scenario files")->required()->type_name("SCENE");
   check_cmd->add_option("-s,--strategy", check.strategy, "Replace the scenario's strategy");
+  check_cmd->add_flag("--strict", check.strict, "Warnings are errors (exit 2)");
   AddCommon(*check_cmd, check);
 
   CLI::App* compare_cmd =
@@ -126,12 +140,16 @@ int main(int argc, char** argv) {
   ukemi::Gains1dProblem gains1d;
   CLI::App* gains1d_cmd = ukemi::AddGains1dCommand(app, gains1d);
 
+  ukemi::RobotInitOptions robot_init;
+  CLI::App* robot_init_cmd = ukemi::AddRobotInitCommand(app, robot_init);
+
   const std::string command = argc > 1 ? argv[1] : "";
   if (argc > 1 && argv[1][0] != '-' && command != "run" && command != "check" &&
-      command != "compare" && command != "sweep" && command != "merge" && command != "gains1d") {
+      command != "compare" && command != "sweep" && command != "merge" && command != "gains1d" &&
+      command != "robot") {
     std::fprintf(stderr,
                  "ukemi: error: unknown command '%s' (commands: run, check, compare, sweep, "
-                 "merge, gains1d)\n"
+                 "merge, gains1d, robot)\n"
                  "Run with --help for more information.\n",
                  argv[1]);
     return static_cast<int>(ukemi::ExitCode::kInvalidInput);
@@ -149,6 +167,8 @@ int main(int argc, char** argv) {
   else if (*sweep_cmd) code = ukemi::SweepCommand(sweep);
   else if (*merge_cmd) code = ukemi::MergeCommand(merge);
   else if (*gains1d_cmd) code = ukemi::Gains1dCommand(gains1d);
+  else if (*robot_init_cmd)
+    code = ukemi::RobotInitCommand(robot_init);
   std::fflush(stdout);
   // Interrupted: 128 + the signal, as a shell reports a process the signal ended (130 for
   // Ctrl-C, 143 for SIGTERM, 129 for SIGHUP), with the outputs written and marked incomplete.

@@ -60,6 +60,7 @@ set(UKEMI_PUBLIC_DATA_HEADERS
   expect/expectation_result.h
   expect/metrics.h
   report/run_report.h
+  controller/robot/joint_roles.h
 )
 install(DIRECTORY ${UKEMI_SOURCE_DIR}/include/ukemi DESTINATION ${UKEMI_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")

@@ -48,11 +48,20 @@ struct NameValue {
   SourceLocation where;
 };
 
+/// `posture NAME` (a posture file found beside the URDF), `posture "FILE.txt"` (a posture file
+/// by path) or `posture "FILE.srdf" STATE` (an SRDF group state).
+struct PostureValue {
+  std::string file;  ///< `posture "FILE.txt"`: the path as written (resolved by the reader).
+  std::string srdf;  ///< The SRDF path as written ("" for a posture file).
+  SourceLocation srdf_where;
+  NameValue name;  ///< The posture or the group state.
+};
+
 /// monostate: a flag; double: a plain number or an integer; std::string: a name, a choice or a
 /// string; bool: on | off.
 using ValueData =
     std::variant<std::monostate, double, Quantity, VectorValue, std::string, bool, DetectValue,
-                 WeightValue, GainsValue, Resolution, std::vector<NameValue>>;
+                 WeightValue, GainsValue, Resolution, std::vector<NameValue>, PostureValue>;
 
 struct Value {
   ValueData data;

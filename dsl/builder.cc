@@ -179,8 +179,18 @@ void ScenarioBuilder::ApplyRobot(const Statement& s) {
       r.urdf_path = std::get<std::string>(d);
       r.where = p.value.where;
     } else if (p.key == "posture") {
-      scenario_.posture =
-          Ref(RobotNameRef::Kind::kPosture, std::get<std::string>(d), p.value.where);
+      const PostureValue& v = std::get<PostureValue>(d);
+      scenario_.posture = Ref(RobotNameRef::Kind::kPosture, v.name.name, v.name.where);
+      scenario_.posture_srdf = v.srdf;
+      scenario_.posture_srdf_where = v.srdf_where;
+      scenario_.posture_file = v.file;
+    } else if (p.key == "repair") {
+      r.repair_inertia = true;
+    } else if (p.key == "fall_controller") {
+      r.fall_controller_file = std::get<std::string>(d);
+    } else if (p.key == "armature_from") {
+      r.armature_file = std::get<std::string>(d);
+      r.armature_file_where = p.value.where;
     } else if (p.key == "at") {
       const VectorValue& v = std::get<VectorValue>(d);
       r.base_position.x() = v.si[0];

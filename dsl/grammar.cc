@@ -131,15 +131,19 @@ std::vector<StatementSpec> MakeGrammar() {
                 Positional("path", Of(ValueType::kString, "the included file"), "\"FILE\""), true);
   g.push_back(include);
 
-  StatementSpec robot =
-      Statement(StatementKind::kRobot, "robot", true,
-                "robot [\"FILE.urdf\"] [posture NAME] [at (x, y[, z]) m] [rotated (r, p, y) deg] "
-                "[velocity (vx, vy, vz) m/s] [angular velocity (wx, wy, wz) rad/s] [gain scale F] "
-                "[effort scale F] [imu FRAME] [material ...]");
+  StatementSpec robot = Statement(
+      StatementKind::kRobot, "robot", true,
+      "robot [\"FILE.urdf\"] [posture NAME | posture \"FILE.txt\" | posture \"FILE.srdf\" STATE] "
+      "[at (x, y[, z]) m] [rotated (r, p, y) deg] "
+      "[velocity (vx, vy, vz) m/s] [angular velocity (wx, wy, wz) rad/s] [gain scale F] "
+      "[effort scale F] [imu FRAME] [repair inertia] [armature from \"FILE.xml\"] [fall controller "
+      "\"FILE\"] "
+      "[material ...]");
   SetPositional(robot, Positional("urdf", Of(ValueType::kString, "the URDF file"), "\"FILE.urdf\""),
                 false);
   robot.clauses = {
-      Clause("posture", "posture", Of(ValueType::kName, "the posture"), "posture half_sitting"),
+      Clause("posture", "posture", Of(ValueType::kPosture, "the posture"),
+             "posture half_sitting | posture \"FILE.srdf\" half_sitting"),
       Clause("at", "at", Vector(2, 3, kLength, Range::kAny, "the base position"),
              "at (x, y[, z]) m"),
       Rotated(),
@@ -155,6 +159,12 @@ std::vector<StatementSpec> MakeGrammar() {
       Clause("effort scale", "effort_scale",
              Of(ValueType::kNumber, "the effort scale", Range::kPositive), "effort scale 3"),
       Clause("imu", "imu", Of(ValueType::kName, "the IMU frame"), "imu FRAME"),
+      Clause("repair", "repair", Choice({"inertia"}, "what to repair"), "repair inertia"),
+      Clause("armature from", "armature_from", Of(ValueType::kString, "the MJCF file"),
+             "armature from \"FILE.xml\""),
+      Clause("fall controller", "fall_controller",
+             Of(ValueType::kString, "the fall-controller robot file"),
+             "fall controller \"fall_controller.txt\""),
   };
   AddMaterialClauses(robot.clauses);
   g.push_back(robot);

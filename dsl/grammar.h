@@ -48,6 +48,7 @@ enum class ValueType {
   kWeight,      ///< TASK 10
   kGains,       ///< K 400 B 20
   kResolution,  ///< 1280x720
+  kPosture,     ///< half_sitting | "FILE.srdf" GROUP_STATE
 };
 
 enum class Range { kAny, kPositive, kNonNegative, kNonZero };

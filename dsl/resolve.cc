@@ -10,6 +10,8 @@
 #include "dsl/suggest.h"
 #include "engine/common/error.h"
 #include "engine/robot/joint_table.h"
+#include "engine/robot/mjcf_armature.h"
+#include "engine/robot/srdf.h"
 #include "engine/robot/urdf_loader.h"
 
 namespace ukemi {
@@ -114,13 +116,59 @@ void CheckPostureLimits(const Scenario& scenario, const RobotDescription& robot,
   }
 }
 
+/// A warning per moving body whose inertia `repair inertia` changed, at its link.
+void ReportInertiaRepairs(const RobotDescription& robot, DiagnosticList& diags) {
+  for (const InertiaRepair& r : robot.inertia_repairs) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "(%.4g, %.4g, %.4g) -> (%.4g, %.4g, %.4g) kg*m^2, largest change %.3g kg*m^2",
+                  r.before(0), r.before(1), r.before(2), r.after(0), r.after(1), r.after(2),
+                  r.max_change);
+    diags.Add(
+        {Severity::kWarning,
+         r.where,
+         "repair inertia: link '" + r.link + "' (" + r.reason + "): principal moments " + text,
+         {},
+         FileLine(r.where.file, r.where.line)});
+  }
+}
+
+/// Armature from the robot's SRDF (<rotor_params>, for the joints rotor_inertia.txt does not
+/// give) and from the MJCF of `armature from` (over both); the note that the robot has no
+/// rotor_inertia.txt goes when one of them gave some.
+void ApplyArmatureFiles(const Scenario& scenario, RobotDescription& robot, DiagnosticList& diags) {
+  const RobotSpec& spec = scenario.world.robot;
+  int set = 0;
+  try {
+    const std::string srdf =
+        !scenario.posture_srdf.empty() ? scenario.posture_srdf : FindRobotSrdf(robot);
+    if (!srdf.empty()) set += ApplySrdfRotorParams(srdf, robot);
+  } catch (const InputError& e) {
+    Merge(e, diags);
+  }
+  if (!spec.armature_file.empty()) {
+    try {
+      set += ApplyMjcfArmature(spec.armature_file, robot);
+    } catch (const InputError& e) {
+      Merge(e, diags);
+    }
+  }
+  if (set > 0)
+    std::erase_if(robot.warnings, [](const Diagnostic& d) {
+      return d.severity == Severity::kNote &&
+             d.message.rfind(std::string("no ") + kRotorInertiaFile, 0) == 0;
+    });
+}
+
 }  // namespace
 
 std::optional<RobotDescription> ResolveScenario(Scenario& scenario, DiagnosticList& diags) {
   RobotSpec& spec = scenario.world.robot;
   RobotDescription robot;
   try {
-    robot = LoadUrdf(spec.urdf_path);
+    UrdfOptions options;
+    options.repair_inertia = spec.repair_inertia;
+    robot = LoadUrdf(spec.urdf_path, options);
   } catch (const InputError& e) {
     Merge(e, diags);
     return std::nullopt;
@@ -129,10 +177,25 @@ std::optional<RobotDescription> ResolveScenario(Scenario& scenario, DiagnosticLi
     return std::nullopt;
   }
   const int before = diags.error_count();
+  ReportInertiaRepairs(robot, diags);
+  ApplyArmatureFiles(scenario, robot, diags);
   std::map<std::string, double> posture;
   std::map<std::string, PostureSource> sources;
-  if (scenario.posture) {
-    const std::string file = FindPosture(*scenario.posture, spec.urdf_path, diags);
+  if (scenario.posture && !scenario.posture_srdf.empty()) {
+    try {
+      for (const SrdfJointValue& v :
+           ReadSrdfGroupState(scenario.posture_srdf, scenario.posture->name, robot,
+                              scenario.posture->where, scenario.posture->source_line)) {
+        posture[v.joint] = v.value;
+        sources[v.joint] = {v.where, v.source_line, true};
+      }
+    } catch (const InputError& e) {
+      Merge(e, diags);
+    }
+  } else if (scenario.posture) {
+    const std::string file = !scenario.posture_file.empty()
+                                 ? scenario.posture_file
+                                 : FindPosture(*scenario.posture, spec.urdf_path, diags);
     if (!file.empty()) {
       try {
         // LoadPosture's rows, with where each is written.

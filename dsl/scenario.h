@@ -115,6 +115,13 @@ struct Scenario {
 
   /// `posture NAME`, loaded by ResolveScenario into world.robot.posture; nullopt: none.
   std::optional<RobotNameRef> posture;
+  /// `posture "FILE.srdf" STATE`: the SRDF (resolved path) whose group state `posture` names;
+  /// "" when `posture` names a posture file. Its location is `posture_srdf_where`.
+  std::string posture_srdf;
+  SourceLocation posture_srdf_where;
+  /// `posture "FILE.txt"`: the posture file (resolved path); "" when `posture` names one found
+  /// beside the URDF (or an SRDF state).
+  std::string posture_file;
   /// `joint NAME = q` values [rad or m], applied over the posture file by ResolveScenario.
   /// world.robot.posture holds them already (without the posture file) after parsing.
   std::map<std::string, double> joint_overrides;
@@ -126,6 +133,9 @@ struct Scenario {
   /// The `vary` lines, then `--vary`, in order: the dimensions of `ukemi sweep` (one run of the
   /// scenario itself ignores them).
   std::vector<Variation> variations;
+  /// The watchdog [s of wall time] (`--timeout`, LoadOptions::timeout_s): < 0, the default for
+  /// the run's duration (DefaultTimeout); 0, none. Not part of the scenario's text.
+  double timeout_s = -1;
 };
 
 }  // namespace ukemi

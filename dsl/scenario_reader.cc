@@ -121,18 +121,31 @@ void ScenarioReader::ApplyStrategyOption() {
 void ScenarioReader::ResolveUrdfs() {
   for (Statement& s : ast_.statements) {
     if (s.kind != StatementKind::kRobot) continue;
-    Property* p = s.Find("urdf");
-    if (!p) continue;
-    std::string& path = std::get<std::string>(p->value.data);
-    std::vector<std::string> tried;
-    const std::string from = p->value.where.file.rfind("--", 0) == 0 ? "" : p->value.where.file;
-    const std::string resolved = Resolve(path, from, tried);
-    if (resolved.empty()) {
-      reporter_.Error(p->value.where, "cannot find robot file '" + path + "'",
-                      "looked in: " + JoinNames(tried));
-      continue;
-    }
-    path = resolved;
+    // The URDF, the MJCF of `armature from`, the SRDF of `posture "F.srdf" STATE`, the file of
+    // `posture "F.txt"` and of `fall controller "F"`: relative to the scenario file, else to
+    // each search folder.
+    auto resolve = [&](std::string& path, const SourceLocation& where, const char* what) {
+      std::vector<std::string> tried;
+      const std::string from = where.file.rfind("--", 0) == 0 ? "" : where.file;
+      const std::string resolved = Resolve(path, from, tried);
+      if (resolved.empty()) {
+        reporter_.Error(where, std::string("cannot find ") + what + " '" + path + "'",
+                        "looked in: " + JoinNames(tried));
+        return;
+      }
+      path = resolved;
+    };
+    if (Property* p = s.Find("urdf"))
+      resolve(std::get<std::string>(p->value.data), p->value.where, "robot file");
+    if (Property* p = s.Find("armature_from"))
+      resolve(std::get<std::string>(p->value.data), p->value.where, "MJCF file");
+    if (Property* p = s.Find("posture"))
+      if (PostureValue* v = std::get_if<PostureValue>(&p->value.data)) {
+        if (!v->srdf.empty()) resolve(v->srdf, v->srdf_where, "SRDF file");
+        if (!v->file.empty()) resolve(v->file, v->name.where, "posture file");
+      }
+    if (Property* p = s.Find("fall_controller"))
+      resolve(std::get<std::string>(p->value.data), p->value.where, "fall-controller file");
   }
 }
 

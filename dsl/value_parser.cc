@@ -1,6 +1,7 @@
 #include "dsl/value_parser.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "dsl/suggest.h"
@@ -38,6 +39,7 @@ bool ValueParser::CanStart(const ValueSpec& spec, const Token& t) {
     case ValueType::kAngleOrRpy:
       return t.IsPunct('(') || t.kind == TokenKind::kNumber;
     case ValueType::kName:
+    case ValueType::kPosture:
       return IsName(t);
     case ValueType::kString:
       return t.kind == TokenKind::kString;
@@ -111,6 +113,8 @@ std::optional<Value> ValueParser::Parse(const ValueSpec& spec) {
       return ParseGains();
     case ValueType::kResolution:
       return ParseResolution();
+    case ValueType::kPosture:
+      return ParsePosture();
   }
   return std::nullopt;
 }
@@ -283,6 +287,36 @@ std::optional<Value> ValueParser::ParseChoice(const ValueSpec& spec) {
   }
   cursor_.Next();
   return Value{t.text, t.where};
+}
+
+std::optional<Value> ValueParser::ParsePosture() {
+  const Token& first = cursor_.Peek();
+  std::optional<Value> name = ParseName();
+  if (!name) return std::nullopt;
+  const std::string text = std::get<std::string>(name->data);
+  auto ends_with = [&](const std::string& suffix) {
+    if (first.kind != TokenKind::kString || text.size() <= suffix.size()) return false;
+    std::string ext = text.substr(text.size() - suffix.size());
+    for (char& c : ext) c = static_cast<char>(std::tolower(c));
+    return ext == suffix;
+  };
+  const bool srdf = ends_with(".srdf");
+  PostureValue posture;
+  posture.name = NameValue{text, name->where};
+  if (ends_with(".txt")) posture.file = text;  // `posture "FILE.txt"`: a posture file by path.
+  if (!srdf) return Value{std::move(posture), name->where};
+  const Token& state = cursor_.Peek();
+  if (!IsName(state)) {
+    Expected(state, "the name of one of the SRDF's group states after \"" + text + "\"",
+             "posture \"" + text + "\" half_sitting");
+    return std::nullopt;
+  }
+  cursor_.Next();
+  const std::string state_name = state.kind == TokenKind::kString ? state.value : state.text;
+  posture.srdf = text;
+  posture.srdf_where = name->where;
+  posture.name = NameValue{state_name, state.where};
+  return Value{std::move(posture), SpanFrom(first)};
 }
 
 std::optional<Value> ValueParser::ParseString() {

@@ -38,6 +38,7 @@ class ValueParser {
   std::optional<Value> ParseWeight();
   std::optional<Value> ParseGains();
   std::optional<Value> ParseResolution();
+  std::optional<Value> ParsePosture();
   /// The unit after a number or a vector written at `value`; its factor to SI and dimension.
   std::optional<Quantity> ParseUnit(Dimensions dims, const SourceLocation& value);
   /// Reports a unit written after a plain value (`friction 0.8 N`); true if there was one.

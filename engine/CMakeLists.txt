@@ -13,6 +13,7 @@ add_library(ukemi_engine_types
   common/thread_pool.cc
   model/robot_model.cc
   robot/robot_description.cc
+  robot/kinematic_tree.cc
   world/world_spec.cc
 )
 target_include_directories(ukemi_engine_types PUBLIC ${UKEMI_SOURCE_DIR})
@@ -27,6 +28,8 @@ add_library(ukemi_engine_robot
   robot/contact_spheres.cc
   robot/package_uri.cc
   robot/mesh_loader.cc
+  robot/srdf.cc
+  robot/mjcf_armature.cc
 )
 target_include_directories(ukemi_engine_robot PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_engine_robot

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
@@ -26,15 +27,6 @@ constexpr std::array<Rgb, 9> kPalette = {{{31, 119, 180},
 constexpr Rgb kLimitColor{200, 0, 0};
 
 Rgb PaletteColor(size_t k) { return kPalette[k % kPalette.size()]; }
-
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool ContainsNoCase(const std::string& text, const std::string& part) {
-  return Upper(text).find(Upper(part)) != std::string::npos;
-}
 
 /// Samples with a full joint row in `series`.
 size_t JointSamples(const Recording& rec, const std::vector<double>& series) {
@@ -128,29 +120,45 @@ void Write(const fs::path& dir, const std::string& name, const plot::Plot& p,
 
 }  // namespace
 
-const std::vector<std::string>& PlottedJointPatterns() {
-  static const std::vector<std::string> kPatterns = {"HIP_P", "KNEE_P", "ANKLE_P", "SHOULDER_P",
-                                                     "ELBOW_P"};
-  return kPatterns;
+std::vector<size_t> LargestExcursionJoints(const Recording& recording, size_t n) {
+  const size_t nj = recording.nj();
+  const size_t samples = JointSamples(recording, recording.q);
+  std::vector<double> excursion(nj, 0.0);
+  for (size_t j = 0; j < nj; ++j) {
+    double lo = 0, hi = 0;
+    bool seen = false;
+    for (size_t k = 0; k < samples; ++k) {
+      const double q = recording.Joint(recording.q, k, j);
+      if (!std::isfinite(q)) continue;  // A sample that is not a number moves nothing.
+      lo = seen ? std::min(lo, q) : q;
+      hi = seen ? std::max(hi, q) : q;
+      seen = true;
+    }
+    excursion[j] = hi - lo;
+  }
+  std::vector<size_t> order(nj);
+  for (size_t j = 0; j < nj; ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return excursion[a] > excursion[b]; });
+  if (order.size() > n) order.resize(n);
+  std::sort(order.begin(), order.end());
+  return order;
 }
 
-std::vector<size_t> PlottedJoints(const Recording& recording) {
+std::vector<size_t> PlottedJoints(const Recording& recording, const JointRoles& roles) {
+  if (!roles.known()) return LargestExcursionJoints(recording, kFallbackPlottedJoints);
   std::vector<size_t> joints;
   for (size_t j = 0; j < recording.joint_names.size(); ++j)
-    for (const std::string& part : PlottedJointPatterns())
-      if (ContainsNoCase(recording.joint_names[j], part)) {
-        joints.push_back(j);
-        break;
-      }
-  if (joints.empty())
-    for (size_t j = 0; j < recording.joint_names.size(); ++j) joints.push_back(j);
+    if (std::find(roles.plotted.begin(), roles.plotted.end(), recording.joint_names[j]) !=
+        roles.plotted.end())
+      joints.push_back(j);
   return joints;
 }
 
-std::optional<size_t> KneeJoint(const Recording& recording) {
-  if (const std::optional<size_t> j = JointIndex(recording, "R_KNEE_P")) return j;
-  for (size_t j = 0; j < recording.joint_names.size(); ++j)
-    if (ContainsNoCase(recording.joint_names[j], "KNEE")) return j;
+std::optional<size_t> KneeJoint(const Recording& recording, const JointRoles& roles) {
+  for (int side : {1, 0})
+    if (!roles.knee[side].empty())
+      if (const std::optional<size_t> j = JointIndex(recording, roles.knee[side])) return j;
   return std::nullopt;
 }
 
@@ -162,7 +170,7 @@ std::string FileNamePart(const std::string& name) {
 }
 
 std::vector<std::string> WriteRunPlots(const std::string& dir, const Recording& rec,
-                                       const RobotDescription& robot) {
+                                       const RobotDescription& robot, const JointRoles& roles) {
   const fs::path folder(dir);
   std::vector<std::string> written;
 
@@ -179,7 +187,7 @@ std::vector<std::string> WriteRunPlots(const std::string& dir, const Recording& 
   com.legend = false;
   Write(folder, "plot_com_speed.png", com, written);
 
-  const std::vector<size_t> joints = PlottedJoints(rec);
+  const std::vector<size_t> joints = PlottedJoints(rec, roles);
   for (size_t j : joints) {
     const std::string& name = rec.joint_names[j];
     const JointDescription* d = FindJointDescription(&robot, name);
@@ -249,14 +257,28 @@ std::vector<std::string> WriteComparePlots(const std::string& dir,
   const fs::path folder(dir);
   std::vector<std::string> written;
 
-  // The knee angle of every run, with the limits of the first run that has that knee.
+  // The knee angle of every run, with the limits of the first run that has that knee. Without
+  // a knee in any run's roles, the joint that moved most in the first run stands in for it.
+  const JointRoles none;
+  bool any_knee = false;
+  for (const StrategyRecording& run : runs)
+    any_knee = any_knee || (run.recording != nullptr &&
+                            KneeJoint(*run.recording, run.roles ? *run.roles : none).has_value());
+  std::string stand_in;
+  for (const StrategyRecording& run : runs) {
+    if (any_knee || run.recording == nullptr) continue;
+    const std::vector<size_t> most = LargestExcursionJoints(*run.recording, 1);
+    if (!most.empty()) stand_in = run.recording->joint_names[most.front()];
+    break;
+  }
   plot::Plot knee = TimePlot("", "q [rad]");
   const JointDescription* knee_limits = nullptr;
   std::string knee_name;
   for (size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].recording == nullptr) continue;
     const Recording& rec = *runs[i].recording;
-    const std::optional<size_t> j = KneeJoint(rec);
+    const std::optional<size_t> j = any_knee ? KneeJoint(rec, runs[i].roles ? *runs[i].roles : none)
+                                             : JointIndex(rec, stand_in);
     if (!j) continue;
     if (knee_name.empty()) {
       knee_name = rec.joint_names[*j];
@@ -265,7 +287,7 @@ std::vector<std::string> WriteComparePlots(const std::string& dir,
     knee.series.push_back(JointSeries(rec, rec.q, *j, runs[i].strategy, PaletteColor(i)));
   }
   if (!knee.series.empty()) {
-    knee.title = knee_name + " angle";
+    knee.title = knee_name + (any_knee ? " angle" : " angle (largest excursion; no knee known)");
     if (IsPrismatic(knee_limits)) knee.y.label = "q [m]";
     AddPositionLimits(knee, knee_limits);
     Write(folder, "plot_knee.png", knee, written);
@@ -281,15 +303,21 @@ std::vector<std::string> WriteComparePlots(const std::string& dir,
   }
   if (!imu_z.series.empty()) Write(folder, "plot_imu_z.png", imu_z, written);
 
-  // K, B, tau of the right leg's pitch joints under `adaptive`.
+  // K, B, tau of the right leg's joints under `adaptive`.
   for (const StrategyRecording& run : runs) {
     if (run.strategy != "adaptive" || run.recording == nullptr) continue;
     const Recording& rec = *run.recording;
+    std::vector<std::string> leg;
+    if (run.roles != nullptr && run.roles->known()) {
+      leg = run.roles->leg;
+    } else {
+      for (size_t j : LargestExcursionJoints(rec, 3)) leg.push_back(rec.joint_names[j]);
+    }
     plot::Plot k = TimePlot("adaptive: stiffness K", "K [N*m/rad]");
     plot::Plot b = TimePlot("adaptive: damping B", "B [N*m*s/rad]");
     plot::Plot tau = TimePlot("adaptive: torque", "tau [N*m]");
     size_t color = 0;
-    for (const char* name : {"R_HIP_P", "R_KNEE_P", "R_ANKLE_P"}) {
+    for (const std::string& name : leg) {
       const std::optional<size_t> j = JointIndex(rec, name);
       if (!j) continue;
       k.series.push_back(JointSeries(rec, rec.K, *j, name, PaletteColor(color)));

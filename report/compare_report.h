@@ -7,6 +7,10 @@
 #include "report/run_report.h"
 
 namespace ukemi {
+struct KneeStop;
+}
+
+namespace ukemi {
 
 /// One strategy's run and the folder its outputs went to.
 struct CompareEntry {
@@ -14,11 +18,14 @@ struct CompareEntry {
   std::string out_dir;
 };
 
+/// {"scenario", "file", "runs": [{"strategy", "out", "passed", "complete", "metrics",
+/// "table"}]}; "table" is the run's column of the console table (StrategyTableRows, `knee`
+/// parallel to `entries`): {"fall detected": "yes at 0.12 s", ...}, in the table's order.
+nlohmann::ordered_json CompareJson(const std::vector<CompareEntry>& entries,
+                                   const std::vector<KneeStop>& knee = {});
 
-/// {"scenario", "file", "runs": [{"strategy", "out", "passed", "complete", "metrics"}]}.
-nlohmann::ordered_json CompareJson(const std::vector<CompareEntry>& entries);
-
-/// Writes CompareJson(entries) to `path` atomically.
-void WriteCompareJson(const std::string& path, const std::vector<CompareEntry>& entries);
+/// Writes CompareJson(entries, knee) to `path` atomically.
+void WriteCompareJson(const std::string& path, const std::vector<CompareEntry>& entries,
+                      const std::vector<KneeStop>& knee = {});
 
 }  // namespace ukemi

@@ -1,5 +1,7 @@
 #include "report/junit_document.h"
 
+#include <sstream>
+
 namespace ukemi {
 namespace {
 
@@ -30,12 +32,14 @@ void AppendCase(std::string& xml, const JunitCase& c, XmlRules rules) {
 
 }  // namespace
 
-std::string JunitText(const JunitDocument& document) {
+void WriteJunit(std::ostream& out, const JunitDocument& document,
+                const std::function<bool(JunitCase&)>& next) {
   const XmlRules rules = document.rules;
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites";
   AppendAttributes(xml, document.attributes, rules);
   xml += ">\n";
-  for (const JunitSuite& suite : document.suites) {
+  for (size_t s = 0; s < document.suites.size(); ++s) {
+    const JunitSuite& suite = document.suites[s];
     xml += "  <testsuite";
     AppendAttributes(xml, suite.attributes, rules);
     xml += ">\n";
@@ -49,10 +53,25 @@ std::string JunitText(const JunitDocument& document) {
       xml += "    </properties>\n";
     }
     for (const JunitCase& c : suite.cases) AppendCase(xml, c, rules);
+    if (next && s + 1 == document.suites.size()) {
+      JunitCase c;
+      while (next(c)) {
+        AppendCase(xml, c, rules);
+        out << xml;  // A case at a time: the document is never held whole.
+        xml.clear();
+        c = JunitCase{};
+      }
+    }
     xml += "  </testsuite>\n";
   }
   xml += "</testsuites>\n";
-  return xml;
+  out << xml;
+}
+
+std::string JunitText(const JunitDocument& document) {
+  std::ostringstream out;
+  WriteJunit(out, document, nullptr);
+  return out.str();
 }
 
 }  // namespace ukemi

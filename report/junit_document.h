@@ -2,7 +2,9 @@
 // The one JUnit XML writer: a document of suites of test cases, each element's attributes in
 // the order given, escaped by one XmlRules. The run's junit.xml (junit_xml.h) and the merged
 // sweep's junit.xml (sweep/sweep_outputs.h) are both written by it.
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,5 +49,10 @@ struct JunitDocument {
 /// The document as XML: the declaration, then one element per line, indented by two spaces a
 /// level (an outcome's text as it is, inside its element's line).
 std::string JunitText(const JunitDocument& document);
+
+/// The same text into `out`, for a document too large to hold (a merged sweep's): the last
+/// suite's cases are followed by those `next` gives, a call each, until it returns false.
+void WriteJunit(std::ostream& out, const JunitDocument& document,
+                const std::function<bool(JunitCase&)>& next);
 
 }  // namespace ukemi

@@ -4,10 +4,32 @@
 #include <string>
 #include <vector>
 
+#include "engine/robot/robot_description.h"
+#include "engine/world/world_spec.h"
 #include "expect/expectation_result.h"
 #include "expect/metrics.h"
 
 namespace ukemi {
+
+/// What the run's robot was made of that the published files did not say directly: where each
+/// joint's armature came from, and the inertias `repair inertia` changed (summary.json "robot").
+struct RobotReport {
+  struct JointArmature {
+    std::string joint;
+    double armature = 0;  ///< As simulated [kg·m² or kg].
+    std::string source;   ///< The file, "scenario" (a `joint ... armature` line), "" for none.
+  };
+  std::vector<JointArmature> armature;  ///< Every movable joint, in body order.
+  std::vector<InertiaRepair> inertia_repairs;
+
+  std::vector<std::string> JointsWithoutArmature() const;
+  /// One line: "armature: 30 of 30 joints from talos.srdf <rotor_params>" or, with several
+  /// sources, each with its count; then "none for N: J1, J2, ..." (docs/outputs.md).
+  std::string ArmatureLine() const;
+};
+
+/// The robot section of `robot` as `spec` (its `joint ... armature` lines) runs it.
+RobotReport MakeRobotReport(const RobotDescription& robot, const RobotSpec& spec);
 
 struct RunReport {
   std::string scenario;  ///< Scenario name.
@@ -30,6 +52,7 @@ struct RunReport {
     std::string what;
   };
   std::vector<ControllerEvent> controller_events;
+  RobotReport robot;  ///< Empty when the robot did not load.
 
   /// The run completed, its input was valid and every expectation held.
   bool passed() const;

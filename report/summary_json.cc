@@ -73,6 +73,28 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
   return j;
 }
 
+nlohmann::ordered_json RobotJson(const RobotReport& robot) {
+  nlohmann::ordered_json j;
+  auto vec = [](const Eigen::Vector3d& v) {
+    return nlohmann::ordered_json::array({v.x(), v.y(), v.z()});
+  };
+  j["armature"] = nlohmann::ordered_json::array();
+  for (const RobotReport::JointArmature& a : robot.armature)
+    j["armature"].push_back({{"joint", a.joint},
+                             {"armature", a.armature},
+                             {"source", a.source.empty() ? nlohmann::ordered_json(nullptr)
+                                                         : nlohmann::ordered_json(a.source)}});
+  j["joints_without_armature"] = robot.JointsWithoutArmature();
+  j["inertia_repairs"] = nlohmann::ordered_json::array();
+  for (const InertiaRepair& r : robot.inertia_repairs)
+    j["inertia_repairs"].push_back({{"link", r.link},
+                                    {"reason", r.reason},
+                                    {"moments_before", vec(r.before)},
+                                    {"moments_after", vec(r.after)},
+                                    {"max_change", r.max_change}});
+  return j;
+}
+
 nlohmann::ordered_json SummaryJson(const RunReport& report) {
   nlohmann::ordered_json j;
   j["scenario"] = report.scenario;
@@ -88,6 +110,7 @@ nlohmann::ordered_json SummaryJson(const RunReport& report) {
   j["controller_events"] = nlohmann::ordered_json::array();
   for (const RunReport::ControllerEvent& e : report.controller_events)
     j["controller_events"].push_back({{"t", e.time_s}, {"what", e.what}});
+  j["robot"] = RobotJson(report.robot);
   return j;
 }
 

@@ -20,6 +20,10 @@ nlohmann::ordered_json ExpectationJson(const ExpectationResult& result);
 /// The metrics object of summary.json, in DESIGN.md §3 order (SI units; null: not applicable).
 nlohmann::ordered_json MetricsJson(const Metrics& metrics);
 
+/// The "robot" section: each joint's armature and its source, the joints without, the inertias
+/// `repair inertia` changed (docs/outputs.md).
+nlohmann::ordered_json RobotJson(const RobotReport& robot);
+
 /// Writes SummaryJson(report) to `path` atomically (2-space indent, trailing newline).
 void WriteSummaryJson(const std::string& path, const RunReport& report);
 

@@ -34,29 +34,33 @@ std::string Cell(const nlohmann::ordered_json& v) {
 }  // namespace
 
 void WriteSweepCsv(const std::string& path, const SweepResults& results) {
-  std::string csv = "index";
-  for (size_t k = 0; k < results.keys.size(); ++k)
-    csv += "," + Quote(results.units[k].empty() ? results.keys[k]
-                                                : results.keys[k] + " [" + results.units[k] + "]");
-  csv += ",passed,exit_code,complete";
-  for (const std::string& m : results.metric_keys) csv += "," + m;
-  csv += "\n";
-  for (const SweepRun& run : results.found) {
-    const RunRecord& r = run.record;
-    csv += std::to_string(r.index);
-    for (const VariationValue& v : r.values)
-      csv += "," + (std::isfinite(v.si) ? fmt::format("{}", v.si) : Quote(v.text));
-    const bool complete = run.summary && run.summary->value("complete", false);
-    csv += fmt::format(",{},{},{}", r.passed ? "true" : "false", r.exit_code,
-                       complete ? "true" : "false");
-    for (const std::string& m : results.metric_keys) {
-      csv += ",";
-      if (run.summary && run.summary->contains("metrics") && (*run.summary)["metrics"].contains(m))
-        csv += Cell((*run.summary)["metrics"][m]);
+  // Streamed, a run at a time: merge holds no summary.json but the one it writes.
+  WriteFileAtomically(path, [&results](std::ostream& out) {
+    std::string header = "index";
+    for (size_t k = 0; k < results.keys.size(); ++k)
+      header +=
+          "," + Quote(results.units[k].empty() ? results.keys[k]
+                                               : results.keys[k] + " [" + results.units[k] + "]");
+    header += ",passed,exit_code,complete";
+    for (const std::string& m : results.metric_keys) header += "," + m;
+    out << header << "\n";
+    for (const SweepRun& run : results.found) {
+      const RunRecord& r = run.record;
+      const nlohmann::ordered_json summary = ReadRunSummary(run);
+      std::string row = std::to_string(r.index);
+      for (const VariationValue& v : r.values)
+        row += "," + (std::isfinite(v.si) ? fmt::format("{}", v.si) : Quote(v.text));
+      const bool complete = summary.is_object() && summary.value("complete", false);
+      row += fmt::format(",{},{},{}", r.passed ? "true" : "false", r.exit_code,
+                         complete ? "true" : "false");
+      for (const std::string& m : results.metric_keys) {
+        row += ",";
+        if (summary.is_object() && summary.contains("metrics") && summary["metrics"].contains(m))
+          row += Cell(summary["metrics"][m]);
+      }
+      out << row << "\n";
     }
-    csv += "\n";
-  }
-  WriteFileAtomically(path, csv);
+  });
 }
 
 std::string DescribeRunValues(const RunRecord& record) {

@@ -98,9 +98,10 @@ Rgb Scale(double f) {
 }
 
 double MetricOf(const SweepRun& run, const std::string& metric) {
-  if (!run.summary || !run.summary->contains("metrics"))
+  const nlohmann::ordered_json summary = ReadRunSummary(run);
+  if (!summary.is_object() || !summary.contains("metrics"))
     return std::numeric_limits<double>::quiet_NaN();
-  const auto& m = (*run.summary)["metrics"];
+  const auto& m = summary["metrics"];
   if (!m.contains(metric) || !m[metric].is_number())
     return std::numeric_limits<double>::quiet_NaN();
   return m[metric].get<double>();

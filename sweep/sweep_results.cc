@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace ukemi {
 
@@ -17,19 +18,61 @@ bool IsTimingMetric(const std::string& key) {
 
 namespace {
 
-std::optional<nlohmann::ordered_json> ReadSummary(const fs::path& path) {
+/// The text of `path`; false when it cannot be read.
+bool ReadText(const fs::path& path, std::string& text) {
   std::ifstream in(path);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
+  if (!in) return false;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  text = ss.str();
+  return !in.bad();
+}
+
+/// "" when `summary` is the summary.json of the run `record` describes, else what is wrong.
+std::string CheckSummary(const nlohmann::ordered_json& summary, const RunRecord& record) {
+  if (!summary.is_object())
+    return "not a run summary (a JSON " + std::string(summary.type_name()) + ")";
+  const auto scenario = summary.find("scenario");
+  if (scenario == summary.end() || !scenario->is_string())
+    return "not a run summary (no \"scenario\")";
+  if (scenario->get<std::string>() != record.scenario)
+    return "the summary of another scenario ('" + scenario->get<std::string>() +
+           "'; run.json's is '" + record.scenario + "')";
+  for (const char* key : {"passed", "complete"}) {
+    const auto v = summary.find(key);
+    if (v == summary.end() || !v->is_boolean())
+      return std::string("not a run summary (no boolean \"") + key + "\")";
+  }
+  if (summary["passed"].get<bool>() != record.passed)
+    return std::string("not this run's summary (it says passed: ") +
+           (summary["passed"].get<bool>() ? "true" : "false") + ", run.json " +
+           (record.passed ? "true" : "false") + ")";
+  const auto metrics = summary.find("metrics");
+  if (metrics == summary.end() || !metrics->is_object())
+    return "not a run summary (no \"metrics\" object)";
+  const auto expectations = summary.find("expectations");
+  if (expectations == summary.end() || !expectations->is_array())
+    return "not a run summary (no \"expectations\" array)";
+  return "";
+}
+
+/// Parses `path`; throws std::runtime_error naming it when it cannot.
+nlohmann::ordered_json ParseSummary(const fs::path& path) {
+  std::string text;
+  if (!ReadText(path, text)) throw std::runtime_error(path.string() + ": cannot be read");
   try {
-    return nlohmann::ordered_json::parse(text.str());
-  } catch (const std::exception&) {
-    return std::nullopt;
+    return nlohmann::ordered_json::parse(text);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": truncated or not JSON (" + e.what() + ")");
   }
 }
 
 }  // namespace
+
+nlohmann::ordered_json ReadRunSummary(const SweepRun& run) {
+  if (!run.has_summary) return nullptr;
+  return ParseSummary(fs::path(run.folder) / "summary.json");
+}
 
 std::optional<SweepResults> CollectSweepResults(const std::vector<std::string>& dirs,
                                                 std::string& error) {
@@ -54,6 +97,11 @@ std::optional<SweepResults> CollectSweepResults(const std::vector<std::string>& 
       if (!fs::exists(record_path)) continue;  // Interrupted before the run finished.
       std::optional<RunRecord> r = ReadRunRecord(record_path.string(), error);
       if (!r) return std::nullopt;
+      if (folder.filename().string() != std::to_string(r->index)) {
+        error = record_path.string() + ": the record of run " + std::to_string(r->index) +
+                ", in the folder of run " + folder.filename().string();
+        return std::nullopt;
+      }
       if (!r->finished()) continue;
       if (out.sweep_id.empty()) {
         out.sweep_id = r->sweep_id;
@@ -71,7 +119,27 @@ std::optional<SweepResults> CollectSweepResults(const std::vector<std::string>& 
       }
       if (runs.count(r->index)) continue;
       SweepRun run;
-      run.summary = ReadSummary(folder / "summary.json");
+      run.folder = folder.string();
+      const fs::path summary_path = folder / "summary.json";
+      // A verdict (exit code 0 or 1) comes with a summary. An invalid scenario (2) was never
+      // simulated and has none; a runtime failure (3) may have none (its outputs could not be
+      // written).
+      run.has_summary = r->exit_code == 0 || r->exit_code == 1 || fs::exists(summary_path);
+      if (run.has_summary) {
+        try {
+          const nlohmann::ordered_json summary = ParseSummary(summary_path);
+          const std::string wrong = CheckSummary(summary, *r);
+          if (!wrong.empty()) throw std::runtime_error(summary_path.string() + ": " + wrong);
+          if (out.metric_keys.empty())
+            for (const auto& [key, value] : summary["metrics"].items())
+              if (!IsTimingMetric(key)) out.metric_keys.push_back(key);
+        } catch (const std::exception& e) {
+          error = !fs::exists(summary_path)
+                      ? summary_path.string() + ": missing (run.json gives the run a verdict)"
+                      : e.what();
+          return std::nullopt;
+        }
+      }
       run.record = std::move(*r);
       runs.emplace(run.record.index, std::move(run));
     }
@@ -82,16 +150,18 @@ std::optional<SweepResults> CollectSweepResults(const std::vector<std::string>& 
     error = "no finished sweep runs in " + list + " (looked for runs/<index>/run.json)";
     return std::nullopt;
   }
+  const auto add_missing = [&out](size_t first, size_t end) {
+    if (first >= end) return;
+    out.missing.push_back({first, end - 1});
+    out.missing_count += end - first;
+  };
   size_t next = 0;
   for (auto& [index, run] : runs) {
-    while (next < index) out.missing.push_back(next++);
+    add_missing(next, index);
     next = index + 1;
-    if (out.metric_keys.empty() && run.summary && run.summary->contains("metrics"))
-      for (const auto& [key, value] : (*run.summary)["metrics"].items())
-        if (!IsTimingMetric(key)) out.metric_keys.push_back(key);
     out.found.push_back(std::move(run));
   }
-  while (next < out.runs) out.missing.push_back(next++);
+  add_missing(next, out.runs);
   return out;
 }
 

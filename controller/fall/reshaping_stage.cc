@@ -278,9 +278,13 @@ void ReshapingStage::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     if (robot_.elbow[k].empty()) continue;
     const int j = JointIndex(model, robot_.elbow[k]);
     const double lo = model.joint_lower()(j), hi = model.joint_upper()(j);
-    // Flexion is toward the limit farther from 0 (the elbow's range is one-sided).
-    const double sign = std::abs(lo) > std::abs(hi) ? -1.0 : 1.0;
-    const double range = std::max(std::abs(lo), std::abs(hi)) - 0.05;
+    // Flexion is measured from the straight arm (`straight Q`, 0 by default): the robot file's
+    // `flexes` sign, else toward the limit farther from straight (a one-sided range).
+    const double straight = robot_.elbow_straight[k];
+    const double sign = robot_.elbow_flexes[k] != 0
+                            ? robot_.elbow_flexes[k]
+                            : (std::abs(lo - straight) > std::abs(hi - straight) ? -1.0 : 1.0);
+    const double range = (sign > 0 ? hi - straight : straight - lo) - 0.05;
     double flexion = reshaping::ElbowFlexion(!front_, delta, config_.line_clearance,
                                              config_.min_elbow_flexion, range);
     // A front fall onto the ground ends with the arms carrying the upper body: the robot file
@@ -288,7 +292,7 @@ void ReshapingStage::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
     // it at π/2 and are driven to their stops; docs/controller.md, Arm reshaping).
     if (raised) flexion = std::min(flexion, config_.raised_elbow_flexion);
     if (front_ && on_ground) flexion = std::min(flexion, robot_.ground_elbow_flexion[k]);
-    posture_->set_target(j, sign * flexion);
+    posture_->set_target(j, straight + sign * flexion);
   }
 }
 

@@ -168,17 +168,30 @@ FallRobot ReadFallRobot(const std::string& path, const RobotModel& model) {
     } else if (key == "elbow") {
       const int side = rd.Side(t, 1);
       r.elbow[side] = rd.Joint(t, 2);
-      if (t.size() > 3) {
-        if (t[3].text != "ground_flexion")
-          rd.Fail(t[3], "expected 'ground_flexion' and an angle [rad], or the end of the line");
-        if (t.size() < 5) rd.FailEnd("expected the elbow's flexion on the ground [rad]");
-        const double f = rd.Number(t, 4);
-        if (!(f > 0 && f <= M_PI / 2))
-          rd.Fail(t[4], "expected a flexion in (0, pi/2] rad (pi/2 is Yoshikawa's optimum)");
-        r.ground_elbow_flexion[side] = f;
-        rd.End(t, 5);
-      } else {
-        rd.End(t, 3);
+      // Clauses, in any order: ground_flexion F, flexes + | -, straight Q.
+      for (size_t i = 3; i < t.size(); i += 2) {
+        const std::string& clause = t[i].text;
+        if (clause != "ground_flexion" && clause != "flexes" && clause != "straight")
+          rd.Fail(t[i],
+                  "expected 'ground_flexion F', 'flexes +' or 'flexes -', 'straight Q', or "
+                  "the end of the line");
+        if (i + 1 >= t.size())
+          rd.FailEnd(clause == "ground_flexion" ? "expected the elbow's flexion on the ground [rad]"
+                     : clause == "flexes"       ? "expected + or -: the sign of q that flexes"
+                                          : "expected the joint's q where the arm is straight "
+                                            "[rad]");
+        if (clause == "ground_flexion") {
+          const double f = rd.Number(t, i + 1);
+          if (!(f > 0 && f <= M_PI / 2))
+            rd.Fail(t[i + 1], "expected a flexion in (0, pi/2] rad (pi/2 is Yoshikawa's optimum)");
+          r.ground_elbow_flexion[side] = f;
+        } else if (clause == "flexes") {
+          if (t[i + 1].text != "+" && t[i + 1].text != "-")
+            rd.Fail(t[i + 1], "expected + or -: the sign of q that flexes the elbow");
+          r.elbow_flexes[side] = t[i + 1].text == "+" ? 1 : -1;
+        } else {
+          r.elbow_straight[side] = rd.Number(t, i + 1);
+        }
       }
     } else if (key == "buttock") {
       r.buttock_frame = rd.Frame(t, 1);

@@ -49,6 +49,12 @@ struct FallRobot {
   /// Yoshikawa's π/2 (`elbow SIDE JOINT ground_flexion F`): an elbow too weak to hold the upper
   /// body at π/2 lands straighter [rad].
   double ground_elbow_flexion[2] = {M_PI / 2, M_PI / 2};
+  /// The sign of q that flexes each elbow (`flexes +` / `flexes -`); 0: toward the limit farther
+  /// from `elbow_straight` (the rule for elbows straight at q = 0 with a one-sided range).
+  int elbow_flexes[2] = {0, 0};
+  /// The elbow's q where the arm is straight (`straight Q`) [rad]: 0 for most robots, π/2 for
+  /// one whose elbow is bent at q = 0 and straight at q = π/2.
+  double elbow_straight[2] = {0, 0};
   /// The buttock's point nearest the ground in a back fall (Fig. 2.6's P_b); empty frame: the
   /// back fall uses the front fall's fixed shoulder angle.
   std::string buttock_frame;

@@ -89,7 +89,9 @@ std::string ApplyRotorInertiaFile(RobotDescription& robot) {
     }
     const double armature =
         row.values.size() == 1 ? row.values[0] : row.values[0] * row.values[1] * row.values[1];
-    robot.bodies[static_cast<size_t>(robot.FindJoint(row.joint))].joint.armature = armature;
+    JointDescription& joint = robot.bodies[static_cast<size_t>(robot.FindJoint(row.joint))].joint;
+    joint.armature = armature;
+    joint.armature_source = file;
   }
   if (!errors.empty()) throw InputError(errors);
   return file;

@@ -72,6 +72,9 @@ struct JointDescription {
   /// Reflected rotor inertia N²J [kg·m²] or [kg] that the joint's motor adds to the joint's own
   /// diagonal of the mass matrix (rotor_inertia.txt, docs/engine.md). 0: none.
   double armature = 0;
+  /// Where `armature` came from: the file (rotor_inertia.txt, the SRDF's <rotor_params>, the
+  /// MJCF of `armature from`); "" for none.
+  std::string armature_source;
   SourceLocation where;         ///< The <joint> element in the URDF.
 };
 
@@ -93,6 +96,17 @@ struct LockedMimic {
   double multiplier = 1, offset = 0;
 };
 
+/// A moving body's inertia that `repair inertia` changed (docs/robots.md): the principal moments
+/// about its COM before and after, in the same principal axes (ascending before).
+struct InertiaRepair {
+  std::string link;                                  ///< The body's link (the one its joint moves).
+  SourceLocation where;                              ///< That link's <inertia> (or <link>) element.
+  Eigen::Vector3d before = Eigen::Vector3d::Zero();  ///< [kg·m²]
+  Eigen::Vector3d after = Eigen::Vector3d::Zero();   ///< [kg·m²]
+  double max_change = 0;                             ///< max |after - before| [kg·m²]
+  std::string reason;  ///< What was impossible: "zero", "not positive definite", ...
+};
+
 struct RobotDescription {
   std::string name;
   std::string urdf_path;
@@ -104,6 +118,8 @@ struct RobotDescription {
   /// none (every armature 0, and a note says so).
   std::string rotor_inertia_file;
   std::vector<Diagnostic> warnings;
+  /// The moving bodies whose inertia `repair inertia` changed (empty without the clause).
+  std::vector<InertiaRepair> inertia_repairs;
 
   /// Index of the body with this name, or of the body a merged link was welded into; -1 if none.
   int FindBody(const std::string& name) const;

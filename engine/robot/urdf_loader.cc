@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -23,6 +24,7 @@
 #include "engine/robot/joint_table.h"
 #include "engine/robot/mesh_loader.h"
 #include "engine/robot/package_uri.h"
+#include "engine/robot/xml_location.h"
 
 namespace fs = std::filesystem;
 
@@ -52,19 +54,12 @@ struct Context {
   std::string path;
   std::string text;
   std::vector<Diagnostic> errors;
+  /// Each link's <inertia> element (else its <mass>, else the <link>), for a moving body's error.
+  std::map<std::string, SourceLocation> inertia_at;
+  std::map<std::string, SourceLocation> mass_at;  ///< Each link's <mass> value (else <inertial>).
 
   SourceLocation At(const TiXmlNode* node, const std::string& token = {}) const {
-    SourceLocation loc{path, node ? node->Row() : 0, node ? node->Column() : 0, 1};
-    if (node && !token.empty()) {
-      // Point at the token (e.g. an attribute value) when it is on the element's line.
-      const std::string line = LineOf(text, loc.line);
-      const size_t at = line.find(token, static_cast<size_t>(std::max(0, loc.column - 1)));
-      if (at != std::string::npos) {
-        loc.column = static_cast<int>(at) + 1;
-        loc.length = static_cast<int>(token.size());
-      }
-    }
-    return loc;
+    return XmlLocation(path, text, node, token);
   }
   void Error(const SourceLocation& loc, std::string message, std::string hint = {}) {
     errors.push_back(Diagnostic{Severity::kError, loc, std::move(message), std::move(hint),
@@ -144,8 +139,70 @@ void PrevalidateJoints(const TiXmlElement* robot, Context& ctx) {
   }
 }
 
-/// Checks what urdfdom does not: joint types, masses, inertias, meshes. Positions for all.
+/// A package that `package://` URIs name: where it was found (or where it was looked for), the
+/// first reference and how many meshes use it.
+struct PackageUse {
+  PackageLookup lookup;
+  SourceLocation where;
+  int meshes = 0;
+};
+
+/// The meshes of link `l`: a missing file is an error at it; a `package://` whose package is
+/// not found is counted in `packages` and reported once (ReportMissingPackages).
+void CheckMeshes(const TiXmlElement* l, const std::string& name, Context& ctx,
+                 std::map<std::string, PackageUse>& missing_packages) {
+  for (const char* kind : {"visual", "collision"}) {
+    for (const TiXmlElement* g = l->FirstChildElement(kind); g; g = g->NextSiblingElement(kind)) {
+      const TiXmlElement* geom = g->FirstChildElement("geometry");
+      if (geom == nullptr) continue;
+      if (const TiXmlElement* mesh = geom->FirstChildElement("mesh")) {
+        const char* file = mesh->Attribute("filename");
+        if (file == nullptr) {
+          ctx.Error(ctx.At(mesh), "link '" + name + "': <mesh> without filename");
+          continue;
+        }
+        const std::string package = PackageOf(file);
+        if (!package.empty()) {
+          auto [it, first] = missing_packages.try_emplace(package);
+          if (first) {
+            it->second.lookup = FindPackage(package, ctx.path);
+            it->second.where = ctx.At(mesh, file);
+          }
+          if (!it->second.lookup.dir) {
+            ++it->second.meshes;
+            continue;  // Reported once for the package, below.
+          }
+        }
+        const std::string resolved = ResolveUri(file, ctx.path);
+        if (!fs::is_regular_file(resolved))
+          ctx.Error(ctx.At(mesh, file),
+                    "link '" + name + "': mesh file '" + file + "' not found (resolved to '" +
+                        resolved + "')",
+                    "package://NAME/... resolves to the folder whose package.xml names NAME, "
+                    "searched upward from the URDF");
+      }
+    }
+  }
+}
+
+/// One error per package that `package://` URIs name and that was not found.
+void ReportMissingPackages(const std::map<std::string, PackageUse>& missing_packages,
+                           Context& ctx) {
+  for (const auto& [package, use] : missing_packages) {
+    if (use.lookup.dir) continue;
+    std::string places;
+    for (const std::string& dir : use.lookup.searched) places += (places.empty() ? "" : ", ") + dir;
+    ctx.Error(use.where,
+              "package '" + package + "' not found (" + std::to_string(use.meshes) +
+                  (use.meshes == 1 ? " mesh refers" : " meshes refer") + " to it)",
+              "looked for a package.xml with <name>" + package + "</name>, a folder named '" +
+                  package + "' or a subfolder '" + package + "' in: " + places);
+  }
+}
+
+/// Checks what urdfdom does not: joint types, masses, meshes and packages. Positions for all.
 void Prevalidate(const TiXmlElement* robot, Context& ctx) {
+  std::map<std::string, PackageUse> missing_packages;
   static const std::set<std::string> kJointTypes = {"revolute", "continuous", "prismatic",
                                                     "fixed", "floating", "planar"};
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
@@ -172,51 +229,31 @@ void Prevalidate(const TiXmlElement* robot, Context& ctx) {
       if (mass == nullptr || !ParseDoubles(mass->Attribute("value"), 1, &m)) {
         ctx.Error(ctx.At(mass ? mass : in), "link '" + name + "': missing or unreadable mass",
                   "expected <mass value=\"KG\"/> with a positive number");
-      } else if (!(m > 0)) {
+      } else if (m < 0) {
         const char* v = mass->Attribute("value");
         ctx.Error(ctx.At(mass, v), "link '" + name + "' has a non-positive mass (" + v + " kg)",
                   "masses must be > 0; remove <inertial> for a massless frame");
       }
+      // Whether the inertia is possible is checked on the moving bodies, after fixed joints are
+      // merged (ValidateMovingBodies): a massless frame or a part whose inertia only adds up
+      // with its parent's is valid URDF.
+      ctx.inertia_at[name] = ctx.At(mass ? mass : in);
+      ctx.mass_at[name] = mass && mass->Attribute("value") ? ctx.At(mass, mass->Attribute("value"))
+                                                           : ctx.At(mass ? mass : in);
       if (const TiXmlElement* ie = in->FirstChildElement("inertia")) {
         const char* keys[] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
         double v[6];
         bool ok = true;
         for (int k = 0; k < 6; ++k) ok = ok && ParseDoubles(ie->Attribute(keys[k]), 1, &v[k]);
-        if (!ok) {
+        if (!ok)
           ctx.Error(ctx.At(ie), "link '" + name + "': unreadable inertia",
                     "expected ixx, ixy, ixz, iyy, iyz, izz as numbers");
-        } else {
-          Eigen::Matrix3d I;
-          I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
-          const Eigen::Vector3d e = es.eigenvalues();
-          const double tol = 1e-9 * std::max(1e-12, e.cwiseAbs().maxCoeff());
-          if (e.minCoeff() < -tol || e(0) + e(1) < e(2) - tol)
-            ctx.Error(ctx.At(ie), "link '" + name + "' has a physically impossible inertia",
-                      "the principal moments must be >= 0 and satisfy the triangle inequality");
-        }
+        ctx.inertia_at[name] = ctx.At(ie);
       }
     }
-    for (const char* kind : {"visual", "collision"}) {
-      for (const TiXmlElement* g = l->FirstChildElement(kind); g; g = g->NextSiblingElement(kind)) {
-        const TiXmlElement* geom = g->FirstChildElement("geometry");
-        if (geom == nullptr) continue;
-        if (const TiXmlElement* mesh = geom->FirstChildElement("mesh")) {
-          const char* file = mesh->Attribute("filename");
-          if (file == nullptr) {
-            ctx.Error(ctx.At(mesh), "link '" + name + "': <mesh> without filename");
-            continue;
-          }
-          const std::string resolved = ResolveUri(file, ctx.path);
-          if (!fs::is_regular_file(resolved))
-            ctx.Error(ctx.At(mesh, file), "link '" + name + "': mesh file '" + file +
-                      "' not found (resolved to '" + resolved + "')",
-                      "package://NAME/... resolves to the folder whose package.xml names NAME, "
-                      "searched upward from the URDF");
-        }
-      }
-    }
+    CheckMeshes(l, name, ctx, missing_packages);
   }
+  ReportMissingPackages(missing_packages, ctx);
 }
 
 Pose FromUrdf(const urdf::Pose& X) {
@@ -245,6 +282,7 @@ struct Builder {
   const TiXmlElement* robot_xml;
   RobotDescription out;
   std::map<std::string, const TiXmlElement*> link_xml, joint_xml;
+  std::set<int> with_inertial;  ///< Bodies one of whose links has an <inertial>.
 
   void AddInertial(BodyDescription& body, const urdf::Link& link, const Pose& X_BL) {
     if (!link.inertial) return;
@@ -329,6 +367,7 @@ struct Builder {
   void Visit(const urdf::Link& link, int b, const Pose& X_BL) {
     {
       BodyDescription& body = out.bodies[static_cast<size_t>(b)];
+      if (link.inertial) with_inertial.insert(b);
       AddInertial(body, link, X_BL);
       AddGeometry(body, link, X_BL);
       if (body.name != link.name) body.merged_links.push_back(link.name);
@@ -466,11 +505,46 @@ void BuildBodies(Builder& b, const urdf::ModelInterface& model) {
   if (!b.ctx.errors.empty()) throw InputError(b.ctx.errors);
 }
 
-/// A movable body with no mass gets 1 g (and says so) so that it can move.
-void GiveMasslessBodiesMass(Builder& b) {
-  for (auto& body : b.out.bodies) {
-    const bool movable = body.joint.type != JointType::kWeld;
-    if (body.mass <= 0 && movable) {
+/// A length for the body's inertia floor: the largest distance from its COM to what it carries
+/// (its joint, its children's joints, its frames, its contact spheres' surfaces); for a body that
+/// carries nothing, the side of a cube of water of its mass.
+double BodySize(const RobotDescription& robot, int b) {
+  const BodyDescription& body = robot.bodies[static_cast<size_t>(b)];
+  double size = body.com.norm();
+  for (const BodyDescription& child : robot.bodies)
+    if (child.parent == b) size = std::max(size, (child.joint.X_PJ.p - body.com).norm());
+  for (const NamedFrame& f : robot.frames)
+    if (f.body == b) size = std::max(size, (f.X_BF.p - body.com).norm());
+  for (const CollisionSphere& c : body.collisions)
+    size = std::max(size, (c.p_BS - body.com).norm() + c.radius);
+  if (size > 0) return size;
+  return std::cbrt(body.mass / 1000.0);
+}
+
+std::string Moments(const Eigen::Vector3d& e) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", e(0), e(1), e(2));
+  return buf;
+}
+
+/// The moving bodies (fixed joints merged): a body whose links declare no mass gets 1 g (and a
+/// warning) so that it can move; one whose links declare a total mass of 0 is an error; one
+/// whose inertia is impossible is an error, or with `repair inertia` gets the nearest valid one.
+void ValidateMovingBodies(Builder& b, const UrdfOptions& options) {
+  RobotDescription& robot = b.out;
+  for (size_t i = 0; i < robot.bodies.size(); ++i) {
+    BodyDescription& body = robot.bodies[i];
+    if (body.joint.type == JointType::kWeld) continue;  // Welded to the world: it never moves.
+    const auto at = b.ctx.inertia_at.find(body.name);
+    const SourceLocation where = at != b.ctx.inertia_at.end() ? at->second : b.LinkLoc(body.name);
+    std::string merged;
+    for (const std::string& m : body.merged_links) merged += (merged.empty() ? "" : ", ") + m;
+    const std::string with =
+        merged.empty() ? "" : " (with the links merged into it: " + merged + ")";
+    const std::string moves = body.joint.type == JointType::kFree
+                                  ? "the floating root"
+                                  : "moved by joint '" + body.joint.name + "'";
+    if (!b.with_inertial.count(static_cast<int>(i))) {
       body.mass = kMasslessBodyMass;
       body.inertia = kMasslessBodyInertia * Eigen::Matrix3d::Identity();
       b.out.warnings.push_back(
@@ -479,20 +553,82 @@ void GiveMasslessBodiesMass(Builder& b) {
            "link '" + body.name + "' has no mass; given 1 g so that it can move",
            {},
            LineOf(b.ctx.text, b.LinkLoc(body.name).line)});
+      continue;
     }
+    if (!(body.mass > 0)) {
+      const auto m = b.ctx.mass_at.find(body.name);
+      b.ctx.Error(m != b.ctx.mass_at.end() ? m->second : where,
+                  "link '" + body.name + "' (" + moves + ") has no mass" + with,
+                  "a moving body needs a mass > 0 (massless links must hang on fixed joints)");
+      continue;
+    }
+    const std::string problem = InertiaProblem(body.inertia);
+    if (problem.empty()) continue;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(body.inertia);
+    if (!options.repair_inertia) {
+      b.ctx.Error(where,
+                  "link '" + body.name + "' (" + moves + ") has a physically impossible inertia" +
+                      with + ": principal moments " + Moments(es.eigenvalues()) + " kg*m^2, " +
+                      problem,
+                  "write 'repair inertia' on the scenario's robot line (or --set "
+                  "robot.repair=inertia) to use the nearest valid inertia (docs/robots.md)");
+      continue;
+    }
+    const Eigen::Matrix3d repaired =
+        RepairInertia(body.inertia, body.mass, BodySize(robot, static_cast<int>(i)));
+    InertiaRepair r;
+    r.link = body.name;
+    r.where = where;
+    r.reason = problem;
+    r.before = es.eigenvalues();
+    const Eigen::Matrix3d& V = es.eigenvectors();
+    r.after = (V.transpose() * repaired * V).diagonal();
+    r.max_change = (r.after - r.before).cwiseAbs().maxCoeff();
+    body.inertia = repaired;
+    robot.inertia_repairs.push_back(std::move(r));
   }
+  if (!b.ctx.errors.empty()) throw InputError(b.ctx.errors);
 }
 
 }  // namespace
 
-RobotDescription LoadUrdf(const std::string& path) {
+std::string InertiaProblem(const Eigen::Matrix3d& I) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  const Eigen::Vector3d e = es.eigenvalues();  // Ascending.
+  const double scale = e.cwiseAbs().maxCoeff();
+  if (!(scale > 0) || !std::isfinite(scale)) return "the tensor is zero";
+  const double tol = 1e-9 * scale;
+  if (e(0) <= tol) return "it is not positive definite (a principal moment <= 0)";
+  if (e(0) + e(1) < e(2) - tol)
+    return "the triangle inequality fails (the two smaller moments sum below the largest)";
+  return "";
+}
+
+Eigen::Matrix3d RepairInertia(const Eigen::Matrix3d& I, double mass, double size) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  Eigen::Vector3d e = es.eigenvalues();  // Ascending: a <= b <= c.
+  const double floor = 1e-3 * mass * size * size;
+  for (int k = 0; k < 3; ++k) e(k) = std::max(e(k), floor);  // Monotone: still ascending.
+  // Onto a + b = c, with a margin of 1e-9 c so that rounding keeps it valid.
+  const double excess = e(2) - e(0) - e(1) + 1e-9 * e(2);
+  if (excess > 0) {
+    e(0) += excess / 3;
+    e(1) += excess / 3;
+    e(2) -= excess / 3;
+  }
+  const Eigen::Matrix3d& V = es.eigenvectors();
+  const Eigen::Matrix3d out = V * e.asDiagonal() * V.transpose();
+  return (0.5 * (out + out.transpose())).eval();
+}
+
+RobotDescription LoadUrdf(const std::string& path, const UrdfOptions& options) {
   Context ctx;
   ctx.path = path;
   TiXmlDocument doc;
   const TiXmlElement* robot = ParseXml(ctx, doc);
   const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(ctx);
 
-  Builder b{ctx, robot, {}, {}, {}};
+  Builder b{ctx, robot, {}, {}, {}, {}};
   for (const TiXmlElement* l = robot->FirstChildElement("link"); l;
        l = l->NextSiblingElement("link"))
     if (l->Attribute("name")) b.link_xml[l->Attribute("name")] = l;
@@ -502,7 +638,7 @@ RobotDescription LoadUrdf(const std::string& path) {
   b.out.name = model->getName();
   b.out.urdf_path = fs::absolute(path).lexically_normal().string();
   BuildBodies(b, *model);
-  GiveMasslessBodiesMass(b);
+  ValidateMovingBodies(b, options);
   b.out.rotor_inertia_file = ApplyRotorInertiaFile(b.out);
   if (b.out.rotor_inertia_file.empty() && !b.out.JointNames().empty())
     b.out.warnings.push_back({Severity::kNote, SourceLocation{path},

@@ -1,6 +1,7 @@
 // The run loop: integrate between control ticks, record samples, apply the timeline, watch for
 // stop contacts, first contacts and divergence.
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -170,10 +171,13 @@ bool RunLoop::Pass() {
   }
   RestartAtTimelineEvent(t);
   if (t >= next_record_ - kEps) {
+    const double before = WallSeconds();
     Sample(integ_->getState());
+    sample_wall_s_ += WallSeconds() - before;
     next_record_ = static_cast<double>(++record_index_) * sim_.record_period_s;
   }
   RememberStep(integ_->getState());
+  CheckWatchdog(t);
   if (t >= sim_.duration_s - kEps) {
     rec_.complete = true;
     return false;
@@ -195,7 +199,9 @@ bool RunLoop::RunDueTicks(double t) {
   bool modified = false;
   while (t >= next_control_ - kEps) {
     if (hook_) {
+      const double before = WallSeconds();
       Tick(integ_->getState());
+      tick_wall_s_ += WallSeconds() - before;
       modified = true;
     }
     ++rec_.control_ticks;
@@ -242,13 +248,43 @@ void RunLoop::StepToNextRecord(double hard_stop) {
     const std::string why = Diverged(s);
     if (!why.empty()) throw RuntimeFailure(s.getTime(), why);
     CheckStep(s);
+    const double before = WallSeconds();
     while (next_record_ < s.getTime() - kEps) {
       Sample(Interpolated(s, next_record_));
       next_record_ = static_cast<double>(++record_index_) * sim_.record_period_s;
     }
+    sample_wall_s_ += WallSeconds() - before;
+    CheckWatchdog(s.getTime());
     if (s.getTime() < hard_stop - kEps) RememberStep(s);
     if (progress_ && s.getTime() >= next_progress_ - kEps) return;  // Report (and maybe stop).
   }
+}
+
+double RunLoop::WallSeconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+}
+
+void RunLoop::CheckWatchdog(double t) const {
+  if (!(sim_.wall_timeout_s > 0)) return;
+  const double wall = WallSeconds();
+  if (wall <= sim_.wall_timeout_s) return;
+  // Where the time went: the controller's ticks, the recorder's samples, and the rest, which is
+  // the integrator (its steps, with the contact and servo forces they evaluate).
+  const double integrator = std::max(0.0, wall - tick_wall_s_ - sample_wall_s_);
+  const std::pair<const char*, double> parts[] = {{"the integrator", integrator},
+                                                  {"the controller", tick_wall_s_},
+                                                  {"recording", sample_wall_s_}};
+  const auto slowest =
+      *std::max_element(std::begin(parts), std::end(parts),
+                        [](const auto& a, const auto& b) { return a.second < b.second; });
+  char what[320];
+  std::snprintf(what, sizeof what,
+                "watchdog: still running after %.3g s of wall time (the timeout), %.4g s of %.4g s "
+                "simulated; the slowest part was %s (integrator %.3g s in %d steps, "
+                "controller %.3g s, recording %.3g s)",
+                sim_.wall_timeout_s, t, sim_.duration_s, slowest.first, integrator,
+                integ_->getNumStepsTaken(), tick_wall_s_, sample_wall_s_);
+  throw RuntimeFailure(t, what);
 }
 
 void RunLoop::ContactForces(const SimTK::State& s, std::vector<double>& per_body,

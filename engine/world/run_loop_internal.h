@@ -66,6 +66,10 @@ class RunLoop {
   const SimTK::State& Interpolated(const SimTK::State& s, double t);
 
   void Finish();
+  /// Throws RuntimeFailure once the run has taken more wall time than sim_.wall_timeout_s.
+  void CheckWatchdog(double t) const;
+  /// Wall time since the run started [s].
+  double WallSeconds() const;
 
   static constexpr double kEps = 1e-9;  ///< Time comparisons [s].
 
@@ -89,6 +93,9 @@ class RunLoop {
 
   std::vector<SphereContact> found_;  ///< Reused: no allocation per sample.
   std::vector<double> per_body_;      ///< Reused by Sample and Tick.
+
+  // Where the wall time goes, for the watchdog's message [s].
+  double tick_wall_s_ = 0, sample_wall_s_ = 0;
 
   SimTK::State scratch_;  ///< The interpolated state of a sample inside a step.
   double t_prev_ = 0;

@@ -359,6 +359,13 @@ Recording World::Run(ControlHook* hook, const std::function<bool(double)>& progr
 }
 const RobotDescription& World::robot() const { return impl_->robot; }
 const RobotModel& World::model() const { return *impl_->model; }
+std::vector<Gains> World::initial_gains() const {
+  std::vector<Gains> gains(impl_->commands.K.size());
+  for (size_t j = 0; j < gains.size(); ++j)
+    gains[j] = Gains{impl_->commands.K[j], impl_->commands.B[j]};
+  return gains;
+}
+const std::vector<double>& World::joint_armature() const { return impl_->joint_armature; }
 Pose World::initial_base_pose() const {
   return FromTransform(impl_->matter.getMobilizedBody(impl_->mobods.front()).getBodyTransform(impl_->initial_state));
 }

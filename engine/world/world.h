@@ -41,6 +41,12 @@ class World {
   const RobotModel& model() const;
   /// Base pose the spec resolved to (after ground clearance), X_W(root).
   Pose initial_base_pose() const;
+  /// The servo gains the run starts with, per movable joint (RobotModel order): the default
+  /// stiff gains, scaled, with the spec's overrides.
+  std::vector<Gains> initial_gains() const;
+  /// The armature each movable joint is simulated with [kg·m² or kg] (0: none, or ignored by
+  /// a Simbody without ukemi's patch).
+  const std::vector<double>& joint_armature() const;
 
  private:
   struct Impl;

@@ -94,6 +94,9 @@ struct SimulationSettings {
   double friction_transition_velocity = 0.05;  ///< Simbody's v_t [m/s].
   double gravity = 9.81;
   double stop_stiffness = 0;  ///< Joint stop stiffness [N·m/rad]; 0: per-joint default.
+  /// The watchdog: a run still going after this much wall time [s] is ended as a runtime
+  /// failure that names the simulated time reached and where the wall time went. 0: none.
+  double wall_timeout_s = 0;
 };
 
 struct RobotSpec {
@@ -117,6 +120,15 @@ struct RobotSpec {
   /// rotor_inertia.txt.
   std::map<std::string, double> armature;
   std::string imu_frame = "imu";       ///< Named frame of the IMU (falls back to the root body).
+  /// `repair inertia`: impossible inertias of moving bodies get the nearest valid one.
+  bool repair_inertia = false;
+  /// `armature from "FILE.xml"`: an MJCF file of the same robot whose joints' armature is used
+  /// (resolved path; "" for none), and where it is written.
+  std::string armature_file;
+  SourceLocation armature_file_where;
+  /// `fall controller "FILE"`: the fall controller's robot file (resolved path); "": looked up
+  /// from the URDF (FindFallRobotFile).
+  std::string fall_controller_file;
   Material material;                   ///< Of the robot's collision spheres.
 };
 

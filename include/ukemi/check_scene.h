@@ -20,7 +20,11 @@ struct SceneCheck {
 
 /// Loads `path` with `load` and checks it (Check, simulate.h); when it is valid and has `vary`
 /// lines, also its sweep's first and last runs: a value that only fails with the rest of the
-/// scenario (a push starting after the end) shows here, not hours into the sweep. Never throws.
-SceneCheck CheckScene(const std::string& path, const LoadOptions& load, const RunOptions& run = {});
+/// scenario (a push starting after the end) shows here, not hours into the sweep. `strict`
+/// (`ukemi check --strict`): a scene with warnings is invalid input (kInvalidInput), its
+/// messages ending "FILE: error: N warning(s), and --strict makes warnings errors". Never
+/// throws.
+SceneCheck CheckScene(const std::string& path, const LoadOptions& load, const RunOptions& run = {},
+                      bool strict = false);
 
 }  // namespace ukemi

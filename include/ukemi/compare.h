@@ -65,12 +65,14 @@ struct Comparison {
 Comparison Compare(const std::string& scene_path, const CompareOptions& options);
 
 /// The first run's scenario name on a line, then the table of `ukemi compare`: a column per
-/// strategy, rows IMU peak, its z part, knee stop hit, joint limit hits, torque ratio, first
-/// impact, rest time, passed.
+/// strategy, rows fall detected, IMU peak, its z part, knee stop hit, joint limit hits, torque
+/// ratio, excursion, first impact, least singularity angle, rest time, QP solves, QP failures,
+/// passed (docs/cli.md).
 std::string FormatComparison(const Comparison& comparison);
 
 /// Writes OUT/compare.json ({"scenario", "file", "runs": [{"strategy", "out", "passed",
-/// "complete", "metrics"}]}, docs/outputs.md). messages: "error: cannot write compare.json: ...".
+/// "complete", "metrics", "table"}]}, docs/outputs.md). messages: "error: cannot write
+/// compare.json: ...".
 OutputStatus WriteComparisonJson(const Comparison& comparison);
 
 /// Each simulated run's plots into its folder (WritePlots; not when comparison.run_plots: they

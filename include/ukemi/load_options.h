@@ -25,6 +25,15 @@ struct LoadOptions {
   std::vector<std::string> variations;
   /// A scenario whose `vary` lines make more runs than this is invalid (`--max-runs`).
   std::uint64_t max_runs = 1000000;
+  /// The watchdog, `--timeout` [s of wall time per run]: a run still going after it ends as a
+  /// runtime failure (exit code 3) that names the simulated time reached and the slowest part.
+  /// < 0: DefaultTimeout(the run's duration); 0: no watchdog.
+  double timeout_s = -1;
 };
+
+/// The watchdog's default for a run that simulates `duration_s`: 60 s plus 60 s per simulated
+/// second. ukemi's runs take 0.1–3 s of wall time per simulated second on two cores (about 10
+/// under the sanitizers), so a run 60 times slower than that after a minute's grace has stalled.
+inline double DefaultTimeout(double duration_s) { return 60.0 + 60.0 * duration_s; }
 
 }  // namespace ukemi

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/robot/joint_roles.h"
 #include "dsl/scenario.h"
 #include "engine/common/diagnostic.h"
 #include "engine/common/error.h"
@@ -29,6 +30,9 @@ struct RunResult {
   Recording recording;                    ///< The run's time series (empty unless simulated).
   std::optional<RobotDescription> robot;  ///< The loaded robot (set once it loaded).
   std::optional<Scenario> scenario;       ///< The scenario as run (posture resolved).
+  /// The robot's joints by their role in its fall-controller file (plots, the compare table's
+  /// knee); empty (known() false) when the robot has none or it could not be read.
+  JointRoles roles;
 
   bool passed() const { return code == ExitCode::kOk; }
 };

@@ -17,6 +17,7 @@
 #include "ukemi/parallel.h"
 #include "ukemi/plots.h"
 #include "ukemi/prechecks.h"
+#include "ukemi/robot_init.h"
 #include "ukemi/run_observer.h"
 #include "ukemi/run_options.h"
 #include "ukemi/run_result.h"

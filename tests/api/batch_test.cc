@@ -2,6 +2,7 @@
 // code order, output-folder names, shards, merging nothing, the 1-DoF gains, a comparison and a
 // small sweep end to end with an observer that stops them.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -100,7 +101,8 @@ TEST(Sweep, ShardsParse) {
 }
 
 TEST(MergeSweep, NoRunsIsAnErrorNotAThrow) {
-  const fs::path dir = fs::temp_directory_path() / "ukemi_batch_test_empty";
+  const fs::path dir =
+      fs::temp_directory_path() / ("ukemi_batch_test_empty_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const MergeResult merged = MergeSweep({dir.string()}, dir.string(), "imu_peak_mps2");
   EXPECT_EQ(merged.code, ExitCode::kInvalidInput);
@@ -152,7 +154,8 @@ const std::string kPlain = UKEMI_SOURCE_DIR "/tests/sweep/small_push_plain.fall"
 const std::vector<std::string> kShort = {"duration=0.3 s", "push.1.start=0.05 s"};
 
 TEST(Compare, RunsEachStrategyInOrderAndWritesCompareJson) {
-  const fs::path dir = fs::temp_directory_path() / "ukemi_batch_test_compare";
+  const fs::path dir =
+      fs::temp_directory_path() / ("ukemi_batch_test_compare_" + std::to_string(getpid()));
   fs::remove_all(dir);
   Counter counter;
   CompareOptions options;
@@ -182,7 +185,8 @@ TEST(Compare, RunsEachStrategyInOrderAndWritesCompareJson) {
 }
 
 TEST(Sweep, PreparesRunsResumesAndStops) {
-  const fs::path dir = fs::temp_directory_path() / "ukemi_batch_test_sweep";
+  const fs::path dir =
+      fs::temp_directory_path() / ("ukemi_batch_test_sweep_" + std::to_string(getpid()));
   fs::remove_all(dir);
   SweepOptions options;
   options.load.sets = kShort;

@@ -4,7 +4,7 @@ if(TARGET ukemi)
   target_include_directories(ukemi_cli_e2e_tests PRIVATE ${UKEMI_SOURCE_DIR})
   target_compile_definitions(ukemi_cli_e2e_tests PRIVATE
     UKEMI_EXE="$<TARGET_FILE:ukemi>"
-    UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
+    UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}" UKEMI_TEST_SHARED_DIR="${UKEMI_SHARED_DIR}")
   target_link_libraries(ukemi_cli_e2e_tests
     PRIVATE nlohmann_json::nlohmann_json PkgConfig::TINYXML GTest::gtest_main ukemi_warnings)
   add_dependencies(ukemi_cli_e2e_tests ukemi)
@@ -21,7 +21,7 @@ if(TARGET ukemi)
     UKEMI_EXE="$<TARGET_FILE:ukemi>"
     UKEMI_TEST_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
   target_link_libraries(ukemi_plots_cli_tests
-    PRIVATE ukemi_plot ukemi_report ukemi_expect ZLIB::ZLIB GTest::gtest_main
+    PRIVATE ukemi_plot ukemi_report ukemi_expect ZLIB::ZLIB GTest::gtest_main nlohmann_json::nlohmann_json
       ukemi_warnings)
   add_dependencies(ukemi_plots_cli_tests ukemi)
   gtest_discover_tests(ukemi_plots_cli_tests DISCOVERY_TIMEOUT 60

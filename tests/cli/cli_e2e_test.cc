@@ -68,6 +68,68 @@ class CliTest : public ::testing::Test {
   fs::path dir_;
 };
 
+TEST_F(CliTest, CheckTalosAsPublishedPrintsWhereItsArmatureComesFrom) {
+  // Refused before: six link errors (four 0 kg frames, two gripper parts on fixed joints).
+  const Result r = Ukemi({"check", Scene("talos_stand.fall")});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  // The one warning, at the robot line of the file robot init drafted: the grippers' joints
+  // have no rotor_params (check's light-link rule).
+  EXPECT_EQ(r.err.rfind(std::string(UKEMI_TEST_SOURCE_DIR) +
+                            "/robots/talos_reduced/robot.fall:3:7: warning: 2 light links have no "
+                            "armature (the mass the joint "
+                            "moves is below 1 % of the robot's 90.3 kg): gripper_left_joint "
+                            "(0.169 kg), gripper_right_joint (0.169 kg)\n",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_EQ(r.out,
+            "ok: " + Scene("talos_stand.fall") +
+                " (Talos standing 5 s, strategy none)\n"
+                "  armature: 30 of 32 joints from talos.srdf <rotor_params>; none for 2 of 32: "
+                "gripper_left_joint, gripper_right_joint\n");
+}
+
+TEST_F(CliTest, RobotInitWritesSevenFilesThatCheckAndPrintsItsGuesses) {
+  const fs::path out = dir_ / "talos";
+  const std::string urdf = std::string(UKEMI_TEST_SHARED_DIR) +
+                           "/robots/example-robot-data/robots/talos_data/robots/talos_reduced.urdf";
+  const Result r = Ukemi({"robot", "init", urdf, "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("note: left elbow arm_left_4_joint: straight at q = -0.187 rad, flexes "
+                       "toward q -"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("note: servo gains: 32 joints;"), std::string::npos) << r.out;
+  for (const char* f : {"fall_controller.txt", "standing.txt", "robot.fall", "stand.fall",
+                        "front_fall.fall", "back_fall.fall", "side_fall.fall"}) {
+    EXPECT_NE(r.out.find("wrote " + (out / f).string() + "\n"), std::string::npos) << f;
+    if (std::string(f).ends_with(".fall") && std::string(f) != "robot.fall") {
+      const Result check = Ukemi({"check", (out / f).string(), "--quiet"});
+      EXPECT_EQ(check.code, 0) << f << "\n" << check.err;
+    }
+  }
+  // A second time: the files are there, nothing is written (2), unless --force.
+  const Result again = Ukemi({"robot", "init", urdf, "--out", out.string()});
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("ukemi robot init: error: these files exist and were left as they "
+                           "are (--force replaces them):"),
+            std::string::npos)
+      << again.err;
+  EXPECT_EQ(Ukemi({"robot", "init", urdf, "--out", out.string(), "--force"}).code, 0);
+}
+
+TEST_F(CliTest, RobotInitUsageErrors) {
+  const Result repair = Ukemi({"robot", "init", "x.urdf", "--repair", "mass"});
+  EXPECT_EQ(repair.code, 2);
+  EXPECT_NE(repair.err.find("ukemi: error: --repair expects 'inertia', got 'mass'\n"),
+            std::string::npos)
+      << repair.err;
+  const Result missing = Ukemi({"robot", "init", (dir_ / "none.urdf").string()});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find((dir_ / "none.urdf").string()), std::string::npos) << missing.err;
+  EXPECT_EQ(Ukemi({"robot"}).code, 2);
+}
+
 TEST_F(CliTest, RunDropWritesTheThreeFilesAndExitsZero) {
   const fs::path out = dir_ / "drop";
   const Result r = Ukemi({"run", Scene("drop_1m.fall"), "--quiet", "--out", out.string()});
@@ -79,8 +141,14 @@ TEST_F(CliTest, RunDropWritesTheThreeFilesAndExitsZero) {
   std::vector<std::string> keys;
   for (auto it = summary.begin(); it != summary.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "file", "strategy", "passed", "complete",
-                                            "sim_time_s", "wall_time_s", "expectations",
-                                            "metrics", "controller_events"}));
+                                            "sim_time_s", "wall_time_s", "expectations", "metrics",
+                                            "controller_events", "robot"}));
+  // hrp4like's armature: every joint from its rotor_inertia.txt.
+  ASSERT_EQ(summary["robot"]["armature"].size(), 30u);
+  for (const auto& a : summary["robot"]["armature"])
+    EXPECT_TRUE(a["source"].get<std::string>().ends_with("robots/hrp4like/rotor_inertia.txt")) << a;
+  EXPECT_TRUE(summary["robot"]["joints_without_armature"].empty());
+  EXPECT_TRUE(summary["robot"]["inertia_repairs"].empty());
   EXPECT_EQ(summary["passed"], true);
   EXPECT_EQ(summary["complete"], true);
   EXPECT_GT(summary["sim_time_s"].get<double>(), 0.5);
@@ -154,6 +222,22 @@ TEST_F(CliTest, CheckGoodSceneExitsZeroAndBrokenTwo) {
   r = Ukemi({"check", Scene("drop_1m.fall"), scene.string()});
   EXPECT_EQ(r.code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("broken.fall:"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, CheckStrictMakesWarningsExitTwo) {
+  // JVRC-1's thumbs: servo gains a PD sampled at 5 ms cannot hold (docs/cli.md "Warnings").
+  Result r = Ukemi({"check", Scene("jvrc1_front_fall.fall")});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("warning: joint 'L_UTHUMB': its servo gains"), std::string::npos) << r.err;
+  r = Ukemi({"check", "--strict", Scene("jvrc1_front_fall.fall")});
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("error: 2 warnings, and --strict makes warnings errors"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out.find("ok: "), std::string::npos) << r.out;
+  // A scene without warnings passes --strict.
+  r = Ukemi({"check", "--strict", Scene("drop_1m.fall")});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
 }
 
 TEST_F(CliTest, ExternalControllerIsUnknownToTheToolWithAnExactDiagnostic) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "plot/run_plots.h"
+#include "report/compare_report.h"
 #include "report/compare_table.h"
 #include "tests/common/process_output.h"
 #include "tests/common/report_fixtures.h"
@@ -25,9 +27,15 @@ namespace fs = std::filesystem;
 
 using test::ShellQuote;
 
-const std::vector<std::string> kPitchJoints = {
-    "L_HIP_P", "L_KNEE_P", "L_ANKLE_P", "L_SHOULDER_P", "L_ELBOW_P",
-    "R_HIP_P", "R_KNEE_P", "R_ANKLE_P", "R_SHOULDER_P", "R_ELBOW_P"};
+/// hrp4like's joints with a role in its fall_controller.txt (docs/outputs.md "Plotted joints").
+const std::vector<std::string> kRoleJoints = [] {
+  std::vector<std::string> joints;
+  for (const char* side : {"L_", "R_"})
+    for (const char* j : {"HIP_P", "KNEE_P", "ANKLE_P", "ANKLE_R", "SHOULDER_P", "SHOULDER_R",
+                          "SHOULDER_Y", "ELBOW_P", "WRIST_Y", "WRIST_P", "WRIST_R"})
+      joints.push_back(side + std::string(j));
+  return joints;
+}();
 
 class PlotsCliTest : public ::testing::Test {
  protected:
@@ -100,7 +108,7 @@ TEST_F(PlotsCliTest, RunPlotsWritesTheStandardSet) {
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.code << r.out << r.err;
   std::set<std::string> expected = {"plot_imu.png", "plot_com_speed.png", "plot_K.png",
                                     "plot_B.png", "plot_KB.png"};
-  for (const std::string& j : kPitchJoints) {
+  for (const std::string& j : kRoleJoints) {
     expected.insert("plot_q_" + j + ".png");
     expected.insert("plot_tau_" + j + ".png");
   }
@@ -134,8 +142,10 @@ TEST_F(PlotsCliTest, CompareTwoStrategiesWritesTheOverlays) {
     ExpectPng(out / strategy / "plot_q_R_KNEE_P.png");
   }
   ExpectNoTemporaryFiles(out);
-  for (const char* row : {"IMU peak ", "IMU peak z", "knee stop hit", "joint limit hits",
-                          "max torque ratio", "first impact", "rest time", "passed", "plots: "})
+  for (const char* row :
+       {"fall detected", "IMU peak ", "IMU peak z", "knee stop hit", "joint limit hits",
+        "max torque ratio", "first impact", "least singularity angle", "rest time", "QP solves",
+        "QP failures", "passed", "plots: "})
     EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
 }
 
@@ -185,36 +195,88 @@ Recording RecordingWith(const std::vector<std::string>& joints, size_t n = 101) 
   return r;
 }
 
-TEST_F(PlotsCliTest, AdaptiveGetsKBTauOfTheRightLegPitchJointsItHas) {
-  // No R_ANKLE_P: two series per plot; the knee comes from R_KNEE_P.
-  const std::vector<std::string> joints = {"L_KNEE_P", "R_HIP_P", "R_KNEE_P"};
+/// Roles as a fall-controller file would give them (JointRolesOf is tested on the robots).
+JointRoles RolesWith(const std::vector<std::string>& plotted, const std::string& right_knee,
+                     const std::vector<std::string>& leg) {
+  JointRoles roles;
+  roles.file = "fall_controller.txt";
+  roles.plotted = plotted;
+  roles.knee[1] = right_knee;
+  roles.leg = leg;
+  return roles;
+}
+
+TEST_F(PlotsCliTest, AdaptiveGetsKBTauOfTheRightLegOfItsRoles) {
+  // Names that say nothing: the roles alone pick the knee and the leg.
+  const std::vector<std::string> joints = {"a", "b", "c", "d"};
   const Recording stiff = RecordingWith(joints), adaptive = RecordingWith(joints);
   const RobotDescription robot = RobotWith(joints);
-  EXPECT_EQ(KneeJoint(stiff), std::optional<size_t>(2));
+  const JointRoles roles = RolesWith({"b", "c"}, "c", {"b", "c"});
+  EXPECT_EQ(KneeJoint(stiff, roles), std::optional<size_t>(2));
+  EXPECT_EQ(PlottedJoints(stiff, roles), (std::vector<size_t>{1, 2}));
   const std::vector<std::string> files = WriteComparePlots(
-      dir_.string(), {{"stiff", &stiff, &robot}, {"adaptive", &adaptive, &robot}});
+      dir_.string(), {{"stiff", &stiff, &robot, &roles}, {"adaptive", &adaptive, &robot, &roles}});
   EXPECT_EQ(files,
             (std::vector<std::string>{"plot_knee.png", "plot_imu_z.png", "plot_adaptive_K.png",
                                       "plot_adaptive_B.png", "plot_adaptive_tau.png"}));
   for (const std::string& f : files) ExpectPng(dir_ / f);
   ExpectNoTemporaryFiles(dir_);
+  const std::vector<std::string> run = WriteRunPlots(dir_.string(), stiff, robot, roles);
+  EXPECT_EQ(run, (std::vector<std::string>{"plot_imu.png", "plot_com_speed.png", "plot_q_b.png",
+                                           "plot_tau_b.png", "plot_q_c.png", "plot_tau_c.png",
+                                           "plot_K.png", "plot_B.png", "plot_KB.png"}));
 }
 
-TEST_F(PlotsCliTest, RobotWithoutKneeOrPitchNamesStillGetsPlots) {
-  const std::vector<std::string> joints = {"joint1", "joint2"};
+TEST_F(PlotsCliTest, NamesAloneGiveNoRole) {
+  // The old rule read roles from names (R_KNEE_P, *HIP_P*): without roles, none is guessed.
+  const std::vector<std::string> joints = {"R_HIP_P", "R_KNEE_P", "R_ANKLE_P"};
   const Recording rec = RecordingWith(joints);
+  EXPECT_FALSE(KneeJoint(rec, JointRoles{}).has_value());
+  EXPECT_FALSE(KneeStopOf(rec, JointRoles{}).knee);
+}
+
+TEST_F(PlotsCliTest, WithoutRolesTheJointsThatMovedMostArePlotted) {
+  // 14 joints, joint j swinging by j * 0.01 rad except joint 3, which does not move: the 12
+  // that moved most are all but joints 0 and 3, in recording order.
+  std::vector<std::string> joints;
+  for (int j = 0; j < 14; ++j) joints.push_back("j" + std::to_string(j));
+  Recording rec = RecordingWith(joints);
+  const size_t nj = joints.size();
+  for (size_t s = 0; s < rec.num_samples(); ++s)
+    for (size_t j = 0; j < nj; ++j)
+      rec.q[s * nj + j] = j == 3 ? 0.0 : 0.01 * static_cast<double>(j) * std::sin(0.1 * s);
+  std::vector<size_t> expected;
+  for (size_t j = 0; j < nj; ++j)
+    if (j != 0 && j != 3) expected.push_back(j);
+  EXPECT_EQ(PlottedJoints(rec, JointRoles{}), expected);
+  EXPECT_EQ(LargestExcursionJoints(rec, 2), (std::vector<size_t>{12, 13}));
+  // A sample that is not a number is no position: joint "held" (nan, then 0.5 throughout)
+  // has not moved; joint "swing" has, by 0.2 rad.
+  Recording two = RecordingWith({"held", "swing"});
+  for (size_t k = 0; k < two.num_samples(); ++k) {
+    two.q[2 * k] = k == 0 ? std::nan("") : 0.5;
+    two.q[2 * k + 1] = k % 2 ? 0.1 : -0.1;
+  }
+  EXPECT_EQ(LargestExcursionJoints(two, 1), (std::vector<size_t>{1}));
+}
+
+TEST_F(PlotsCliTest, RobotWithoutRolesStillGetsPlots) {
+  const std::vector<std::string> joints = {"joint1", "joint2"};
+  Recording rec = RecordingWith(joints);
+  for (size_t s = 0; s < rec.num_samples(); ++s) rec.q[s * 2 + 1] = 0.001 * static_cast<double>(s);
   const RobotDescription robot = RobotWith(joints);
-  EXPECT_FALSE(KneeJoint(rec).has_value());
-  // No pitch-joint name: every joint is plotted.
-  EXPECT_EQ(PlottedJoints(rec), (std::vector<size_t>{0, 1}));
-  const std::vector<std::string> run = WriteRunPlots(dir_.string(), rec, robot);
+  EXPECT_FALSE(KneeJoint(rec, JointRoles{}).has_value());
+  // Two joints: both are plotted.
+  EXPECT_EQ(PlottedJoints(rec, JointRoles{}), (std::vector<size_t>{0, 1}));
+  const std::vector<std::string> run = WriteRunPlots(dir_.string(), rec, robot, JointRoles{});
   EXPECT_EQ(run, (std::vector<std::string>{"plot_imu.png", "plot_com_speed.png",
                                            "plot_q_joint1.png", "plot_tau_joint1.png",
                                            "plot_q_joint2.png", "plot_tau_joint2.png", "plot_K.png",
                                            "plot_B.png", "plot_KB.png"}));
-  EXPECT_EQ(WriteComparePlots(dir_.string(), {{"zero", &rec, &robot}}),
-            (std::vector<std::string>{"plot_imu_z.png"}));
-  EXPECT_EQ(KneeStopOf(rec).knee, false);
+  // No knee known: the joint that moved most (joint2) stands in for the knee plot.
+  EXPECT_EQ(WriteComparePlots(dir_.string(), {{"zero", &rec, &robot, nullptr}}),
+            (std::vector<std::string>{"plot_knee.png", "plot_imu_z.png"}));
+  EXPECT_EQ(KneeStopOf(rec, JointRoles{}).knee, false);
 }
 
 TEST_F(PlotsCliTest, PreviewSeriesGetTheMomentumAndGravityPlots) {
@@ -234,7 +296,7 @@ TEST_F(PlotsCliTest, PreviewSeriesGetTheMomentumAndGravityPlots) {
     for (size_t k = 0; k < log.series_names.size(); ++k)
       log.values.push_back(tick < 10 ? std::nan("") : 10.0 - 0.1 * tick + static_cast<double>(k));
   }
-  const std::vector<std::string> run = WriteRunPlots(dir_.string(), rec, robot);
+  const std::vector<std::string> run = WriteRunPlots(dir_.string(), rec, robot, JointRoles{});
   const std::vector<std::string> preview(run.end() - 6, run.end());
   EXPECT_EQ(preview, (std::vector<std::string>{"plot_momentum_x.png", "plot_momentum_y.png",
                                                "plot_momentum_z.png", "plot_gravity_x.png",
@@ -243,24 +305,81 @@ TEST_F(PlotsCliTest, PreviewSeriesGetTheMomentumAndGravityPlots) {
   ExpectNoTemporaryFiles(dir_);
 }
 
-TEST(CompareTable, KneeStopHitIsTheFirstStopOfAKneeJoint) {
-  Recording rec = RecordingWith({"R_HIP_P", "R_KNEE_P", "L_KNEE_P"});
-  EXPECT_TRUE(KneeStopOf(rec).knee);
-  EXPECT_FALSE(KneeStopOf(rec).hit.has_value());
-  rec.stop_hits = {{"R_HIP_P", 0.40, 0.01, false},
-                   {"L_KNEE_P", 0.52, 0.01, true},
-                   {"R_KNEE_P", 0.48, 0.02, true}};
-  const KneeStop k = KneeStopOf(rec);
+/// The cells of the table's row `label` (cells are separated by two or more blanks).
+std::vector<std::string> Row(const std::string& table, const std::string& label) {
+  std::stringstream in(table);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    size_t i = line.find_first_not_of(' ');
+    while (i != std::string::npos && i < line.size()) {
+      size_t end = line.find("  ", i);
+      cells.push_back(line.substr(i, end == std::string::npos ? end : end - i));
+      i = end == std::string::npos ? end : line.find_first_not_of(' ', end);
+    }
+    if (!cells.empty() && cells.front() == label) return {cells.begin() + 1, cells.end()};
+  }
+  return {};
+}
+
+TEST(CompareTable, KneeStopHitIsTheFirstStopOfAKneeOfTheRoles) {
+  Recording rec = RecordingWith({"hip", "kr", "kl"});
+  JointRoles roles = RolesWith({"hip", "kr", "kl"}, "kr", {"hip", "kr"});
+  roles.knee[0] = "kl";
+  EXPECT_TRUE(KneeStopOf(rec, roles).knee);
+  EXPECT_FALSE(KneeStopOf(rec, roles).hit.has_value());
+  rec.stop_hits = {{"hip", 0.40, 0.01, false}, {"kl", 0.52, 0.01, true}, {"kr", 0.48, 0.02, true}};
+  const KneeStop k = KneeStopOf(rec, roles);
   ASSERT_TRUE(k.hit.has_value());
-  EXPECT_EQ(k.hit->joint, "R_KNEE_P");
+  EXPECT_EQ(k.hit->joint, "kr");
   EXPECT_DOUBLE_EQ(k.hit->time_s, 0.48);
 
   CompareEntry a{testing::MakeReport(), "out/zero"}, b{testing::MakeReport(), "out/stiff"};
   a.report.strategy = "zero";
   b.report.strategy = "stiff";
   const std::string table = FormatStrategyTable({a, b}, {k, KneeStop{true, std::nullopt}});
-  EXPECT_NE(table.find("knee stop hit     yes at 0.48 s  no\n"), std::string::npos) << table;
+  EXPECT_EQ(Row(table, "knee stop hit"), (std::vector<std::string>{"yes at 0.48 s", "no"}))
+      << table;
   EXPECT_NE(table.find("IMU peak z"), std::string::npos) << table;
+}
+
+TEST(CompareTable, NewRowsInTheTableAndInCompareJson) {
+  CompareEntry a{testing::MakeReport(), "out/none"}, b{testing::MakeReport(), "out/stiff"};
+  a.report.strategy = "none";
+  b.report.strategy = "stiff";
+  Metrics& m = b.report.metrics;
+  m.fall_detected_s = 0.565;
+  m.min_singularity_angle_deg = 12.5;
+  m.qp_backend = "goldfarb_idnani";
+  m.qp_solves = 321;
+  m.qp_failures = 4;
+  a.report.metrics.fall_detected_s.reset();
+  a.report.metrics.min_singularity_angle_deg.reset();
+  a.report.metrics.qp_backend.clear();
+  a.report.metrics.qp_solves = a.report.metrics.qp_failures = 0;
+  const std::string table = FormatStrategyTable({a, b}, {});
+  using Cells = std::vector<std::string>;
+  EXPECT_EQ(Row(table, "fall detected"), (Cells{"no", "yes at 0.565 s"})) << table;
+  EXPECT_EQ(Row(table, "least singularity angle"), (Cells{"-", "12.5 deg"})) << table;
+  EXPECT_EQ(Row(table, "QP solves"), (Cells{"-", "321"})) << table;
+  EXPECT_EQ(Row(table, "QP failures"), (Cells{"-", "4"})) << table;
+  const nlohmann::ordered_json j = CompareJson({a, b}, {KneeStop{}, KneeStop{true, std::nullopt}});
+  ASSERT_EQ(j["runs"].size(), 2u);
+  const nlohmann::ordered_json& t = j["runs"][1]["table"];
+  EXPECT_EQ(t["fall detected"], "yes at 0.565 s");
+  EXPECT_EQ(t["least singularity angle"], "12.5 deg");
+  EXPECT_EQ(t["QP solves"], "321");
+  EXPECT_EQ(t["QP failures"], "4");
+  EXPECT_EQ(t["knee stop hit"], "no");
+  EXPECT_EQ(j["runs"][0]["table"]["knee stop hit"], "-");
+  EXPECT_EQ(j["runs"][0]["table"]["fall detected"], "no");
+  // The table's rows in its order.
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : t.items()) keys.push_back(key);
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"fall detected", "IMU peak", "IMU peak z", "knee stop hit",
+                                      "joint limit hits", "max torque ratio", "max excursion",
+                                      "first impact", "least singularity angle", "rest time",
+                                      "QP solves", "QP failures", "passed"}));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ add_executable(dsl_tests
   overrides_test.cc
   robustness_test.cc
   robot_names_test.cc
+  published_robot_test.cc
   scenes_test.cc
   set_diagnostics_test.cc
   statements_test.cc

@@ -2,6 +2,7 @@
 // Helpers for the scenario-language tests: parse text with the repo's search folders, get the
 // formatted diagnostics, make temporary scenario files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -55,7 +56,8 @@ class TempDir {
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::temp_directory_path() /
-            ("ukemi_dsl_" + std::string(info->test_suite_name()) + "_" + info->name());
+            ("ukemi_dsl_" + std::to_string(getpid()) + "_" + std::string(info->test_suite_name()) +
+             "_" + info->name());
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -1,6 +1,7 @@
 add_executable(engine_tests
   diagnostic_test.cc
   urdf_loader_test.cc
+  published_robot_test.cc
   contact_spheres_test.cc
   contact_test.cc
   world_test.cc

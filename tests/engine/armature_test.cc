@@ -2,6 +2,7 @@
 // mass matrix the controller sees, free-flight momentum, the robots' actuator files, and no
 // servo chatter in free fall.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -123,7 +124,9 @@ TEST(Armature, RobotsTakeTheirActuatorFiles) {
   // A robot with joints and no file: armature 0 and a note (no note for a jointless ball).
   const RobotDescription ball = LoadUrdf(test::BallUrdf());
   EXPECT_TRUE(ball.warnings.empty());
-  const std::filesystem::path bare_dir = std::filesystem::temp_directory_path() / "ukemi_tests" / "no_actuators";
+  const std::filesystem::path bare_dir = std::filesystem::temp_directory_path() /
+                                         ("ukemi_tests_" + std::to_string(getpid())) /
+                                         "no_actuators";
   std::filesystem::create_directories(bare_dir);
   std::filesystem::copy_file(PendulumUrdf(), bare_dir / "robot.urdf",
                              std::filesystem::copy_options::overwrite_existing);
@@ -138,7 +141,8 @@ TEST(Armature, RobotsTakeTheirActuatorFiles) {
 
 /// The pendulum's URDF in a folder of its own with `rotor_inertia` beside it; returns the URDF.
 std::string PendulumWithActuatorFile(const std::string& folder, const std::string& rotor_inertia) {
-  const auto dir = std::filesystem::temp_directory_path() / "ukemi_tests" / folder;
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("ukemi_tests_" + std::to_string(getpid())) / folder;
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(PendulumUrdf(), dir / "robot.urdf",
                              std::filesystem::copy_options::overwrite_existing);

@@ -1,9 +1,11 @@
+#include "engine/robot/urdf_loader.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "engine/common/error.h"
-#include "engine/robot/urdf_loader.h"
 #include "tests/common/test_paths.h"
 
 namespace ukemi {
@@ -105,12 +107,144 @@ TEST(UrdfLoader, NonPositiveMass) {
             "  hint: masses must be > 0; remove <inertial> for a massless frame\n");
 }
 
+const char* kImpossible =
+    "<robot name=\"m\">\n  <link name=\"a\">\n    <inertial>\n"
+    "      <mass value=\"1\"/>\n"
+    "      <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/>\n"
+    "    </inertial>\n  </link>\n</robot>\n";
+
 TEST(UrdfLoader, ImpossibleInertia) {
-  const std::string e = ErrorOf("inertia.urdf", "<robot name=\"m\">\n  <link name=\"a\">\n    <inertial>\n"
-                                "      <mass value=\"1\"/>\n"
-                                "      <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/>\n"
-                                "    </inertial>\n  </link>\n</robot>\n");
-  EXPECT_EQ(e.substr(0, e.find('\n')), "inertia.urdf:5:7: error: link 'a' has a physically impossible inertia");
+  // 'a' is the floating root: a moving body. The error names the clause that repairs it.
+  EXPECT_EQ(ErrorOf("inertia.urdf", kImpossible),
+            "inertia.urdf:5:7: error: link 'a' (the floating root) has a physically impossible "
+            "inertia: principal moments (1, 1, 5) kg*m^2, the triangle inequality fails (the two "
+            "smaller moments sum below the largest)\n"
+            "        <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/>\n"
+            "        ^\n"
+            "  hint: write 'repair inertia' on the scenario's robot line (or --set "
+            "robot.repair=inertia) to use the nearest valid inertia (docs/robots.md)\n");
+}
+
+TEST(UrdfLoader, RepairInertiaProjectsOntoTheTriangleInequality) {
+  const std::string path = test::WriteTempFile("repair.urdf", kImpossible);
+  UrdfOptions options;
+  options.repair_inertia = true;
+  const RobotDescription r = LoadUrdf(path, options);
+  ASSERT_EQ(r.inertia_repairs.size(), 1u);
+  const InertiaRepair& fix = r.inertia_repairs[0];
+  EXPECT_EQ(fix.link, "a");
+  EXPECT_EQ(fix.where.line, 5);
+  EXPECT_NEAR(fix.before(2), 5, 1e-12);
+  // (1, 1, 5): excess 3, each moment moved by 1 (a + b = c, plus the 1e-9 c margin).
+  EXPECT_NEAR(fix.after(0), 2, 1e-8);
+  EXPECT_NEAR(fix.after(1), 2, 1e-8);
+  EXPECT_NEAR(fix.after(2), 4, 1e-8);
+  EXPECT_NEAR(fix.max_change, 1, 1e-8);
+  EXPECT_EQ(InertiaProblem(r.bodies[0].inertia), "");
+  EXPECT_NEAR(r.bodies[0].inertia.trace(), 8, 1e-8);
+}
+
+TEST(UrdfLoader, RepairInertiaGivesAZeroTensorTheFloor) {
+  EXPECT_EQ(InertiaProblem(Eigen::Matrix3d::Zero()), "the tensor is zero");
+  // floor = 1e-3 * m * size^2 = 1e-3 * 2 * 0.5^2 on every axis.
+  const Eigen::Matrix3d I = RepairInertia(Eigen::Matrix3d::Zero(), 2.0, 0.5);
+  EXPECT_TRUE(I.isApprox(5e-4 * Eigen::Matrix3d::Identity(), 1e-12)) << I;
+  // Negative moment: raised to the floor, the others kept.
+  Eigen::Matrix3d N = Eigen::Vector3d(-1e-3, 1.0, 1.0).asDiagonal();
+  EXPECT_NE(InertiaProblem(N), "");
+  const Eigen::Matrix3d fixed = RepairInertia(N, 1.0, 1.0);
+  EXPECT_NEAR(fixed(0, 0), 1e-3, 1e-12);
+  EXPECT_NEAR(fixed(1, 1), 1.0, 1e-12);
+  EXPECT_EQ(InertiaProblem(fixed), "");
+}
+
+TEST(UrdfLoader, ZeroInertiaOfAMovingBodyIsAnError) {
+  const std::string e =
+      ErrorOf("zero.urdf",
+              std::string(kLinkHead) +
+                  "  <link name=\"b\"><inertial><mass value=\"1\"/><inertia ixx=\"0\" ixy=\"0\" "
+                  "ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>\n"
+                  "  <joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child "
+                  "link=\"b\"/></joint>\n"
+                  "</robot>\n");
+  EXPECT_EQ(e.substr(0, e.find('\n')),
+            "zero.urdf:6:45: error: link 'b' (moved by joint 'j') has a physically impossible "
+            "inertia: principal moments (0, 0, 0) kg*m^2, the tensor is zero");
+}
+
+TEST(UrdfLoader, MasslessMovingBodyIsAnError) {
+  const std::string e =
+      ErrorOf("massless.urdf",
+              std::string(kLinkHead) +
+                  "  <link name=\"b\"><inertial><mass value=\"0\"/><inertia ixx=\"0\" ixy=\"0\" "
+                  "ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>\n"
+                  "  <joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child "
+                  "link=\"b\"/></joint>\n"
+                  "</robot>\n");
+  EXPECT_EQ(e.substr(0, e.find('\n')),
+            "massless.urdf:6:41: error: link 'b' (moved by joint 'j') has no mass");
+}
+
+TEST(UrdfLoader, MasslessAndUnbalancedLinksOnFixedJointsAreValid) {
+  // A 0 kg frame and a part violating the triangle inequality, both on fixed joints: merged into
+  // 'base', whose inertia is valid. Both were errors at the link before.
+  const std::string path = test::WriteTempFile(
+      "fixed_parts.urdf",
+      std::string(kLinkHead) +
+          "  <link name=\"frame\"><inertial><mass value=\"0.0\"/><inertia ixx=\"0\" ixy=\"0\" "
+          "ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>\n"
+          "  <joint name=\"f\" type=\"fixed\"><parent link=\"base\"/><child "
+          "link=\"frame\"/></joint>\n"
+          "  <link name=\"part\"><inertial><mass value=\"0.1\"/><inertia ixx=\"1e-5\" ixy=\"0\" "
+          "ixz=\"0\" iyy=\"1e-5\" iyz=\"0\" izz=\"5e-5\"/></inertial></link>\n"
+          "  <joint name=\"p\" type=\"fixed\"><parent link=\"base\"/><child "
+          "link=\"part\"/></joint>\n"
+          "</robot>\n");
+  const RobotDescription r = LoadUrdf(path);
+  ASSERT_EQ(r.bodies.size(), 1u);
+  EXPECT_EQ(r.bodies[0].merged_links, (std::vector<std::string>{"frame", "part"}));
+  EXPECT_NEAR(r.bodies[0].mass, 1.1, 1e-12);
+  EXPECT_EQ(InertiaProblem(r.bodies[0].inertia), "");
+  EXPECT_TRUE(r.inertia_repairs.empty());
+}
+
+TEST(UrdfLoader, TalosLoadsAsPublished) {
+  // Four 0 kg frames (rgbd_*) and two gripper links that fail the triangle inequality hang on
+  // fixed joints: `ukemi check` refused the robot with six errors before.
+  const RobotDescription r = LoadUrdf(test::SharedDir() +
+                                      "/robots/example-robot-data/robots/talos_data/robots/"
+                                      "talos_reduced.urdf");
+  EXPECT_EQ(r.name, "talos");
+  EXPECT_FALSE(r.fixed_base);
+  EXPECT_TRUE(r.inertia_repairs.empty());
+  for (const char* link :
+       {"rgbd_depth_frame", "rgbd_rgb_frame", "rgbd_depth_optical_frame", "rgbd_rgb_optical_frame",
+        "gripper_left_motor_single_link", "gripper_right_motor_single_link"}) {
+    const int b = r.FindBody(link);
+    ASSERT_GE(b, 0) << link;
+    EXPECT_NE(r.bodies[static_cast<size_t>(b)].name, link) << link << " is merged";
+  }
+  for (const BodyDescription& b : r.bodies) {
+    EXPECT_GT(b.mass, 0) << b.name;
+    EXPECT_EQ(InertiaProblem(b.inertia), "") << b.name;
+  }
+  EXPECT_GE(r.FindJoint("leg_left_4_joint"), 0);
+  EXPECT_GE(r.FindJoint("gripper_left_joint"), 0);
+}
+
+TEST(UrdfLoader, RepairInertiaLeavesValidRobotsAlone) {
+  UrdfOptions repair;
+  repair.repair_inertia = true;
+  for (const std::string& urdf :
+       {test::Hrp4likeUrdf(), test::Jvrc1Urdf(),
+        test::SharedDir() +
+            "/robots/example-robot-data/robots/talos_data/robots/talos_reduced.urdf"}) {
+    const RobotDescription plain = LoadUrdf(urdf), repaired = LoadUrdf(urdf, repair);
+    EXPECT_TRUE(repaired.inertia_repairs.empty()) << urdf;
+    ASSERT_EQ(plain.bodies.size(), repaired.bodies.size());
+    for (size_t b = 0; b < plain.bodies.size(); ++b)
+      EXPECT_EQ(plain.bodies[b].inertia, repaired.bodies[b].inertia) << plain.bodies[b].name;
+  }
 }
 
 TEST(UrdfLoader, MissingMesh) {
@@ -118,7 +252,37 @@ TEST(UrdfLoader, MissingMesh) {
                                 "  <link name=\"b\"><visual><geometry><mesh filename=\"package://nowhere/m.stl\"/></geometry></visual></link>\n"
                                 "  <joint name=\"j\" type=\"fixed\"><parent link=\"base\"/><child link=\"b\"/></joint>\n"
                                 "</robot>\n");
-  EXPECT_NE(e.find("mesh.urdf:6:52: error: link 'b': mesh file 'package://nowhere/m.stl' not found"), std::string::npos) << e;
+  EXPECT_NE(e.find("mesh.urdf:6:52: error: package 'nowhere' not found (1 mesh refers to it)"),
+            std::string::npos)
+      << e;
+}
+
+TEST(UrdfLoader, MissingPackageIsOneErrorListingWhereItLooked) {
+  const std::string e = ErrorOf(
+      "packages.urdf",
+      std::string(kLinkHead) +
+          "  <link name=\"b\"><visual><geometry><mesh "
+          "filename=\"package://nowhere/m.stl\"/></geometry></visual>\n"
+          "    <collision><geometry><mesh "
+          "filename=\"package://nowhere/c.stl\"/></geometry></collision></link>\n"
+          "  <link name=\"c\"><visual><geometry><mesh "
+          "filename=\"package://nowhere/n.stl\"/></geometry></visual></link>\n"
+          "  <joint name=\"j\" type=\"fixed\"><parent link=\"base\"/><child link=\"b\"/></joint>\n"
+          "  <joint name=\"k\" type=\"fixed\"><parent link=\"base\"/><child link=\"c\"/></joint>\n"
+          "</robot>\n");
+  // One error for the package, not one per mesh (three before), at its first use.
+  size_t errors = 0;
+  for (size_t at = 0; (at = e.find(": error: ", at)) != std::string::npos; ++at) ++errors;
+  EXPECT_EQ(errors, 1u) << e;
+  EXPECT_EQ(e.substr(0, e.find('\n')),
+            "packages.urdf:6:52: error: package 'nowhere' not found (3 meshes refer to it)");
+  const std::string dir =
+      std::filesystem::path(test::WriteTempFile("x", "")).parent_path().string();
+  EXPECT_NE(e.find("hint: looked for a package.xml with <name>nowhere</name>, a folder named "
+                   "'nowhere' or a subfolder 'nowhere' in: " +
+                   dir + ", "),
+            std::string::npos)
+      << e;
 }
 
 const char* kLinkB =

@@ -1,12 +1,15 @@
 // Whole-robot oracles: standing still, momentum from a push, joint stops, drops of hrp4like and
 // JVRC-1.
+#include "engine/world/world.h"
+
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "engine/model/robot_model.h"
 #include "engine/robot/urdf_loader.h"
-#include "engine/world/world.h"
 #include "tests/common/world_fixtures.h"
 
 namespace ukemi {
@@ -199,6 +202,39 @@ TEST(World, DivergenceStopsTheRunWithTheTimeAndTheCause) {
   EXPECT_LT(rec.t.back(), 0.11);
   for (const auto& c : rec.com) EXPECT_TRUE(c.allFinite());  // No NaN in what was recorded.
 }
+
+}  // namespace
+}  // namespace ukemi
+
+namespace ukemi {
+namespace {
+
+/// A controller that stalls: each tick takes 20 ms of wall time.
+class StallingHook : public ControlHook {
+ public:
+  void Tick(const SensorReadings&, const RobotModel&, ServoCommand&) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+};
+
+TEST(World, WatchdogEndsAStalledRunAndNamesTheSlowestPart) {
+  const RobotDescription robot = LoadUrdf(test::Hrp4likeUrdf());
+  WorldSpec spec = StandingSpec(robot, test::SourceDir() + "/robots/hrp4like/half_sitting.txt");
+  spec.sim.duration_s = 3.0;  // 600 ticks of 20 ms: 12 s of wall time without the watchdog.
+  spec.sim.wall_timeout_s = 0.3;
+  World world(robot, spec);
+  StallingHook stall;
+  const Recording rec = world.Run(&stall);
+  EXPECT_FALSE(rec.complete);
+  EXPECT_NE(rec.failure.find("watchdog: still running after 0.3 s of wall time"), std::string::npos)
+      << rec.failure;
+  EXPECT_NE(rec.failure.find("s simulated; the slowest part was the controller"), std::string::npos)
+      << rec.failure;
+  ASSERT_FALSE(rec.t.empty());
+  EXPECT_LT(rec.t.back(), 1.0);  // Stopped long before the end.
+}
+
+TEST(World, NoWatchdogByDefault) { EXPECT_EQ(WorldSpec{}.sim.wall_timeout_s, 0.0); }
 
 }  // namespace
 }  // namespace ukemi

@@ -3,17 +3,13 @@
 // under it, and every later diagnostic still comes; the numeric flags of every command say
 // what they accept; the URDF errors urdfdom reports without a position get one. Runs the built
 // binary on crafted files and checks stderr exactly and the exit code 2.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include "tests/common/process_output.h"
+#include "tests/faults/fault_fixture.h"
 
 namespace ukemi {
 namespace {
@@ -26,53 +22,14 @@ using test::ReadWholeFile;
 const std::string kScene = UKEMI_TEST_SOURCE_DIR "/scenes/drop_1m.fall";
 const std::string kHelp = "Run with --help for more information.\n";
 
-class DiagnosticsTest : public ::testing::Test {
+class DiagnosticsTest : public test::FaultFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ukemi_diagnostics_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Writes `text` (any bytes) to `name` in the test folder.
-  void Write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
-
-  /// Runs `ukemi ARGS` in the test folder (so that the files' names are printed as given).
-  ProcessResult Ukemi(const std::vector<std::string>& args) const {
-    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      if (chdir(dir_.c_str()) != 0) _exit(126);
-      dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
-      dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
-      std::vector<char*> argv = {const_cast<char*>(UKEMI_EXE)};
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(UKEMI_EXE, argv.data());
-      _exit(127);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ProcessResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadWholeFile(out);
-    r.err = ReadWholeFile(err);
-    return r;
-  }
-
   /// `ukemi ARGS` must fail with exit 2 and exactly `err` on stderr.
   void ExpectInvalid(const std::vector<std::string>& args, const std::string& err) const {
     const ProcessResult r = Ukemi(args);
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_EQ(r.err, err);
   }
-
-  fs::path dir_;
 };
 
 // --- Bytes in the user's files ---------------------------------------------------------------

@@ -25,7 +25,7 @@
 #include <thread>
 #include <vector>
 
-#include "tests/common/process_output.h"
+#include "tests/faults/fault_fixture.h"
 
 namespace ukemi {
 namespace {
@@ -37,18 +37,11 @@ using test::ReadWholeFile;
 const std::string kSweep = UKEMI_TEST_SOURCE_DIR "/tests/sweep/small_push_sweep.fall";
 const std::string kDrop = UKEMI_TEST_SOURCE_DIR "/scenes/drop_1m.fall";
 
-class OutputFaultTest : public ::testing::Test {
+class OutputFaultTest : public test::FaultFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ukemi_outputs_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
   void TearDown() override {
     for (const fs::path& m : mounts_) umount2(m.c_str(), MNT_DETACH);
-    fs::remove_all(dir_);
+    test::FaultFolderTest::TearDown();
   }
 
   /// Mounts a tmpfs with `options` ("size=200k", "ro,size=64k") at dir_/name; false (and the
@@ -71,35 +64,6 @@ class OutputFaultTest : public ::testing::Test {
         << std::strerror(errno);
   }
 
-  /// Starts `ukemi ARGS` with its output to files in the test folder (named by `tag`).
-  pid_t Start(const std::vector<std::string>& args, const std::string& tag = "") const {
-    const std::string out = (dir_ / ("stdout" + tag)).string();
-    const std::string err = (dir_ / ("stderr" + tag)).string();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
-      dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
-      std::vector<char*> argv = {const_cast<char*>(UKEMI_EXE)};
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(UKEMI_EXE, argv.data());
-      _exit(127);
-    }
-    return pid;
-  }
-  static int Wait(pid_t pid) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  /// Runs `ukemi ARGS` to its end.
-  ProcessResult Ukemi(const std::vector<std::string>& args) const {
-    ProcessResult r;
-    r.code = Wait(Start(args));
-    r.out = ReadWholeFile(dir_ / "stdout");
-    r.err = ReadWholeFile(dir_ / "stderr");
-    return r;
-  }
   /// The test sweep shortened to 0.3 s, with `extra` arguments.
   static std::vector<std::string> Sweep(const std::vector<std::string>& extra) {
     std::vector<std::string> args = {"sweep",         kSweep,  "--set",
@@ -116,23 +80,6 @@ class OutputFaultTest : public ::testing::Test {
                          << " s record every 1 ms\nexpect no joint limit hit\n";
     return scene.string();
   }
-  /// Waits until the process catches SIGTERM (its handlers are installed once the scenes are
-  /// loaded; at most 20 s), then lets the simulation start.
-  static void LetItSimulate(pid_t pid) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::istringstream status(ReadWholeFile("/proc/" + std::to_string(pid) + "/status"));
-      std::string line;
-      unsigned long long caught = 0;
-      while (std::getline(status, line))
-        if (line.rfind("SigCgt:", 0) == 0) caught = std::stoull(line.substr(7), nullptr, 16);
-      if (caught & (1ULL << (SIGTERM - 1))) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-  }
-
-  fs::path dir_;
   std::vector<fs::path> mounts_;
 };
 

@@ -4,17 +4,13 @@
 // on a body without collision geometry, an expectation interval past the end, a --snapshot
 // past the end, a map metric that does not exist or is not a number, an empty strategy list,
 // and a joint that starts outside its limits.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include "tests/common/process_output.h"
+#include "tests/faults/fault_fixture.h"
 
 namespace ukemi {
 namespace {
@@ -26,56 +22,14 @@ using test::ReadWholeFile;
 constexpr const char* kStanding =
     "include \"" UKEMI_TEST_SOURCE_DIR "/scenes/common/hrp4like_standing.fall\"\n";
 
-/// `needle` is in `text` (the message names `what`).
-::testing::AssertionResult Has(const std::string& text, const std::string& needle) {
-  if (text.find(needle) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << needle << "' not in:\n" << text;
-}
+using test::Has;
 
-class PrecheckTest : public ::testing::Test {
+class PrecheckTest : public test::FaultFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ukemi_prechecks_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Writes `text` to `name` in the test folder; returns its path.
-  std::string Write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
   /// A hrp4like standing scene of 0.3 s with `body` after the include.
   std::string Scene(const std::string& body) const {
     return Write("s.fall",
                  std::string(kStanding) + "scenario \"precheck\"\nsimulate 0.3 s\n" + body);
-  }
-  /// Runs `ukemi ARGS` in the test folder and waits for it.
-  ProcessResult Ukemi(const std::vector<std::string>& args) const {
-    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      if (chdir(dir_.c_str()) != 0) _exit(126);
-      dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
-      dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
-      std::vector<char*> argv = {const_cast<char*>(UKEMI_EXE)};
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(UKEMI_EXE, argv.data());
-      _exit(127);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ProcessResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadWholeFile(out);
-    r.err = ReadWholeFile(err);
-    return r;
   }
   /// The output folder the commands are pointed at; it must never appear.
   std::string Out() const { return (dir_ / "out").string(); }
@@ -97,8 +51,6 @@ class PrecheckTest : public ::testing::Test {
     EXPECT_FALSE(fs::exists(Out()));
     EXPECT_FALSE(fs::exists(dir_ / "results"));
   }
-
-  fs::path dir_;
 };
 
 // 1. Contacts measured on a body without collision geometry: `check` said ok, and the run

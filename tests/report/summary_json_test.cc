@@ -24,9 +24,10 @@ std::vector<std::string> OrderedKeys(const nlohmann::ordered_json& object) {
   return keys;
 }
 
-const std::vector<std::string> kTopKeys = {"scenario", "file", "strategy", "passed", "complete",
-                                           "sim_time_s", "wall_time_s", "expectations", "metrics",
-                                           "controller_events"};
+const std::vector<std::string> kTopKeys = {
+    "scenario",   "file",        "strategy",     "passed",  "complete",
+    "sim_time_s", "wall_time_s", "expectations", "metrics", "controller_events",
+    "robot"};
 const std::vector<std::string> kExpectationKeys = {"text", "line", "passed",
                                                    "measured", "limit", "unit"};
 const std::vector<std::string> kMetricKeys = {
@@ -42,6 +43,57 @@ TEST(SummaryJsonTest, KeysExactlyAsDesignedAndInOrder) {
   ASSERT_EQ(j["expectations"].size(), 2u);
   for (const auto& e : j["expectations"]) EXPECT_EQ(OrderedKeys(e), kExpectationKeys);
   EXPECT_EQ(OrderedKeys(j["metrics"]), kMetricKeys);
+}
+
+TEST(SummaryJsonTest, RobotSectionSaysWhereEachArmatureCameFrom) {
+  RobotDescription robot;
+  auto joint = [&](const std::string& name, double armature, const std::string& source) {
+    BodyDescription b;
+    b.name = name + "_link";
+    b.parent = robot.bodies.empty() ? -1 : 0;
+    b.joint.name = robot.bodies.empty() ? "root" : name;
+    b.joint.type = robot.bodies.empty() ? JointType::kFree : JointType::kRevolute;
+    b.joint.armature = armature;
+    b.joint.armature_source = source;
+    robot.bodies.push_back(b);
+  };
+  joint("base", 0, "");
+  joint("hip", 0.1, "/r/talos.srdf <rotor_params>");
+  joint("knee", 0.1, "/r/talos.srdf <rotor_params>");
+  joint("wrist", 0.2, "/r/rotor_inertia.txt");
+  joint("grip", 0, "");
+  joint("elbow", 0, "");
+  InertiaRepair fix;
+  fix.link = "hand";
+  fix.reason = "the tensor is zero";
+  fix.after = Eigen::Vector3d(1e-5, 1e-5, 1e-5);
+  fix.max_change = 1e-5;
+  robot.inertia_repairs.push_back(fix);
+  RobotSpec spec;
+  spec.armature["elbow"] = 0.3;  // A `joint elbow armature` line.
+  RunReport report = testing::MakeReport();
+  report.robot = MakeRobotReport(robot, spec);
+  const nlohmann::ordered_json j = SummaryJson(report)["robot"];
+  EXPECT_EQ(OrderedKeys(j),
+            (std::vector<std::string>{"armature", "joints_without_armature", "inertia_repairs"}));
+  ASSERT_EQ(j["armature"].size(), 5u);
+  EXPECT_EQ(j["armature"][0]["joint"], "hip");
+  EXPECT_EQ(j["armature"][0]["source"], "/r/talos.srdf <rotor_params>");
+  EXPECT_DOUBLE_EQ(j["armature"][2]["armature"].get<double>(), 0.2);
+  EXPECT_TRUE(j["armature"][3]["source"].is_null());
+  EXPECT_EQ(j["armature"][4]["source"], "scenario");
+  EXPECT_DOUBLE_EQ(j["armature"][4]["armature"].get<double>(), 0.3);
+  EXPECT_EQ(j["joints_without_armature"], nlohmann::ordered_json::array({"grip"}));
+  ASSERT_EQ(j["inertia_repairs"].size(), 1u);
+  EXPECT_EQ(j["inertia_repairs"][0]["link"], "hand");
+  EXPECT_EQ(j["inertia_repairs"][0]["reason"], "the tensor is zero");
+  EXPECT_EQ(report.robot.ArmatureLine(),
+            "armature: 2 of 5 joints from talos.srdf <rotor_params>, 1 of 5 joints from "
+            "rotor_inertia.txt, 1 of 5 joints from the scenario's joint lines; none for 1 of 5: "
+            "grip");
+  const RobotDescription none;
+  report.robot = MakeRobotReport(none, spec);
+  EXPECT_EQ(report.robot.ArmatureLine(), "armature:");
 }
 
 TEST(SummaryJsonTest, ValuesAndNulls) {

@@ -31,7 +31,8 @@ class SweepTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / "ukemi_sweep_e2e" / info->name();
+    dir_ = fs::path(::testing::TempDir()) / ("ukemi_sweep_e2e_" + std::to_string(getpid())) /
+           info->name();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -179,13 +180,13 @@ TEST_F(SweepTest, MergeRefusesMixedSweepsAndReportsMissingRuns) {
   EXPECT_NE(missing.out.find("sweep 'small push sweep': 1 of 12 runs, 1 passed, 0 failed"),
             std::string::npos)
       << missing.out;
-  EXPECT_NE(missing.err.find("the sweep is incomplete: 11 of 12 runs missing: 1, 2, 3, 4, 5, 6, "
-                             "7, 8, 9, 10, 11"),
+  EXPECT_NE(missing.err.find("the sweep is incomplete: 11 of 12 runs missing: 1 to 11\n"),
             std::string::npos)
       << missing.err;
   const nlohmann::json j = nlohmann::json::parse(ReadWholeFile(dir_ / "a" / "sweep.json"));
   EXPECT_EQ(j["complete"], false);
-  EXPECT_EQ(j["missing"].size(), 11u);
+  EXPECT_EQ(j["missing_runs"], 11);
+  EXPECT_EQ(j["missing"], nlohmann::json::parse("[[1, 11]]"));
 
   // The folder of one sweep does not take the runs of another.
   const Result other =
@@ -199,7 +200,9 @@ TEST_F(SweepTest, CheckPrintsTheRunCountAndVaryOnTheCommandLine) {
   const Result check = Ukemi({"check", kScene, "--set", "duration=0.3s", "--set",
                               "push.1.start=0.05s", "--vary", "ground.friction in {0.6, 0.8}"});
   EXPECT_EQ(check.code, 0) << check.err;
-  EXPECT_EQ(check.out, "ok: " + kScene + " (small push sweep, strategy stiff, 24 runs)\n");
+  EXPECT_EQ(check.out, "ok: " + kScene +
+                           " (small push sweep, strategy stiff, 24 runs)\n"
+                           "  armature: 30 of 30 joints from rotor_inertia.txt\n");
   // The last run's push start (2.95 s) ends after the 3 s simulation: check says so up front.
   const Result late = Ukemi({"check", kScene, "--vary", "push.1.start in {0.5 s, 2.95 s}"});
   EXPECT_EQ(late.code, 2);

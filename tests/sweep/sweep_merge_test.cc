@@ -1,10 +1,12 @@
 // Merging a sweep's run folders (sweep/): collecting shards, refusing mixed sweeps, missing
 // runs, sweep.csv / junit.xml text, push boundaries, and the PNG maps' bytes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "image/png_writer.h"
@@ -23,7 +25,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("ukemi_sweep_" + std::string(info->name()));
+    path_ = fs::temp_directory_path() /
+            ("ukemi_sweep_" + std::to_string(getpid()) + "_" + info->name());
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -64,7 +67,8 @@ TEST(SweepMerge, MissingRunsAreListed) {
   const auto results = CollectSweepResults({tmp.Sub("a")}, error);
   ASSERT_TRUE(results) << error;
   EXPECT_FALSE(results->complete());
-  EXPECT_EQ(results->missing, (std::vector<size_t>{3, 4, 11}));
+  EXPECT_EQ(results->missing, (std::vector<IndexRange>{{3, 4}, {11, 11}}));
+  EXPECT_EQ(results->missing_count, 3u);
 }
 
 TEST(SweepMerge, InterruptedRunsAreNotFinished) {
@@ -78,7 +82,7 @@ TEST(SweepMerge, InterruptedRunsAreNotFinished) {
   WriteRunRecord(tmp.Sub("a/runs/4/run.json"), *record);
   const auto results = CollectSweepResults({tmp.Sub("a")}, error);
   ASSERT_TRUE(results) << error;
-  EXPECT_EQ(results->missing, (std::vector<size_t>{4}));
+  EXPECT_EQ(results->missing, (std::vector<IndexRange>{{4, 4}}));
 }
 
 TEST(SweepMerge, RunFoldersBeingWrittenAreNotRuns) {
@@ -90,7 +94,7 @@ TEST(SweepMerge, RunFoldersBeingWrittenAreNotRuns) {
   std::string error;
   const auto results = CollectSweepResults({tmp.Sub("a")}, error);
   ASSERT_TRUE(results) << error;
-  EXPECT_EQ(results->missing, (std::vector<size_t>{4}));
+  EXPECT_EQ(results->missing, (std::vector<IndexRange>{{4, 4}}));
 }
 
 TEST(SweepMerge, RefusesMixedSweeps) {
@@ -122,6 +126,128 @@ TEST(SweepMerge, MalformedRunRecord) {
   std::string error;
   EXPECT_FALSE(CollectSweepResults({tmp.Sub("a")}, error));
   EXPECT_EQ(error.rfind(tmp.Sub("a/runs/0/run.json") + ": not a run record: ", 0), 0u) << error;
+}
+
+/// Every input is checked: a summary.json that is truncated, of another scenario or run, or
+/// missing, and a run.json in another run's folder, are named, never merged as rows.
+std::string CollectError(const std::string& dir) {
+  std::string error;
+  EXPECT_FALSE(CollectSweepResults({dir}, error));
+  return error;
+}
+
+TEST(SweepMerge, TruncatedSummaryIsNamed) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  const std::string path = tmp.Sub("a/runs/2/summary.json");
+  const std::string text = Read(path);
+  std::ofstream(path, std::ios::trunc) << text.substr(0, text.size() / 2);
+  const std::string error = CollectError(tmp.Sub("a"));
+  EXPECT_EQ(error.rfind(path + ": truncated or not JSON (", 0), 0u) << error;
+}
+
+TEST(SweepMerge, SummaryOfAnotherScenarioIsNamed) {
+  TempDir tmp;
+  SyntheticSweep sweep, other;
+  other.scenario = "other";
+  sweep.WriteAll(tmp.Sub("a"));
+  other.Write(tmp.Sub("b"), 3);
+  fs::copy_file(tmp.Sub("b/runs/3/summary.json"), tmp.Sub("a/runs/3/summary.json"),
+                fs::copy_options::overwrite_existing);
+  EXPECT_EQ(CollectError(tmp.Sub("a")),
+            tmp.Sub("a/runs/3/summary.json") +
+                ": the summary of another scenario ('other'; run.json's is 'synthetic')");
+}
+
+TEST(SweepMerge, SummaryOfAnotherRunIsNamed) {
+  TempDir tmp;
+  const SyntheticSweep sweep;  // Run 0 passes, run 11 fails.
+  sweep.WriteAll(tmp.Sub("a"));
+  fs::copy_file(tmp.Sub("a/runs/11/summary.json"), tmp.Sub("a/runs/0/summary.json"),
+                fs::copy_options::overwrite_existing);
+  EXPECT_EQ(CollectError(tmp.Sub("a")),
+            tmp.Sub("a/runs/0/summary.json") +
+                ": not this run's summary (it says passed: false, run.json true)");
+}
+
+TEST(SweepMerge, ForeignJsonIsNamed) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  std::ofstream(tmp.Sub("a/runs/5/summary.json"), std::ios::trunc) << "[1, 2, 3]\n";
+  EXPECT_EQ(CollectError(tmp.Sub("a")),
+            tmp.Sub("a/runs/5/summary.json") + ": not a run summary (a JSON array)");
+  std::ofstream(tmp.Sub("a/runs/5/summary.json"), std::ios::trunc)
+      << R"({"scenario": "synthetic", "passed": true, "complete": true})";
+  EXPECT_EQ(CollectError(tmp.Sub("a")),
+            tmp.Sub("a/runs/5/summary.json") + ": not a run summary (no \"metrics\" object)");
+}
+
+TEST(SweepMerge, MissingSummaryOfARunWithAVerdictIsNamed) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  fs::remove(tmp.Sub("a/runs/7/summary.json"));
+  EXPECT_EQ(CollectError(tmp.Sub("a")),
+            tmp.Sub("a/runs/7/summary.json") + ": missing (run.json gives the run a verdict)");
+}
+
+TEST(SweepMerge, RunRecordInAnotherRunsFolderIsNamed) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  sweep.WriteAll(tmp.Sub("a"));
+  fs::copy_file(tmp.Sub("a/runs/4/run.json"), tmp.Sub("a/runs/6/run.json"),
+                fs::copy_options::overwrite_existing);
+  EXPECT_EQ(CollectError(tmp.Sub("a")),
+            tmp.Sub("a/runs/6/run.json") + ": the record of run 4, in the folder of run 6");
+}
+
+/// One finished run of a sweep of 10^9: the missing runs are one range, and every file is
+/// small (sweep.json and junit.xml held 10^9 entries before).
+TEST(SweepMerge, SparseOutputsForAHugeSweep) {
+  TempDir tmp;
+  SyntheticSweep sweep;
+  sweep.magnitudes = 333333334;  // × 3 directions: 1000000002 runs.
+  sweep.Write(tmp.Sub("a"), 0);
+  sweep.Write(tmp.Sub("a"), 5);
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  EXPECT_EQ(results->missing, (std::vector<IndexRange>{{1, 4}, {6, sweep.runs() - 1}}));
+  EXPECT_EQ(results->missing_count, sweep.runs() - 2);
+  WriteSweepJson(tmp.Sub("sweep.json"), *results, ComputePushBoundaries(*results));
+  WriteSweepJunit(tmp.Sub("junit.xml"), *results);
+  WriteSweepCsv(tmp.Sub("sweep.csv"), *results);
+  const nlohmann::json j = nlohmann::json::parse(Read(tmp.Sub("sweep.json")));
+  EXPECT_EQ(j["missing"], nlohmann::json::parse("[[1, 4], [6, 1000000001]]"));
+  EXPECT_EQ(j["missing_runs"], 1000000000u);
+  EXPECT_EQ(j["results"].size(), 2u);
+  const std::string xml = Read(tmp.Sub("junit.xml"));
+  EXPECT_NE(xml.find("<testsuites tests=\"4\" failures=\"0\" errors=\"2\">"), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("name=\"runs 6 to 1000000001\">\n      <error message=\"missing: these "
+                     "999999996 runs have no results\"/>"),
+            std::string::npos)
+      << xml;
+  EXPECT_LT(fs::file_size(tmp.Sub("junit.xml")), 2000u);
+}
+
+/// sweep.json is streamed a run at a time in the layout nlohmann's dump(2) gives the whole.
+TEST(SweepMerge, StreamedJsonIsTheWholeDocumentsDump) {
+  TempDir tmp;
+  const SyntheticSweep sweep;
+  for (size_t i : {0, 1, 2, 5, 6}) sweep.Write(tmp.Sub("a"), i);
+  std::string error;
+  const auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  ASSERT_TRUE(results) << error;
+  WriteSweepJson(tmp.Sub("sweep.json"), *results, ComputePushBoundaries(*results));
+  const std::string text = Read(tmp.Sub("sweep.json"));
+  EXPECT_EQ(text, nlohmann::ordered_json::parse(text).dump(2) + "\n");
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["results"].size(), 5u);
+  EXPECT_EQ(j["results"][3]["index"], 5);
+  EXPECT_EQ(j["results"][3]["metrics"]["imu_peak_mps2"], 20);
 }
 
 TEST(SweepMerge, CsvText) {

@@ -114,6 +114,20 @@ TEST_F(Hrp4likeWorld, ReadsTheArmReshapingKeys) {
       fall::ReadFallRobot(test::WriteTempFile("plain_elbows.txt", text), model());
   EXPECT_DOUBLE_EQ(plain.ground_elbow_flexion[0], M_PI / 2);
   EXPECT_DOUBLE_EQ(plain.ground_elbow_flexion[1], M_PI / 2);
+  // Without `flexes` and `straight`: the sign from the limits (0), straight at q = 0.
+  EXPECT_EQ(r.elbow_flexes[0], 0);
+  EXPECT_EQ(r.elbow_straight[0], 0.0);
+  // The clauses in any order, for an elbow bent at q = 0 that flexes toward q < 0.
+  text +=
+      "elbow left L_ELBOW_P straight 1.5 flexes - ground_flexion 1.1\n"
+      "elbow right R_ELBOW_P flexes +\n";
+  const fall::FallRobot clauses =
+      fall::ReadFallRobot(test::WriteTempFile("elbow_clauses.txt", text), model());
+  EXPECT_EQ(clauses.elbow_flexes[0], -1);
+  EXPECT_DOUBLE_EQ(clauses.elbow_straight[0], 1.5);
+  EXPECT_DOUBLE_EQ(clauses.ground_elbow_flexion[0], 1.1);
+  EXPECT_EQ(clauses.elbow_flexes[1], 1);
+  EXPECT_DOUBLE_EQ(clauses.elbow_straight[1], 0.0);
 }
 
 TEST_F(Hrp4likeWorld, RobotFileErrorsPointAtTheText) {
@@ -142,14 +156,22 @@ TEST_F(Hrp4likeWorld, RobotFileErrorsPointAtTheText) {
   }
   const std::pair<const char*, const char*> bad_flexion[] = {
       {"elbow left L_ELBOW_P flexion 1.2\n",
-       ":1:22: error: expected 'ground_flexion' and an angle [rad], or the end of the line"},
+       ":1:22: error: expected 'ground_flexion F', 'flexes +' or 'flexes -', 'straight Q', or the "
+       "end of the line"},
       {"elbow left L_ELBOW_P ground_flexion\n",
        "error: expected the elbow's flexion on the ground [rad]"},
       {"elbow left L_ELBOW_P ground_flexion 2\n",
        ":1:37: error: expected a flexion in (0, pi/2] rad"},
       {"elbow left L_ELBOW_P ground_flexion 0\n",
        ":1:37: error: expected a flexion in (0, pi/2] rad"},
-      {"elbow left L_ELBOW_P ground_flexion 1 more\n", ":1:39: error: unexpected 'more'"}};
+      {"elbow left L_ELBOW_P ground_flexion 1 more\n",
+       ":1:39: error: expected 'ground_flexion F', 'flexes +' or 'flexes -', 'straight Q'"},
+      {"elbow left L_ELBOW_P flexes\n", "error: expected + or -: the sign of q that flexes"},
+      {"elbow left L_ELBOW_P flexes up\n",
+       ":1:29: error: expected + or -: the sign of q that flexes the elbow"},
+      {"elbow left L_ELBOW_P straight\n",
+       "error: expected the joint's q where the arm is straight [rad]"},
+      {"elbow left L_ELBOW_P straight pi\n", ":1:31: error: "}};
   for (const auto& [text, want] : bad_flexion) {
     const std::string file = test::WriteTempFile("bad_flexion.txt", text);
     try {

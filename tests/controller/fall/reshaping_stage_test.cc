@@ -108,6 +108,18 @@ TEST_F(ReshapingStageTest, AFrontFallFacesTheTorsoToItBendsTheKneesAndTargetsThe
   EXPECT_EQ(landings.landings[0].chosen_at_s, 0.1);
 }
 
+// `elbow ... straight Q flexes -` (fall_controller.txt): flexion is counted from the straight
+// arm's q, in the file's direction, not from q = 0 toward the farther limit.
+TEST_F(ReshapingStageTest, ElbowFlexionCountsFromTheStraightArmInTheFilesDirection) {
+  robot_.elbow_straight[0] = -0.3;
+  robot_.elbow_flexes[0] = -1;
+  auto stage = Started(ground_);
+  stage->Update(s_, *model_, Toward(Eigen::Vector3d::UnitX(), 0), {false, false}, log_);
+  EXPECT_NEAR(PostureTarget(*stage, "L_ELBOW_P"), -0.3 - M_PI / 2, 1e-12);
+  // The other elbow keeps the rule of the limits: straight at 0, toward the farther limit.
+  EXPECT_NEAR(PostureTarget(*stage, "R_ELBOW_P"), -M_PI / 2, 1e-12);
+}
+
 TEST_F(ReshapingStageTest, BackAndSideFallsAreTypedOnceAndTheKneesTaskOnlyActsFront) {
   auto back = Started(ground_);
   back->Update(s_, *model_, Toward(-Eigen::Vector3d::UnitX(), M_PI), {false, false}, log_);
