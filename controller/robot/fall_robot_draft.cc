@@ -160,11 +160,19 @@ FallRobotDraft DraftFallRobot(const RobotDescription& robot,
                                            tree.body(hand[k]).name));
     const int shoulder = arm.front();
     d.shoulder[k] = tree.body(shoulder).name;
-    // The elbow: the joint across the arm nearest the middle of its length.
+    // The elbow: the joint across the arm nearest the middle of its length, measured to the
+    // hand's tip (the farthest point of the hand's geometry from the shoulder): with no wrist
+    // joint the hand is welded to the forearm, whose origin is the elbow.
     std::vector<double> s(arm.size(), 0.0);
     for (size_t i = 1; i < arm.size(); ++i)
       s[i] = s[i - 1] + (tree.Origin(arm[i]) - tree.Origin(arm[i - 1])).norm();
-    const double length = s.back();
+    double length = s.back();
+    {
+      Eigen::Vector3d u = tree.Origin(hand[k]) - tree.Origin(shoulder), tip;
+      if (u.norm() > 1e-9 && tree.Extreme(hand[k], u.normalized(), tip))
+        length +=
+            std::max(0.0, (tree.X_WB(hand[k]) * tip - tree.Origin(hand[k])).dot(u.normalized()));
+    }
     const Eigen::Vector3d along = (tree.Origin(hand[k]) - tree.Origin(shoulder)).normalized();
     int elbow = -1;
     double best = std::numeric_limits<double>::infinity();
@@ -206,8 +214,23 @@ FallRobotDraft DraftFallRobot(const RobotDescription& robot,
     // Straight: the elbow's q that puts the wrist farthest from the shoulder, within its limits.
     // Flexion: from straight, the way that moves the hand forward (the upper arm as it is in the
     // posture: hanging, the forearm then swings to the front).
-    const Eigen::Vector3d wrist = tree.Origin(hand[k]), o = tree.Origin(elbow),
-                          a = tree.Axis(elbow);
+    const Eigen::Vector3d o = tree.Origin(elbow), a = tree.Axis(elbow);
+    // The wrist: the hand's origin, or with no wrist joint (the hand welded to the forearm, its
+    // origin the elbow's) the point of the hand's geometry farthest from the elbow.
+    Eigen::Vector3d wrist = tree.Origin(hand[k]);
+    if ((wrist - o).norm() < 0.01) {
+      double farthest_tip = -1;
+      for (int b = hand[k]; b < n; ++b) {
+        if (!tree.IsAncestor(hand[k], b)) continue;
+        for (const CollisionSphere& c : tree.body(b).collisions) {
+          const Eigen::Vector3d p = tree.X_WB(b) * c.p_BS;
+          if ((p - o).norm() + c.radius > farthest_tip) {
+            farthest_tip = (p - o).norm() + c.radius;
+            wrist = p;
+          }
+        }
+      }
+    }
     const JointDescription& ej = tree.body(elbow).joint;
     const auto q0_it = posture.find(ej.name);
     const double q0 = q0_it == posture.end() ? 0.0 : q0_it->second;
@@ -254,7 +277,16 @@ FallRobotDraft DraftFallRobot(const RobotDescription& robot,
           "the {} hand {} has no collision geometry to land on: add a <collision> to it (or to "
           "one of its fingers)",
           kSide[k], tree.body(hand[k]).name));
-    hand_limb.chain = {tree.body(hand[k]).name, tree.body(elbow).name, d.shoulder[k]};
+    // The joints from the hand toward the root: the wrist's (the hand's origin), the elbow,
+    // the shoulder; with no wrist joint the hand is the elbow's body and the chain has two.
+    hand_limb.chain = {tree.body(hand[k]).name};
+    for (const std::string& c : {tree.body(elbow).name, d.shoulder[k]})
+      if (c != hand_limb.chain.back()) hand_limb.chain.push_back(c);
+    if (hand_limb.chain.size() < 3)
+      d.notes.push_back(
+          fmt::format("{} hand {}: no wrist joint, its chain is {} frames (the "
+                      "forearm's and the upper arm's Def. 1 lines)",
+                      kSide[k], tree.body(hand[k]).name, hand_limb.chain.size()));
     hand_limb.comply = {d.elbow[k]};
     if (shoulder_pitch >= 0) hand_limb.comply.push_back(tree.body(shoulder_pitch).joint.name);
     d.limbs.push_back(hand_limb);

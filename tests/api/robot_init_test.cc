@@ -63,6 +63,17 @@ std::string Read(const fs::path& p) {
   return s.str();
 }
 
+/// The base's largest displacement [m] and rotation [deg] from its first sample.
+std::pair<double, double> BaseMotion(const Recording& rec) {
+  double moved = 0, tilted = 0;
+  for (const Pose& X : rec.base) {
+    moved = std::max(moved, (X.p - rec.base.front().p).norm());
+    tilted = std::max(tilted,
+                      Eigen::AngleAxisd(rec.base.front().R.transpose() * X.R).angle() * 180 / M_PI);
+  }
+  return {moved, tilted};
+}
+
 class RobotInitTest : public testing::TestWithParam<Robot> {
  protected:
   void SetUp() override {
@@ -89,12 +100,7 @@ TEST_P(RobotInitTest, Stands5sUnderNone) {
   const RunResult r = Run("stand.fall");
   EXPECT_EQ(r.code, ExitCode::kOk) << r.messages;
   ASSERT_FALSE(r.recording.base.empty());
-  const Pose& first = r.recording.base.front();
-  double moved = 0, tilted = 0;
-  for (const Pose& X : r.recording.base) {
-    moved = std::max(moved, (X.p - first.p).norm());
-    tilted = std::max(tilted, Eigen::AngleAxisd(first.R.transpose() * X.R).angle() * 180 / M_PI);
-  }
+  const auto [moved, tilted] = BaseMotion(r.recording);
   std::cout << GetParam().name << ": base moved " << 1e3 * moved << " mm, tilted " << tilted
             << " deg at most over 5 s\n";
   EXPECT_LT(moved, 0.01);
@@ -123,6 +129,81 @@ TEST_P(RobotInitTest, FallsForwardBackwardSidewaysUnderStiff) {
 
 const auto kName = [](const testing::TestParamInfo<Robot>& i) { return std::string(i.param.name); };
 INSTANTIATE_TEST_SUITE_P(Robots, RobotInitTest, testing::ValuesIn(kRobots), kName);
+
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Two robots this repository has never seen, made from hrp4like's URDF (without its
+// rotor_inertia.txt: no armature at all): one with no wrist joints (the hands welded to the
+// forearms), one whose elbows are bent 90 deg at q = 0 and straight at q = pi/2. The draft finds
+// the elbows and their straight q from the geometry, the posture stands, the front fall is
+// detected and lands on the hands' and knees' chains.
+TEST(RobotInit, RobotsItHasNeverSeen) {
+  const std::string hrp4like = Read(kRobots[0].urdf);
+  std::string no_wrist = hrp4like;
+  for (const char* side : {"L", "R"})
+    for (const char* axis : {"Y", "P", "R"})
+      no_wrist = Replaced(
+          no_wrist,
+          std::string("<joint name=\"") + side + "_WRIST_" + axis + "\" type=\"revolute\">",
+          std::string("<joint name=\"") + side + "_WRIST_" + axis + "\" type=\"fixed\">");
+  std::string bent = hrp4like;
+  for (const std::string side : {"L", "R"})
+    bent = Replaced(bent,
+                    "<child link=\"" + side +
+                        "_forearm\"/>\n    <origin xyz=\"0 0 -0.283\" rpy=\"0 0 0\"/>\n    <axis "
+                        "xyz=\"0 1 0\"/>\n    <limit lower=\"-2.14675498\" upper=\"0.034906585\"",
+                    "<child link=\"" + side +
+                        "_forearm\"/>\n    <origin xyz=\"0 0 -0.283\" rpy=\"0 -1.5707963 0\"/>\n"
+                        "    <axis xyz=\"0 1 0\"/>\n    <limit lower=\"-0.57595865\" "
+                        "upper=\"1.605702912\"");
+  struct Variant {
+    const char* name;
+    std::string urdf;
+    const char* elbow;  ///< The drafted elbow line.
+    size_t hand_chain;
+  };
+  const Variant variants[] = {
+      {"nowrist", no_wrist, "elbow left L_ELBOW_P flexes -\n", 2},
+      {"bent", bent, "elbow left L_ELBOW_P flexes - straight 1.569\n", 3},
+  };
+  for (const Variant& v : variants) {
+    const fs::path dir = FreshDir(v.name);
+    std::ofstream(dir / "robot.urdf") << v.urdf;
+    RobotInitOptions o;
+    o.urdf = (dir / "robot.urdf").string();
+    o.out_dir = (dir / "files").string();
+    const RobotInitResult r = InitRobot(o);
+    ASSERT_EQ(r.code, ExitCode::kOk) << v.name << ": " << r.error;
+    const std::string text = Read(dir / "files/fall_controller.txt");
+    EXPECT_NE(text.find(v.elbow), std::string::npos) << v.name << "\n" << text;
+    const size_t limb = text.find("\nlimb left_hand ");
+    ASSERT_NE(limb, std::string::npos);
+    const std::string line = text.substr(limb + 1, text.find('\n', limb + 1) - limb - 1);
+    const std::string chain =
+        line.substr(line.find(" chain ") + 7, line.find(" comply") - line.find(" chain ") - 7);
+    EXPECT_EQ(static_cast<size_t>(std::count(chain.begin(), chain.end(), ' ') + 1), v.hand_chain)
+        << v.name << ": " << line;
+    const RunResult stand = Simulate(LoadScene((dir / "files/stand.fall").string()));
+    EXPECT_EQ(stand.code, ExitCode::kOk) << v.name << "\n" << stand.messages;
+    const auto [moved, tilted] = BaseMotion(stand.recording);
+    std::cout << v.name << ": base moved " << 1e3 * moved << " mm, tilted " << tilted << " deg\n";
+    EXPECT_LT(moved, 0.01) << v.name;
+    EXPECT_LT(tilted, 0.5) << v.name;
+    const RunResult fall = Simulate(LoadScene((dir / "files/front_fall.fall").string()));
+    ASSERT_TRUE(fall.simulated) << fall.messages;
+    for (const ExpectationResult& e : fall.report.expectations) {
+      if (e.kind == ExpectationKind::kFallDetectedWithin ||
+          e.kind == ExpectationKind::kFirstContactOn) {
+        EXPECT_TRUE(e.passed) << v.name << ": " << e.text << ": " << e.detail;
+      }
+    }
+  }
+}
 
 TEST(RobotInit, WritesNothingOverExistingFilesUnlessForced) {
   const fs::path dir = FreshDir("existing");
