@@ -42,7 +42,7 @@ target_include_directories(ukemi_api PUBLIC
 target_compile_definitions(ukemi_api PRIVATE UKEMI_SOURCE_DIR="${UKEMI_SOURCE_DIR}")
 target_link_libraries(ukemi_api
   PUBLIC ukemi_report ukemi_expect ukemi_dsl ukemi_controller ukemi_engine
-  PRIVATE ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_controller_gains
+  PRIVATE ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_report_html ukemi_controller_gains
     ukemi_controller_robot ukemi_warnings
     fmt::fmt nlohmann_json::nlohmann_json)
 if(TARGET ukemi_render)

@@ -9,6 +9,7 @@
 #include "plot/run_plots.h"
 #include "report/compare_report.h"
 #include "report/compare_table.h"
+#include "report_html/report_page.h"
 #include "ukemi/exit_code.h"
 #include "ukemi/out_dirs.h"
 #include "ukemi/parallel.h"
@@ -149,6 +150,29 @@ PlotStatus WriteComparisonPlots(const Comparison& c) {
     status.ok = true;
   } catch (const std::exception& e) {
     status.messages = fmt::format("error: cannot write the plots: {}\n", e.what());
+  }
+  return status;
+}
+
+OutputStatus WriteComparisonReport(const Comparison& c) {
+  OutputStatus status;
+  try {
+    std::vector<PageRun> runs;
+    std::string title;
+    for (const RunResult& r : c.runs) {
+      if (!r.simulated || !r.robot || !r.scenario) continue;
+      if (title.empty()) title = r.scenario->name;
+      runs.push_back(PageRun{r.report, r.recording, *r.robot, r.scenario->world.surfaces, r.roles});
+    }
+    if (runs.empty()) {
+      status.messages = "error: cannot write the report: no run was simulated\n";
+      return status;
+    }
+    WriteReportPage((fs::path(c.out_dir) / "report.html").string(), title, runs);
+    status.ok = true;
+    status.out_dir = c.out_dir;
+  } catch (const std::exception& e) {
+    status.messages = fmt::format("error: cannot write the report: {}\n", e.what());
   }
   return status;
 }

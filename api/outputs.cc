@@ -17,6 +17,7 @@
 #include "report/junit_xml.h"
 #include "report/summary_json.h"
 #include "report/timeseries_csv.h"
+#include "report_html/report_page.h"
 #include "ukemi/exit_code.h"
 #ifdef UKEMI_HAVE_RENDER
 #include "engine/render/video.h"
@@ -48,7 +49,8 @@ bool StartsWith(const std::string& s, const std::string& start) {
 /// A file a run (or a sweep's run) writes into its folder.
 bool IsRunFileName(const std::string& name) {
   return name == "summary.json" || name == "timeseries.csv" || name == "junit.xml" ||
-         name == "run.json" || (StartsWith(name, "plot_") && EndsWith(name, ".png")) ||
+         name == "run.json" || name == "report.html" ||
+         (StartsWith(name, "plot_") && EndsWith(name, ".png")) ||
          (StartsWith(name, "snapshot_") && EndsWith(name, ".png")) || EndsWith(name, ".mp4");
 }
 
@@ -150,6 +152,10 @@ OutputStatus WriteRunFolder(const RunResult& result, const OutputOptions& option
       for (const auto& [name, content] : extras.files(result))
         WriteFileAtomically((dir / name).string(), content);
     if (options.plots) WriteRunPlots(dir.string(), result.recording, *result.robot, result.roles);
+    if (options.report)
+      WriteReportPage((dir / "report.html").string(), result.scenario->name,
+                      {PageRun{result.report, result.recording, *result.robot,
+                               result.scenario->world.surfaces, result.roles}});
     if (!result.recording.t.empty() && result.code != ExitCode::kInterrupted) {
       OutputOptions staged = options;
       staged.out_dir = dir.string();

@@ -64,6 +64,15 @@ ExitCode CompareCommand(const CommandOptions& options) {
       code = WorseExitCode(code, ExitCode::kRuntimeFailure);
     }
   }
+  if (options.report) {
+    const OutputStatus report = WriteComparisonReport(comparison);
+    if (report.ok) {
+      std::printf("  report: %s/report.html\n", comparison.out_dir.c_str());
+    } else {
+      PrintToStderr(report.messages);
+      code = WorseExitCode(code, ExitCode::kRuntimeFailure);
+    }
+  }
   std::fflush(stdout);
   if (!options.video.empty()) PrintToStderr(RenderComparison(comparison, options.video).messages);
   return code;

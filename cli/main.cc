@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--junit", run.junit, "Write one JUnit XML file for all scenes")
       ->type_name("FILE");
   run_cmd->add_flag("--plots", run.plots, "Write PNG plots into the output folder (docs/plots.md)");
+  run_cmd->add_flag("--report", run.report,
+                    "Write report.html, an offline page with verdicts, plots and a 3D replay");
   AddCommon(*run_cmd, run);
 
   CLI::App* check_cmd = app.add_subcommand("check", "Parse and validate without simulating");
@@ -114,6 +116,8 @@ int main(int argc, char** argv) {
       ->type_name("FILE.mp4");
   compare_cmd->add_flag("--plots", compare.plots,
                         "Write PNG plots overlaying the strategies (docs/plots.md)");
+  compare_cmd->add_flag("--report", compare.report,
+                        "Write report.html: the strategies side by side, replays synchronised");
   AddCommon(*compare_cmd, compare);
 
   CLI::App* sweep_cmd =

@@ -134,6 +134,7 @@ ExitCode RunCommand(const CommandOptions& options) {
         } else {
           OutputOptions outputs{dirs[i], options.video, snapshots};
           outputs.plots = options.plots;
+          outputs.report = options.report;
           outcomes[i] = RunOne(scene, i, outputs, status);
         }
       },

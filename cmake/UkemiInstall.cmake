@@ -13,7 +13,8 @@ set(UKEMI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ukemi)
 set(UKEMI_INSTALL_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/ukemi)
 
 # The libraries behind ukemi::ukemi, exported as ukemi::<name without the ukemi_ prefix>.
-set(_ukemi_libs ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_image ukemi_report
+set(_ukemi_libs ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_report_html ukemi_image
+    ukemi_report
     ukemi_expect ukemi_dsl
     ukemi_controller ukemi_controller_fall ukemi_controller_wbc ukemi_controller_tasks
     ukemi_controller_robot

@@ -210,6 +210,82 @@ void HandsLandNearBip(const ExpectationSpec& e, const Metrics& m, ExpectationRes
   r.detail = fmt::format("{}", fmt::join(parts, "; "));
 }
 
+/// The sample time at which `value(s)` is largest (ties: the first); nullopt without samples.
+template <typename F>
+std::optional<double> TimeOfLargest(const Recording& rec, size_t n, F value) {
+  std::optional<double> at;
+  double best = 0;
+  for (size_t s = 0; s < n && s < rec.t.size(); ++s) {
+    const double v = value(s);
+    if (!at || v > best) {
+      best = v;
+      at = rec.t[s];
+    }
+  }
+  return at;
+}
+
+/// ExpectationResult::time_s of an expectation of kind `kind`.
+std::optional<double> VerdictTime(const ExpectationSpec& e, const Recording& rec, const Metrics& m,
+                                  const RobotDescription* robot) {
+  switch (e.kind) {
+    case ExpectationKind::kNoJointLimitHit: {
+      std::optional<double> first;
+      for (const StopHit& hit : rec.stop_hits)
+        if (!first || hit.time_s < *first) first = hit.time_s;
+      return first;
+    }
+    case ExpectationKind::kImuPeakBelow:
+      return TimeOfLargest(rec, rec.imu_specific_force.size(),
+                           [&](size_t s) { return rec.imu_specific_force[s].norm(); });
+    case ExpectationKind::kTorquesWithinLimits: {
+      const size_t nj = rec.nj();
+      const size_t n = nj == 0 ? 0 : rec.tau.size() / nj;
+      if (!m.max_torque_ratio) return std::nullopt;
+      return TimeOfLargest(rec, n, [&](size_t s) {
+        double worst = 0;
+        for (size_t j = 0; j < nj && j < rec.joint_effort.size(); ++j)
+          if (rec.joint_effort[j] > 0)
+            worst = std::max(worst, std::abs(rec.Joint(rec.tau, s, j)) / rec.joint_effort[j]);
+        return worst;
+      });
+    }
+    case ExpectationKind::kFallDetectedWithin:
+    case ExpectationKind::kNoFallDetected:
+      return m.fall_detected_s;
+    case ExpectationKind::kFirstContactOn:
+    case ExpectationKind::kFirstImpactWithin:
+    case ExpectationKind::kNoFallSingularity:
+      return m.first_impact_s;
+    case ExpectationKind::kAtRestBy:
+    case ExpectationKind::kAtRestAfterImpact:
+      if (m.rest_time_s) return m.rest_time_s;
+      return rec.t.empty() ? std::nullopt : std::optional<double>(rec.t.back());
+    case ExpectationKind::kMaxContactForceBelow: {
+      const std::string written = e.bodies.empty() ? std::string() : e.bodies.front();
+      auto it = std::find(rec.contact_bodies.begin(), rec.contact_bodies.end(), written);
+      if (it == rec.contact_bodies.end())
+        it = std::find(rec.contact_bodies.begin(), rec.contact_bodies.end(),
+                       BodyName(written, robot));
+      const size_t nc = rec.contact_bodies.size();
+      if (it == rec.contact_bodies.end() || nc == 0) return std::nullopt;
+      const auto k = static_cast<size_t>(it - rec.contact_bodies.begin());
+      return TimeOfLargest(rec, rec.contact_normal_force.size() / nc, [&](size_t s) {
+        return std::abs(rec.contact_normal_force[s * nc + k]);
+      });
+    }
+    case ExpectationKind::kComHeightAboveAtEnd:
+      return rec.t.empty() ? std::nullopt : std::optional<double>(rec.t.back());
+    case ExpectationKind::kHandsLandNearBip: {
+      std::optional<double> first;
+      for (const Metrics::Landing& l : m.landings)
+        if (l.landed_s && (!first || *l.landed_s < *first)) first = l.landed_s;
+      return first;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 MetricOptions MetricOptionsFor(const Scenario& scenario) {
@@ -276,6 +352,7 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
         HandsLandNearBip(e, metrics, r);
         break;
     }
+    r.time_s = VerdictTime(e, recording, metrics, robot);
     results.push_back(std::move(r));
   }
   return results;

@@ -21,6 +21,11 @@ struct ExpectationResult {
   std::optional<double> limit_low;
   std::string unit;    ///< SI unit of measured/limit ("m/s^2", "s", "N", "m", "deg"; "" counts).
   std::string detail;  ///< One human-readable sentence on why it passed or failed.
+  /// When the verdict was decided, for the report's link to the moment [s]: the sample of the
+  /// measured extreme (IMU peak, largest |tau|/tau_max, peak contact force), the event measured
+  /// (first stop hit, fall detection, first impact, rest, hand landing), the last sample for an
+  /// end-of-run measure; nullopt when nothing happened. Not in summary.json.
+  std::optional<double> time_s;
 };
 
 }  // namespace ukemi

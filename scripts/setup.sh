@@ -19,6 +19,7 @@ PACKAGES=(
   dpkg-dev file
   zlib1g-dev parallel slurm-wlm munge
   jq universal-ctags
+  libjs-three libjs-chart.js chromium
 )
 
 missing=()

@@ -81,6 +81,11 @@ OutputStatus WriteComparisonJson(const Comparison& comparison);
 /// `files`: the overlays written.
 PlotStatus WriteComparisonPlots(const Comparison& comparison);
 
+/// Writes OUT/report.html (docs/outputs.md "The report"): the simulated runs side by side on
+/// one page, their plots overlaid and their replays on one scrubber. messages: "error: cannot
+/// write the report: ...".
+OutputStatus WriteComparisonReport(const Comparison& comparison);
+
 /// Renders the simulated runs side by side into an MP4 at `path`. A video that cannot be made
 /// (no EGL device, no ffmpeg, a build without the renderer) is a warning in `messages`.
 OutputStatus RenderComparison(const Comparison& comparison, const std::string& path);

@@ -20,6 +20,8 @@ struct OutputOptions {
   std::vector<double> snapshot_times_s;
   bool plots = false;      ///< Also the PNG plots (`--plots`, docs/outputs.md "Plots").
   bool timeseries = true;  ///< false: no timeseries.csv (a sweep's `--no-timeseries`).
+  /// Also report.html, the run's offline page (`--report`, docs/outputs.md "The report").
+  bool report = false;
 };
 
 struct OutputStatus {
@@ -52,8 +54,8 @@ OutputStatus WriteRunOutputs(RunResult& result, const OutputOptions& options);
 
 /// "" when `dir` may receive a run's folder as a whole: it does not exist, or it is a folder
 /// holding only files a run writes (summary.json, timeseries.csv, junit.xml, run.json,
-/// plot_*.png, snapshot_*.png, *.mp4, temporaries). Otherwise why not, naming `dir` and the
-/// first other entry.
+/// plot_*.png, snapshot_*.png, *.mp4, report.html, temporaries). Otherwise why not, naming `dir`
+/// and the first other entry.
 std::string RunFolderProblem(const std::string& dir);
 
 /// A place claimed for writing, from before its runs are simulated until their outputs are

@@ -1,0 +1,634 @@
+// The report page (docs/outputs.md "The report"): reads the JSON in #ukemi-data (written by
+// report_html/page_data.cc) and builds the verdicts, metrics, timeline, plots (Chart.js) and the
+// 3D replay (three.js). One time is shared by everything: the scrubber, the plots' cursors and
+// the replays. `#selftest=...` in the URL runs checks for the browser tests
+// (tests/report_html/) and writes their results into the element #ukemi-selftest.
+/* global THREE, Chart */
+'use strict';
+
+(function() {
+const data = JSON.parse(document.getElementById('ukemi-data').textContent);
+const runs = data.runs;
+const app = document.getElementById('app');
+const state = {
+  time: 0,
+  end: 0,
+  playing: false,
+  zoom: null,
+  listeners: []
+};
+const palette = [
+  '#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22',
+  '#17becf'
+];
+
+function el(tag, attrs, children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs || {})) {
+    if (k === 'text')
+      e.textContent = v;
+    else if (k === 'class')
+      e.className = v;
+    else
+      e.setAttribute(k, v);
+  }
+  for (const c of children || [])
+    e.appendChild(typeof c === 'string' ? document.createTextNode(c) : c);
+  return e;
+}
+function fmt(v, unit) {
+  if (v === null || v === undefined) return '–';
+  if (Array.isArray(v))
+    return '[' + v.map((x) => fmt(x)).join(', ') + ']' + (unit ? ' ' + unit : '');
+  if (typeof v === 'number')
+    return (Number.isInteger(v) ? String(v) : v.toPrecision(4)) + (unit ? ' ' + unit : '');
+  if (typeof v === 'boolean') return v ? 'yes' : 'no';
+  if (typeof v === 'object') return JSON.stringify(v);
+  return String(v);
+}
+function runName(run) {
+  return run.summary.strategy || 'run';
+}
+// The index of the last sample at or before t.
+function sampleAt(t, times) {
+  let lo = 0, hi = times.length - 1;
+  if (hi < 0 || t <= times[0]) return 0;
+  if (t >= times[hi]) return hi;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (times[mid] <= t)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+function phaseAt(run, sample) {
+  let name = '';
+  for (const [first, phase] of run.phases)
+    if (first <= sample) name = phase;
+  return name;
+}
+
+function setTime(t) {
+  state.time = Math.min(Math.max(t, 0), state.end);
+  for (const f of state.listeners) f(state.time);
+}
+
+// ---- Header, verdicts, metrics, landings, events.
+const first = runs[0].summary;
+app.appendChild(el('h1', {text: data.title}));
+app.appendChild(el('p', {class: 'file'}, ['Scenario file: ', el('code', {text: first.file})]));
+
+const verdicts = el('section', {id: 'verdicts'}, [el('h2', {text: 'Verdicts'})]);
+const verdictRow = el('div', {class: 'side'});
+runs.forEach((run, r) => {
+  const s = run.summary;
+  const box = el('div', {class: 'run'});
+  box.appendChild(el('h3', {}, [
+    runName(run) + ': ',
+    el('span', {class: s.passed ? 'pass' : 'fail', text: s.passed ? 'passed' : 'failed'})
+  ]));
+  if (!s.complete) box.appendChild(el('p', {class: 'fail', text: 'incomplete run'}));
+  const table = el('table', {class: 'verdicts', 'data-run': String(r)});
+  table.appendChild(
+      el('tr', {},
+         ['Expectation', 'Verdict', 'Measured', 'Limit', 'Line'].map((h) => el('th', {text: h}))));
+  run.expectations.forEach((e, i) => {
+    const verdict = el('td', {class: e.passed ? 'pass' : 'fail'});
+    if (!e.passed && e.time !== null) {
+      const a = el('a', {
+        href: '#',
+        class: 'failed-link',
+        'data-time': String(e.time),
+        title: 'show t = ' + e.time + ' s',
+        text: 'FAIL at ' + fmt(e.time, 's')
+      });
+      a.addEventListener('click', (ev) => {
+        ev.preventDefault();
+        setTime(e.time);
+      });
+      verdict.appendChild(a);
+    } else {
+      verdict.textContent = e.passed ? 'PASS' : 'FAIL';
+    }
+    const tr =
+        el('tr', {
+          class: 'expectation',
+          'data-index': String(i),
+          'data-passed': String(e.passed),
+          'data-line': String(e.line)
+        },
+           [
+             el('td', {class: 'text', text: e.text, title: e.detail}), verdict,
+             el('td', {class: 'measured', text: fmt(e.measured, e.unit)}),
+             el('td', {class: 'limit', text: fmt(e.limit, e.unit)}),
+             el('td', {class: 'line', text: (e.file || s.file) + ':' + e.line})
+           ]);
+    table.appendChild(tr);
+  });
+  box.appendChild(table);
+  verdictRow.appendChild(box);
+});
+verdicts.appendChild(verdictRow);
+app.appendChild(verdicts);
+
+// ---- The replay and the shared controls.
+const replaySection = el('section', {id: 'replay'}, [el('h2', {text: 'Replay'})]);
+const views = el('div', {class: 'side'});
+replaySection.appendChild(views);
+app.appendChild(replaySection);
+const controls = el('div', {id: 'controls'});
+const play = el('button', {id: 'play', text: 'Play'});
+for (const run of runs) state.end = Math.max(state.end, run.t.length ? run.t[run.t.length - 1] : 0);
+const period = runs[0].t.length > 1 ? runs[0].t[1] - runs[0].t[0] : 0.001;
+const scrubber = el('input', {
+  id: 'scrubber',
+  type: 'range',
+  min: '0',
+  max: String(state.end),
+  step: String(period),
+  value: '0'
+});
+const timeLabel = el('span', {id: 'time', text: 't = 0.000 s'});
+const resetZoom = el('button', {id: 'reset-zoom', text: 'Reset zoom'});
+controls.append(play, scrubber, timeLabel, resetZoom);
+document.body.appendChild(controls);
+scrubber.addEventListener('input', () => setTime(parseFloat(scrubber.value)));
+state.listeners.push((t) => {
+  if (parseFloat(scrubber.value) !== t) scrubber.value = String(t);
+  timeLabel.textContent = 't = ' + t.toFixed(3) + ' s';
+});
+let lastFrame = null;
+function step(now) {
+  if (!state.playing) return;
+  if (lastFrame !== null) {
+    const t = state.time + (now - lastFrame) / 1000;
+    if (t >= state.end) {
+      setTime(state.end);
+      state.playing = false;
+      play.textContent = 'Play';
+    } else
+      setTime(t);
+  }
+  lastFrame = now;
+  if (state.playing) requestAnimationFrame(step);
+}
+play.addEventListener('click', () => {
+  state.playing = !state.playing;
+  play.textContent = state.playing ? 'Pause' : 'Play';
+  lastFrame = null;
+  if (state.playing) {
+    if (state.time >= state.end) setTime(0);
+    requestAnimationFrame(step);
+  }
+});
+
+const replays = runs.map((run, r) => makeReplay(run, r, views));
+
+function makeReplay(run, r, parent) {
+  const box = el('div', {class: 'view'});
+  const label = el('div', {class: 'phase', 'data-run': String(r)});
+  const canvasHolder = el('div', {class: 'canvas'});
+  box.append(el('h3', {text: runName(run)}), canvasHolder, label);
+  parent.appendChild(box);
+  const rp = run.replay;
+  const nf = rp.frames.length;
+  const frameTimes = rp.frames.map((s) => run.t[s]);
+  // Decoded poses: per body, Float64Array of 7 per frame (m, unit quaternion).
+  const poses = rp.bodies.map((b) => {
+    const out = new Float64Array(7 * nf);
+    const acc = [0, 0, 0, 0, 0, 0, 0];
+    for (let f = 0; f < nf && 7 * f + 6 < b.pose.length; ++f)
+      for (let k = 0; k < 7; ++k) {
+        acc[k] += b.pose[7 * f + k];
+        out[7 * f + k] = k < 3 ? acc[k] * 1e-4 : acc[k] / 32767;
+      }
+    return out;
+  });
+  const width =
+      Math.max(320, Math.floor((Math.min(window.innerWidth, 1400) - 40) / runs.length) - 20);
+  const height = Math.round(width * 0.62);
+  const renderer = new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+  renderer.setPixelRatio(1);
+  renderer.setSize(width, height);
+  renderer.setClearColor(0xf4f6f8);
+  canvasHolder.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x606060, 0.9));
+  const sun = new THREE.DirectionalLight(0xffffff, 0.6);
+  sun.position.set(2, -3, 5);
+  scene.add(sun);
+  const camera = new THREE.PerspectiveCamera(40, width / height, 0.02, 100);
+  camera.up.set(0, 0, 1);
+  const material = (c) => new THREE.MeshLambertMaterial(
+      {color: new THREE.Color(c[0], c[1], c[2]), transparent: c[3] < 1, opacity: c[3]});
+  for (const s of rp.surfaces) {
+    let mesh = null;
+    if (s.k === 'ground') {
+      mesh = new THREE.Mesh(new THREE.PlaneGeometry(20, 20), material(s.c));
+      mesh.position.z = s.h;
+      const grid = new THREE.GridHelper(20, 40, 0x888888, 0xbbbbbb);
+      grid.rotation.x = Math.PI / 2;
+      grid.position.z = s.h + 0.001;
+      scene.add(grid);
+    } else if (s.k === 'plane') {
+      mesh = new THREE.Mesh(new THREE.PlaneGeometry(6, 6), material(s.c));
+      mesh.position.set(s.p[0], s.p[1], s.p[2]);
+      mesh.quaternion.setFromUnitVectors(
+          new THREE.Vector3(0, 0, 1), new THREE.Vector3(s.n[0], s.n[1], s.n[2]).normalize());
+    } else if (s.k === 'box') {
+      mesh = new THREE.Mesh(new THREE.BoxGeometry(s.s[0], s.s[1], s.s[2]), material(s.c));
+      mesh.position.set(s.p[0], s.p[1], s.p[2]);
+      mesh.quaternion.set(s.q[0], s.q[1], s.q[2], s.q[3]);
+    }
+    if (mesh) {
+      mesh.material.side = THREE.DoubleSide;
+      mesh.name = 'surface:' + s.name;
+      scene.add(mesh);
+    }
+  }
+  const meshGeometries = rp.meshes.map((m) => {
+    const g = new THREE.BufferGeometry();
+    const v = new Float32Array(m.v.length);
+    for (let i = 0; i < m.v.length; ++i) v[i] = m.lo[i % 3] + m.v[i] * m.step[i % 3];
+    g.setAttribute('position', new THREE.BufferAttribute(v, 3));
+    g.setIndex(m.i);
+    g.computeVertexNormals();
+    return g;
+  });
+  const groups = rp.bodies.map((b) => {
+    const group = new THREE.Group();
+    group.name = 'body:' + b.name;
+    for (const v of b.visuals) {
+      let geometry;
+      if (v.k === 'box')
+        geometry = new THREE.BoxGeometry(v.s[0], v.s[1], v.s[2]);
+      else if (v.k === 'sphere')
+        geometry = new THREE.SphereGeometry(v.s, 24, 12);
+      else if (v.k === 'cylinder') {
+        geometry = new THREE.CylinderGeometry(v.s[0], v.s[0], v.s[1], 24);
+        geometry.rotateX(Math.PI / 2);  // three's cylinders run along y, URDF's along z.
+      } else
+        geometry = meshGeometries[v.m];
+      const mesh = new THREE.Mesh(geometry, material(v.c));
+      if (v.k === 'mesh') mesh.scale.set(v.s[0], v.s[1], v.s[2]);
+      mesh.position.set(v.p[0], v.p[1], v.p[2]);
+      mesh.quaternion.set(v.q[0], v.q[1], v.q[2], v.q[3]);
+      group.add(mesh);
+    }
+    scene.add(group);
+    return group;
+  });
+  const arrows = [];
+  function arrow(i) {
+    while (arrows.length <= i) {
+      const a =
+          new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, 0xd62728);
+      scene.add(a);
+      arrows.push(a);
+    }
+    return arrows[i];
+  }
+  const root = groups[0];
+  // The camera looks at the robot's start from the front left, 3.5 m away.
+  const p0 = poses[0];
+  const target = new THREE.Vector3(p0[0], p0[1], Math.max(0.4, p0[2] * 0.6));
+  camera.position.set(target.x + 2.2, target.y - 2.6, target.z + 1.0);
+  camera.lookAt(target);
+  const orbit = new THREE.OrbitControls(camera, renderer.domElement);
+  orbit.target.copy(target);
+  orbit.update();
+  function render() {
+    renderer.render(scene, camera);
+  }
+  orbit.addEventListener('change', render);
+  const dir = new THREE.Vector3(), origin = new THREE.Vector3();
+  function show(t) {
+    // Frame f0 at or before t, interpolated toward f0 + 1.
+    const f0 = sampleAt(t, frameTimes);
+    const f1 = Math.min(f0 + 1, nf - 1);
+    const span = frameTimes[f1] - frameTimes[f0];
+    const w = span > 0 ? Math.min(Math.max((t - frameTimes[f0]) / span, 0), 1) : 0;
+    groups.forEach((g, b) => {
+      const P = poses[b], i = 7 * f0, j = 7 * f1;
+      g.position.set(
+          P[i] + w * (P[j] - P[i]), P[i + 1] + w * (P[j + 1] - P[i + 1]),
+          P[i + 2] + w * (P[j + 2] - P[i + 2]));
+      const sign =
+          P[i + 3] * P[j + 3] + P[i + 4] * P[j + 4] + P[i + 5] * P[j + 5] + P[i + 6] * P[j + 6] <
+              0 ?
+          -1 :
+          1;
+      g.quaternion.set(
+          P[i + 3] + w * (sign * P[j + 3] - P[i + 3]), P[i + 4] + w * (sign * P[j + 4] - P[i + 4]),
+          P[i + 5] + w * (sign * P[j + 5] - P[i + 5]), P[i + 6] + w * (sign * P[j + 6] - P[i + 6]));
+      g.quaternion.normalize();
+    });
+    const c = rp.contacts[w < 0.5 ? f0 : f1] || [];
+    let n = 0;
+    for (let k = 0; k + 6 < c.length; k += 7, ++n) {
+      const a = arrow(n);
+      origin.set(c[k] / 1000, c[k + 1] / 1000, c[k + 2] / 1000);
+      dir.set(c[k + 3], c[k + 4], c[k + 5]).normalize();
+      const length = Math.min(1.0, Math.max(0.02, c[k + 6] / 1000));  // 1 m per 1000 N.
+      a.position.copy(origin);
+      a.setDirection(dir);
+      a.setLength(length, Math.min(0.05, 0.3 * length), Math.min(0.03, 0.2 * length));
+      a.visible = true;
+    }
+    for (let k = n; k < arrows.length; ++k) arrows[k].visible = false;
+    const sample = sampleAt(t, run.t);
+    label.textContent = 'phase: ' + (phaseAt(run, sample) || '–') + '   contacts: ' + n;
+    label.setAttribute('data-phase', phaseAt(run, sample));
+    render();
+  }
+  state.listeners.push(show);
+  return {root, camera, renderer, show, groups};
+}
+
+// ---- Timeline: phases as bands, controller events as ticks.
+const timeline =
+    el('section', {id: 'timeline'}, [el('h2', {text: 'Phases and controller events'})]);
+runs.forEach((run) => {
+  const bar = el('div', {class: 'timeline'});
+  const phaseColors = {};
+  run.phases.forEach(([firstSample, phase], k) => {
+    if (!(phase in phaseColors))
+      phaseColors[phase] = palette[Object.keys(phaseColors).length % palette.length];
+    const t0 = run.t[firstSample];
+    const t1 = k + 1 < run.phases.length ? run.t[run.phases[k + 1][0]] : run.t[run.t.length - 1];
+    const band =
+        el('div', {class: 'band', title: phase + ' from ' + t0.toFixed(3) + ' s', text: phase});
+    band.style.left = (100 * t0 / state.end) + '%';
+    band.style.width = (100 * (t1 - t0) / state.end) + '%';
+    band.style.background = phaseColors[phase];
+    bar.appendChild(band);
+  });
+  for (const e of run.events) {
+    const tick = el('div', {class: 'event', title: e.t.toFixed(3) + ' s: ' + e.what});
+    tick.style.left = (100 * e.t / state.end) + '%';
+    tick.addEventListener('click', () => setTime(e.t));
+    bar.appendChild(tick);
+  }
+  const cursor = el('div', {class: 'cursor'});
+  bar.appendChild(cursor);
+  state.listeners.push((t) => {
+    cursor.style.left = (100 * t / state.end) + '%';
+  });
+  bar.addEventListener('click', (ev) => {
+    if (ev.target.classList.contains('event')) return;
+    const rect = bar.getBoundingClientRect();
+    setTime(state.end * (ev.clientX - rect.left) / rect.width);
+  });
+  timeline.append(el('h3', {text: runName(run)}), bar);
+  const list = el('ul', {class: 'events'});
+  for (const e of run.events) {
+    const a = el('a', {href: '#', text: e.t.toFixed(3) + ' s'});
+    a.addEventListener('click', (ev) => {
+      ev.preventDefault();
+      setTime(e.t);
+    });
+    list.appendChild(el('li', {}, [a, ' ' + e.what]));
+  }
+  timeline.appendChild(list);
+});
+app.appendChild(timeline);
+
+// ---- Plots.
+const plotSection = el('section', {id: 'plots'}, [
+  el('h2', {text: 'Plots'}), el('p', {
+    class: 'hint',
+    text: 'Hover for values; click a legend entry to hide its series; ' +
+        'drag across a plot or turn the mouse wheel to zoom in time (every plot follows); click ' +
+        'to move the time.'
+  })
+]);
+const grid = el('div', {class: 'plots'});
+plotSection.appendChild(grid);
+app.appendChild(plotSection);
+const charts = [];
+const plotIds = [];
+for (const run of runs)
+  for (const p of run.plots)
+    if (!plotIds.includes(p.id)) plotIds.push(p.id);
+const cursorPlugin = {
+  id: 'ukemiCursor',
+  afterDraw(chart) {
+    const x = chart.scales.x, area = chart.chartArea, ctx = chart.ctx;
+    ctx.save();
+    if (chart.$drag) {
+      ctx.fillStyle = 'rgba(31,119,180,0.15)';
+      ctx.fillRect(
+          Math.min(chart.$drag.x0, chart.$drag.x1), area.top,
+          Math.abs(chart.$drag.x1 - chart.$drag.x0), area.bottom - area.top);
+    }
+    const px = x.getPixelForValue(state.time);
+    if (px >= area.left && px <= area.right) {
+      ctx.strokeStyle = '#000';
+      ctx.lineWidth = 1;
+      ctx.beginPath();
+      ctx.moveTo(px, area.top);
+      ctx.lineTo(px, area.bottom);
+      ctx.stroke();
+    }
+    ctx.restore();
+  },
+};
+function applyZoom() {
+  for (const c of charts) {
+    c.options.scales.x.min = state.zoom ? state.zoom[0] : 0;
+    c.options.scales.x.max = state.zoom ? state.zoom[1] : state.end;
+    c.update('none');
+  }
+}
+resetZoom.addEventListener('click', () => {
+  state.zoom = null;
+  applyZoom();
+});
+plotIds.forEach((id) => {
+  const datasets = [];
+  let title = id, unit = '';
+  runs.forEach((run, r) => {
+    const p = run.plots.find((x) => x.id === id);
+    if (!p) return;
+    title = p.title;
+    unit = p.unit;
+    p.series.forEach((si, k) => {
+      const s = run.series[si];
+      const points = new Array(s.y.length);
+      for (let i = 0; i < s.y.length; ++i) points[i] = {x: run.t[i], y: s.y[i]};
+      datasets.push({
+        label: (runs.length > 1 ? runName(run) + ': ' : '') + s.name,
+        data: points,
+        borderColor: palette[(runs.length > 1 ? r : k) % palette.length],
+        borderDash: runs.length > 1 && k > 0 ? [4 + 2 * k, 3] : [],
+        borderWidth: 1.5,
+        pointRadius: 0,
+        fill: false
+      });
+    });
+    for (const [k, l] of (p.limits || []).entries()) {
+      if (r > 0) continue;
+      datasets.push({
+        label: 'limit ' + l.name,
+        data: [{x: 0, y: l.y}, {x: state.end, y: l.y}],
+        borderColor: '#999',
+        borderDash: [2, 3],
+        borderWidth: 1,
+        pointRadius: 0,
+        fill: false,
+        order: 10 + k
+      });
+    }
+  });
+  const canvas = el('canvas');
+  const holder = el('div', {class: 'plot', 'data-plot': id}, [canvas]);
+  grid.appendChild(holder);
+  const chart = new Chart(canvas.getContext('2d'), {
+    type: 'line',
+    data: {datasets},
+    options: {
+      animation: false,
+      responsive: true,
+      maintainAspectRatio: false,
+      parsing: false,
+      normalized: true,
+      events: ['mousemove', 'mouseout', 'click'],
+      interaction: {mode: 'nearest', axis: 'x', intersect: false},
+      scales: {
+        x: {type: 'linear', min: 0, max: state.end, title: {display: true, text: 't [s]'}},
+        y: {title: {display: true, text: unit}}
+      },
+      plugins: {
+        title: {display: true, text: title},
+        legend: {position: 'bottom', labels: {boxWidth: 12}},
+        decimation: {enabled: true, algorithm: 'min-max'},
+        tooltip: {
+          callbacks:
+              {title: (items) => items.length ? 't = ' + items[0].parsed.x.toFixed(3) + ' s' : ''}
+        },
+      },
+    },
+    plugins: [cursorPlugin],
+  });
+  charts.push(chart);
+  const valueAt = (clientX) => {
+    const rect = canvas.getBoundingClientRect();
+    return chart.scales.x.getValueForPixel(clientX - rect.left);
+  };
+  canvas.addEventListener('mousedown', (ev) => {
+    const rect = canvas.getBoundingClientRect();
+    chart.$drag = {x0: ev.clientX - rect.left, x1: ev.clientX - rect.left, t0: valueAt(ev.clientX)};
+  });
+  canvas.addEventListener('mousemove', (ev) => {
+    if (!chart.$drag) return;
+    chart.$drag.x1 = ev.clientX - canvas.getBoundingClientRect().left;
+    chart.draw();
+  });
+  window.addEventListener('mouseup', (ev) => {
+    const drag = chart.$drag;
+    if (!drag) return;
+    chart.$drag = null;
+    const t1 = valueAt(ev.clientX);
+    if (Math.abs(drag.x1 - drag.x0) > 4) {
+      state.zoom = [Math.max(0, Math.min(drag.t0, t1)), Math.min(state.end, Math.max(drag.t0, t1))];
+      applyZoom();
+    } else if (ev.target === canvas) {
+      setTime(t1);
+    }
+  });
+  canvas.addEventListener('wheel', (ev) => {
+    ev.preventDefault();
+    const [lo, hi] = state.zoom || [0, state.end];
+    const at = valueAt(ev.clientX);
+    const f = ev.deltaY > 0 ? 1.25 : 0.8;
+    const nlo = Math.max(0, at - (at - lo) * f), nhi = Math.min(state.end, at + (hi - at) * f);
+    state.zoom = nhi - nlo >= state.end ? null : [nlo, nhi];
+    applyZoom();
+  }, {passive: false});
+});
+state.listeners.push(() => {
+  for (const c of charts) c.draw();
+});
+
+// ---- Metrics and landings.
+const metrics = el('section', {id: 'metrics'}, [el('h2', {text: 'Metrics'})]);
+const mt = el('table', {class: 'metrics'});
+mt.appendChild(el(
+    'tr', {}, [el('th', {text: 'metric'})].concat(runs.map((r) => el('th', {text: runName(r)})))));
+for (const [key, value] of Object.entries(first.metrics || {})) {
+  if (key === 'landings' || (typeof value === 'object' && value !== null && !Array.isArray(value)))
+    continue;
+  mt.appendChild(el('tr', {'data-metric': key}, [
+    el('td', {text: key})
+  ].concat(runs.map((r) => el('td', {text: fmt((r.summary.metrics || {})[key])})))));
+}
+metrics.appendChild(mt);
+app.appendChild(metrics);
+const landings =
+    el('section', {id: 'landings'}, [el('h2', {text: 'Landings (BIP: best impact point, MPIP)'})]);
+runs.forEach((run) => {
+  const list = (run.summary.metrics || {}).landings || [];
+  if (!list.length) return;
+  const keys = Object.keys(list[0]);
+  const table = el('table', {class: 'landings'});
+  table.appendChild(el('tr', {}, keys.map((k) => el('th', {text: k}))));
+  for (const l of list)
+    table.appendChild(el('tr', {}, keys.map((k) => el('td', {text: fmt(l[k])}))));
+  landings.append(el('h3', {text: runName(run)}), table);
+});
+if (landings.children.length === 1)
+  landings.appendChild(el('p', {text: 'The landing search aimed no limb.'}));
+app.appendChild(landings);
+
+window.ukemiReport = {
+  setTime,
+  state,
+  replays,
+  charts
+};
+setTime(0);
+
+// ---- Self-test (tests/report_html/): #selftest=base:0.5,1,2;link:0;shot:1.2
+const hash = decodeURIComponent(window.location.hash || '');
+if (hash.startsWith('#selftest=')) {
+  const results = {};
+  for (const part of hash.slice('#selftest='.length).split(';')) {
+    const [name, arg] = part.split(':');
+    if (name === 'base') {
+      results.base = arg.split(',').map(parseFloat).map((t) => {
+        scrubber.value = String(t);
+        scrubber.dispatchEvent(new Event('input'));
+        return {
+          t,
+          scrubber: parseFloat(scrubber.value),
+          runs: replays.map((r) => [r.root.position.x, r.root.position.y, r.root.position.z])
+        };
+      });
+    } else if (name === 'link') {
+      const links = document.querySelectorAll('a.failed-link');
+      const a = links[parseInt(arg, 10)];
+      if (a) {
+        setTime(0);
+        a.click();
+        results.link = {
+          time: parseFloat(a.getAttribute('data-time')),
+          scrubber: parseFloat(scrubber.value)
+        };
+      } else {
+        results.link = {error: 'no failed link ' + arg + ' (' + links.length + ' links)'};
+      }
+    } else if (name === 'shot') {
+      setTime(parseFloat(arg));
+      document.body.classList.add('shot');
+      results.shot = {time: state.time};
+    }
+  }
+  results.charts = charts.length;
+  results.errors = window.ukemiErrors || [];
+  const out = el('pre', {id: 'ukemi-selftest'});
+  out.textContent = JSON.stringify(results);
+  document.body.appendChild(out);
+}
+})();
