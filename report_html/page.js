@@ -590,7 +590,7 @@ window.ukemiReport = {
 };
 setTime(0);
 
-// ---- Self-test (tests/report_html/): #selftest=base:0.5,1,2;link:0;shot:1.2
+// ---- Self-test (tests/report_html/): #selftest=base:0.5,1,2;link:0.3;shot:1.2
 const hash = decodeURIComponent(window.location.hash || '');
 if (hash.startsWith('#selftest=')) {
   const results = {};
@@ -603,12 +603,15 @@ if (hash.startsWith('#selftest=')) {
         return {
           t,
           scrubber: parseFloat(scrubber.value),
-          runs: replays.map((r) => [r.root.position.x, r.root.position.y, r.root.position.z])
+          runs: replays.map(
+              (r) => r.root ? [r.root.position.x, r.root.position.y, r.root.position.z] : null)
         };
       });
     } else if (name === 'link') {
-      const links = document.querySelectorAll('a.failed-link');
-      const a = links[parseInt(arg, 10)];
+      // link:R.I: the link of expectation I of run R.
+      const [r, i] = arg.split('.');
+      const a = document.querySelector(
+          'table.verdicts[data-run="' + r + '"] tr[data-index="' + i + '"] a.failed-link');
       if (a) {
         setTime(0);
         a.click();
@@ -617,7 +620,7 @@ if (hash.startsWith('#selftest=')) {
           scrubber: parseFloat(scrubber.value)
         };
       } else {
-        results.link = {error: 'no failed link ' + arg + ' (' + links.length + ' links)'};
+        results.link = {error: 'expectation ' + arg + ' has no failed link'};
       }
     } else if (name === 'shot') {
       setTime(parseFloat(arg));

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -86,43 +87,22 @@ std::vector<size_t> PlottedJoints(const Recording& rec, const JointRoles& roles)
   return joints;
 }
 
-/// The plots: {"title", "unit", "series": [indices into "series"], "limits": [{"name", "y"}]}.
-void AddPlots(const PageRun& run, json& data) {
-  const Recording& rec = run.recording;
+/// The plots being built: {"id", "title", "unit", "series": [indices into `series`],
+/// "limits": [{"name", "y"}]}, and the series they draw ({"name", "y": one per sample}).
+struct PlotSet {
   json series = json::array(), plots = json::array();
-  auto add = [&](const std::string& name, std::vector<double> y) {
+  size_t Add(const std::string& name, std::vector<double> y) {
     series.push_back(Series(name, std::move(y)));
     return series.size() - 1;
-  };
-  auto vector_series = [&](const std::vector<Eigen::Vector3d>& v, int axis) {
-    std::vector<double> y;
-    for (const Eigen::Vector3d& x : v) y.push_back(axis < 0 ? x.norm() : x[axis]);
-    return y;
-  };
-  const char* axes[] = {"x", "y", "z"};
-  {
-    json ids = json::array({add("|f|", vector_series(rec.imu_specific_force, -1))});
-    for (int a = 0; a < 3; ++a)
-      ids.push_back(add(std::string("f_") + axes[a], vector_series(rec.imu_specific_force, a)));
-    plots.push_back(
-        {{"id", "imu"}, {"title", "IMU specific force"}, {"unit", "m/s^2"}, {"series", ids}});
-    ids = json::array();
-    for (int a = 0; a < 3; ++a)
-      ids.push_back(add(std::string("w_") + axes[a], vector_series(rec.imu_angular_velocity, a)));
-    plots.push_back(
-        {{"id", "gyro"}, {"title", "IMU angular velocity"}, {"unit", "rad/s"}, {"series", ids}});
   }
-  plots.push_back({{"id", "com_speed"},
-                   {"title", "CoM speed"},
-                   {"unit", "m/s"},
-                   {"series", {add("|v_com|", vector_series(rec.com_velocity, -1))}}});
-  plots.push_back({{"id", "com_height"},
-                   {"title", "CoM height"},
-                   {"unit", "m"},
-                   {"series", {add("z_com", vector_series(rec.com, 2))}}});
-  const std::vector<size_t> joints = PlottedJoints(rec, run.roles);
-  json kb = json::array(), k_ids = json::array(), b_ids = json::array();
-  for (size_t j : joints) {
+};
+
+/// Each plotted joint's angle against its limits and torque against ±τ_max; then K and B of the
+/// plotted joints whose gains changed during the run (the complying joints).
+void AddJointPlots(const PageRun& run, PlotSet& set) {
+  const Recording& rec = run.recording;
+  json k_ids = json::array(), b_ids = json::array();
+  for (size_t j : PlottedJoints(rec, run.roles)) {
     const std::string& name = rec.joint_names[j];
     const int body = run.robot.FindJoint(name);
     const JointDescription* d =
@@ -131,43 +111,73 @@ void AddPlots(const PageRun& run, json& data) {
     json q{{"id", "q_" + name},
            {"title", name + " position"},
            {"unit", prismatic ? "m" : "rad"},
-           {"series", {add(name + " q", JointColumn(rec, rec.q, j))}},
+           {"series", {set.Add(name + " q", JointColumn(rec, rec.q, j))}},
            {"limits", json::array()}};
     if (d != nullptr && d->has_limits)
       q["limits"] = {{{"name", "lower"}, {"y", Short(d->lower)}},
                      {{"name", "upper"}, {"y", Short(d->upper)}}};
-    plots.push_back(q);
+    set.plots.push_back(q);
     json tau{{"id", "tau_" + name},
              {"title", name + " torque"},
              {"unit", prismatic ? "N" : "N*m"},
-             {"series", {add(name + " tau", JointColumn(rec, rec.tau, j))}},
+             {"series", {set.Add(name + " tau", JointColumn(rec, rec.tau, j))}},
              {"limits", json::array()}};
     const double effort = j < rec.joint_effort.size() ? rec.joint_effort[j] : 0;
     if (effort > 0)
       tau["limits"] = {{{"name", "-max"}, {"y", Short(-effort)}},
                        {{"name", "+max"}, {"y", Short(effort)}}};
-    plots.push_back(tau);
+    set.plots.push_back(tau);
     const std::vector<double> K = JointColumn(rec, rec.K, j), B = JointColumn(rec, rec.B, j);
-    const bool complies =
-        std::any_of(K.begin(), K.end(), [&](double v) { return v != K.front(); }) ||
-        std::any_of(B.begin(), B.end(), [&](double v) { return v != B.front(); });
-    if (!K.empty() && complies) {
-      k_ids.push_back(add(name + " K", K));
-      b_ids.push_back(add(name + " B", B));
+    auto changes = [](const std::vector<double>& v) {
+      return std::any_of(v.begin(), v.end(), [&](double x) { return x != v.front(); });
+    };
+    if (!K.empty() && (changes(K) || changes(B))) {
+      k_ids.push_back(set.Add(name + " K", K));
+      b_ids.push_back(set.Add(name + " B", B));
     }
   }
-  if (!k_ids.empty()) {
-    plots.push_back({{"id", "K"},
-                     {"title", "Stiffness K of the complying joints"},
-                     {"unit", "N*m/rad"},
-                     {"series", k_ids}});
-    plots.push_back({{"id", "B"},
-                     {"title", "Damping B of the complying joints"},
-                     {"unit", "N*m*s/rad"},
-                     {"series", b_ids}});
-  }
-  data["series"] = std::move(series);
-  data["plots"] = std::move(plots);
+  if (k_ids.empty()) return;
+  set.plots.push_back({{"id", "K"},
+                       {"title", "Stiffness K of the complying joints"},
+                       {"unit", "N*m/rad"},
+                       {"series", k_ids}});
+  set.plots.push_back({{"id", "B"},
+                       {"title", "Damping B of the complying joints"},
+                       {"unit", "N*m*s/rad"},
+                       {"series", b_ids}});
+}
+
+/// The plots: IMU, CoM speed and height, then the joints' (AddJointPlots).
+void AddPlots(const PageRun& run, json& data) {
+  const Recording& rec = run.recording;
+  PlotSet set;
+  auto vector_series = [&](const std::vector<Eigen::Vector3d>& v, int axis) {
+    std::vector<double> y;
+    for (const Eigen::Vector3d& x : v) y.push_back(axis < 0 ? x.norm() : x[axis]);
+    return y;
+  };
+  const char* axes[] = {"x", "y", "z"};
+  json ids = json::array({set.Add("|f|", vector_series(rec.imu_specific_force, -1))});
+  for (int a = 0; a < 3; ++a)
+    ids.push_back(set.Add(std::string("f_") + axes[a], vector_series(rec.imu_specific_force, a)));
+  set.plots.push_back(
+      {{"id", "imu"}, {"title", "IMU specific force"}, {"unit", "m/s^2"}, {"series", ids}});
+  ids = json::array();
+  for (int a = 0; a < 3; ++a)
+    ids.push_back(set.Add(std::string("w_") + axes[a], vector_series(rec.imu_angular_velocity, a)));
+  set.plots.push_back(
+      {{"id", "gyro"}, {"title", "IMU angular velocity"}, {"unit", "rad/s"}, {"series", ids}});
+  set.plots.push_back({{"id", "com_speed"},
+                       {"title", "CoM speed"},
+                       {"unit", "m/s"},
+                       {"series", {set.Add("|v_com|", vector_series(rec.com_velocity, -1))}}});
+  set.plots.push_back({{"id", "com_height"},
+                       {"title", "CoM height"},
+                       {"unit", "m"},
+                       {"series", {set.Add("z_com", vector_series(rec.com, 2))}}});
+  AddJointPlots(run, set);
+  data["series"] = std::move(set.series);
+  data["plots"] = std::move(set.plots);
 }
 
 /// A visual as {"k": "box"|"sphere"|"cylinder"|"mesh", "s" (size, radius, [radius, length] or

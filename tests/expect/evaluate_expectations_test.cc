@@ -240,6 +240,32 @@ TEST(EvaluateExpectationsTest, FirstImpactWithinAClosedInterval) {
   EXPECT_FALSE(EvaluateOne(s, rec).passed);
 }
 
+// ExpectationResult::time_s: the sample of the measured extreme, the first event, the end.
+TEST(EvaluateExpectationsTest, TimeIsTheMomentOfTheVerdict) {
+  Recording rec = MakeRecording();
+  rec.imu_specific_force[250] = Eigen::Vector3d(30, 0, 40);  // |f| = 50 at 0.25 s
+  rec.tau[2 * 600] = -90.0;                                  // R_KNEE_P at 0.6 s: ratio 0.9
+  rec.contact_normal_force[700 * 2 + 1] = 900.0;             // L_ANKLE_R_LINK at 0.7 s
+  rec.stop_hits = {{"R_KNEE_P", 0.5, 0.01, true}, {"L_KNEE_P", 0.45, 0.01, true}};
+  EXPECT_DOUBLE_EQ(*EvaluateOne(MakeScenario(ExpectationKind::kImuPeakBelow, 10), rec).time_s,
+                   0.25);
+  EXPECT_DOUBLE_EQ(*EvaluateOne(MakeScenario(ExpectationKind::kTorquesWithinLimits), rec).time_s,
+                   0.6);
+  EXPECT_DOUBLE_EQ(*EvaluateOne(MakeScenario(ExpectationKind::kMaxContactForceBelow, 500, 0, "N",
+                                             {"L_ANKLE_R_LINK"}),
+                                rec)
+                        .time_s,
+                   0.7);
+  EXPECT_DOUBLE_EQ(*EvaluateOne(MakeScenario(ExpectationKind::kNoJointLimitHit), rec).time_s, 0.45);
+  EXPECT_DOUBLE_EQ(
+      *EvaluateOne(MakeScenario(ExpectationKind::kComHeightAboveAtEnd, 1, 0, "m"), rec).time_s,
+      1.0);
+  // Nothing happened: no time.
+  EXPECT_FALSE(EvaluateOne(MakeScenario(ExpectationKind::kFallDetectedWithin, 1), rec).time_s);
+  EXPECT_FALSE(
+      EvaluateOne(MakeScenario(ExpectationKind::kNoJointLimitHit), MakeRecording()).time_s);
+}
+
 TEST(EvaluateExpectationsTest, AllPassed) {
   EXPECT_TRUE(AllPassed({}));
   ExpectationResult ok, bad;

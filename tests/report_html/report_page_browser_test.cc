@@ -185,6 +185,16 @@ std::vector<Row> VerdictRows(const std::string& dom, int run) {
   return rows;
 }
 
+/// "link:R.I" for the impossible expectation (imu peak < 1 m/s^2) of run R's summary.json.
+std::string ImpossibleLink(int run, const json& summary) {
+  const json& expectations = summary["expectations"];
+  for (size_t i = 0; i < expectations.size(); ++i)
+    if (expectations[i]["text"] == "imu peak < 1 m/s^2")
+      return "link:" + std::to_string(run) + "." + std::to_string(i);
+  ADD_FAILURE() << "no impossible expectation in " << summary;
+  return "";
+}
+
 void ExpectRowsMatchSummary(const std::vector<Row>& rows, const json& summary) {
   const json& expectations = summary["expectations"];
   ASSERT_EQ(rows.size(), expectations.size());
