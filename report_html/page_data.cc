@@ -13,7 +13,7 @@
 namespace ukemi {
 namespace {
 
-using json = nlohmann::json;
+using json = nlohmann::ordered_json;
 
 /// `v` rounded to 4 significant digits (the plots' resolution; keeps the JSON short).
 double Short(double v) {

@@ -32,6 +32,6 @@ inline constexpr double kPageReplayRate = 200;
 /// The JSON of one run: {"summary" (summary.json's object), "expectations" (with "time"),
 /// "t", "phases", "events", "series", "plots", "replay"}. Throws std::runtime_error when a
 /// visual's mesh file cannot be read.
-nlohmann::json RunPageData(const PageRun& run);
+nlohmann::ordered_json RunPageData(const PageRun& run);
 
 }  // namespace ukemi

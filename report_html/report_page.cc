@@ -37,7 +37,7 @@ std::string ScriptSafe(std::string_view text) {
 }  // namespace
 
 std::string ReportPageHtml(const std::string& title, const std::vector<PageRun>& runs) {
-  nlohmann::json data{{"title", title}, {"runs", nlohmann::json::array()}};
+  nlohmann::ordered_json data{{"title", title}, {"runs", nlohmann::ordered_json::array()}};
   for (const PageRun& run : runs) data["runs"].push_back(RunPageData(run));
   const PageAssets& assets = EmbeddedPageAssets();
   std::string html;
@@ -51,7 +51,7 @@ std::string ReportPageHtml(const std::string& title, const std::vector<PageRun>&
       "</script>\n</head>\n<body>\n<pre id=\"ukemi-errors\" hidden></pre>\n<div "
       "id=\"app\"></div>\n";
   html += "<script type=\"application/json\" id=\"ukemi-data\">";
-  html += ScriptSafe(data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  html += ScriptSafe(data.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
   html += "</script>\n";
   for (std::string_view js : {assets.three, assets.orbit_controls, assets.chart, assets.page_js}) {
     html += "<script>\n";

@@ -294,10 +294,10 @@ TEST(ReportPage, VerdictsMatchSummaryAndScrubberMovesTheRobot) {
   const Runs& r = TheRuns();
   const fs::path page = r.run_dir / "report.html";
   ASSERT_TRUE(fs::exists(page)) << r.run_err;
-  const std::string dom =
-      Chromium(page, "#selftest=base:0.5,1.203,2.5;link:0", "--dump-dom", "run");
-  const json results = SelfTest(dom);
   const json summary = json::parse(ReadWholeFile(r.run_dir / "summary.json"));
+  const std::string dom = Chromium(
+      page, "#selftest=base:0.5,1.203,2.5;" + ImpossibleLink(0, summary), "--dump-dom", "run");
+  const json results = SelfTest(dom);
   ExpectRowsMatchSummary(VerdictRows(dom, 0), summary);
 
   // The robot's base is where timeseries.csv says (0.1 mm quantum, 5 ms frames interpolated).
@@ -362,8 +362,9 @@ TEST(ReportPage, CompareShowsBothStrategiesOnOneScrubber) {
   ASSERT_TRUE(fs::exists(page)) << r.compare_err;
   std::printf("report.html of the stiff,adaptive compare: %ju bytes\n",
               static_cast<std::uintmax_t>(fs::file_size(page)));
-  const std::string dom =
-      Chromium(page, "#selftest=base:0.5,1.203,2.5;link:0", "--dump-dom", "compare");
+  const json first = json::parse(ReadWholeFile(r.compare_dir / "stiff" / "summary.json"));
+  const std::string dom = Chromium(page, "#selftest=base:0.5,1.203,2.5;" + ImpossibleLink(0, first),
+                                   "--dump-dom", "compare");
   const json results = SelfTest(dom);
   const char* strategies[] = {"stiff", "adaptive"};
   for (int run = 0; run < 2; ++run) {
