@@ -162,7 +162,8 @@ OutputStatus WriteComparisonReport(const Comparison& c) {
     for (const RunResult& r : c.runs) {
       if (!r.simulated || !r.robot || !r.scenario) continue;
       if (title.empty()) title = r.scenario->name;
-      runs.push_back(PageRun{r.report, r.recording, *r.robot, r.scenario->world.surfaces, r.roles});
+      runs.push_back(PageRun{r.report, r.recording, *r.robot, r.scenario->world.surfaces, r.roles,
+                             &r.scenario->video});
     }
     if (runs.empty()) {
       status.messages = "error: cannot write the report: no run was simulated\n";

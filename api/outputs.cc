@@ -153,9 +153,10 @@ OutputStatus WriteRunFolder(const RunResult& result, const OutputOptions& option
         WriteFileAtomically((dir / name).string(), content);
     if (options.plots) WriteRunPlots(dir.string(), result.recording, *result.robot, result.roles);
     if (options.report)
-      WriteReportPage((dir / "report.html").string(), result.scenario->name,
-                      {PageRun{result.report, result.recording, *result.robot,
-                               result.scenario->world.surfaces, result.roles}});
+      WriteReportPage(
+          (dir / "report.html").string(), result.scenario->name,
+          {PageRun{result.report, result.recording, *result.robot, result.scenario->world.surfaces,
+                   result.roles, &result.scenario->video}});
     if (!result.recording.t.empty() && result.code != ExitCode::kInterrupted) {
       OutputOptions staged = options;
       staged.out_dir = dir.string();

@@ -194,6 +194,10 @@ function makeReplay(run, r, parent) {
   parent.appendChild(box);
   const rp = run.replay;
   const nf = rp.frames.length;
+  if (nf === 0 || rp.bodies.length === 0) {
+    canvasHolder.textContent = 'This run recorded no sample: nothing to replay.';
+    return {root: null, show: () => {}, useVideoCamera: () => false, silhouette: () => {}};
+  }
   const frameTimes = rp.frames.map((s) => run.t[s]);
   // Decoded poses: per body, Float64Array of 7 per frame (m, unit quaternion).
   const poses = rp.bodies.map((b) => {
@@ -226,11 +230,12 @@ function makeReplay(run, r, parent) {
   for (const s of rp.surfaces) {
     let mesh = null;
     if (s.k === 'ground') {
-      mesh = new THREE.Mesh(new THREE.PlaneGeometry(20, 20), material(s.c));
+      mesh = new THREE.Mesh(new THREE.PlaneGeometry(200, 200), material(s.c));
       mesh.position.z = s.h;
-      const grid = new THREE.GridHelper(20, 40, 0x888888, 0xbbbbbb);
+      const grid = new THREE.GridHelper(200, 400, 0x888888, 0xbbbbbb);
       grid.rotation.x = Math.PI / 2;
       grid.position.z = s.h + 0.001;
+      grid.userData.surface = true;
       scene.add(grid);
     } else if (s.k === 'plane') {
       mesh = new THREE.Mesh(new THREE.PlaneGeometry(6, 6), material(s.c));
@@ -244,6 +249,7 @@ function makeReplay(run, r, parent) {
     }
     if (mesh) {
       mesh.material.side = THREE.DoubleSide;
+      mesh.userData.surface = true;
       mesh.name = 'surface:' + s.name;
       scene.add(mesh);
     }
@@ -337,14 +343,59 @@ function makeReplay(run, r, parent) {
       a.setLength(length, Math.min(0.05, 0.3 * length), Math.min(0.03, 0.2 * length));
       a.visible = true;
     }
-    for (let k = n; k < arrows.length; ++k) arrows[k].visible = false;
+    for (let k = 0; k < arrows.length; ++k) arrows[k].visible = k < n && !noArrows;
+    if (video) placeVideoCamera();
     const sample = sampleAt(t, run.t);
     label.textContent = 'phase: ' + (phaseAt(run, sample) || '–') + '   contacts: ' + n;
     label.setAttribute('data-phase', phaseAt(run, sample));
     render();
   }
+  // The view of `--snapshot` (engine/render/camera_view.cc): the scenario's follow or fixed
+  // camera, its field of view and image size.
+  let video = null, noArrows = false;
+  function placeVideoCamera() {
+    const c = video;
+    const target = c.mode === 'follow' ?
+        new THREE.Vector3(root.position.x, root.position.y, c.follow_z) :
+        new THREE.Vector3(c.target[0], c.target[1], c.target[2]);
+    const ce = Math.cos(c.elevation);
+    const eye = c.mode === 'follow' ?
+        target.clone().add(
+            new THREE
+                .Vector3(ce * Math.cos(c.azimuth), ce * Math.sin(c.azimuth), Math.sin(c.elevation))
+                .multiplyScalar(c.distance)) :
+        new THREE.Vector3(c.position[0], c.position[1], c.position[2]);
+    camera.position.copy(eye);
+    camera.lookAt(target);
+  }
+  function useVideoCamera() {
+    if (!run.camera) return false;
+    video = run.camera;
+    renderer.setSize(video.width, video.height);
+    camera.aspect = video.width / video.height;
+    camera.fov = video.fov_y * 180 / Math.PI;
+    camera.near = 0.05;
+    camera.far = 250;
+    camera.updateProjectionMatrix();
+    orbit.enabled = false;
+    return true;
+  }
+  // The robot alone in one flat colour on white (the browser tests' silhouette).
+  function silhouette() {
+    const flat = new THREE.MeshBasicMaterial({color: 0xff00ff});
+    scene.traverse((o) => {
+      if (o.userData.surface) o.visible = false;
+    });
+    for (const g of groups) {
+      g.traverse((o) => {
+        if (o.isMesh) o.material = flat;
+      });
+    }
+    noArrows = true;
+    renderer.setClearColor(0xffffff);
+  }
   state.listeners.push(show);
-  return {root, camera, renderer, show, groups};
+  return {root, camera, renderer, show, groups, useVideoCamera, silhouette};
 }
 
 // ---- Timeline: phases as bands, controller events as ticks.
@@ -623,7 +674,12 @@ if (hash.startsWith('#selftest=')) {
         results.link = {error: 'expectation ' + arg + ' has no failed link'};
       }
     } else if (name === 'shot') {
-      setTime(parseFloat(arg));
+      // shot:T[,video][,silhouette]: only the first replay at T, with the video's camera, the
+      // robot alone.
+      const [t, ...how] = arg.split(',');
+      if (how.includes('video')) results.video = replays[0].useVideoCamera();
+      if (how.includes('silhouette')) replays[0].silhouette();
+      setTime(parseFloat(t));
       document.body.classList.add('shot');
       results.shot = {time: state.time};
     }

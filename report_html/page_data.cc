@@ -318,6 +318,28 @@ void AddReplay(const PageRun& run, json& data) {
   data["replay"] = std::move(replay);
 }
 
+/// The video camera as engine/render's follow or fixed camera computes it: {"mode", "distance",
+/// "azimuth", "elevation" [rad], "position", "target", "fov_y" [rad], "width", "height",
+/// "follow_z" (the middle of the base's height range over the run, frame_composer.cc's)}.
+json CameraJson(const VideoSpec& video, const Recording& rec) {
+  const CameraSpec& c = video.camera;
+  double z_min = 0, z_max = 0;
+  for (size_t s = 0; s < rec.base.size(); ++s) {
+    z_min = s == 0 ? rec.base[s].p.z() : std::min(z_min, rec.base[s].p.z());
+    z_max = s == 0 ? rec.base[s].p.z() : std::max(z_max, rec.base[s].p.z());
+  }
+  return {{"mode", c.mode == CameraSpec::Mode::kFollow ? "follow" : "fixed"},
+          {"distance", c.distance_m},
+          {"azimuth", c.azimuth_rad},
+          {"elevation", c.elevation_rad},
+          {"position", {c.position.x(), c.position.y(), c.position.z()}},
+          {"target", {c.target.x(), c.target.y(), c.target.z()}},
+          {"fov_y", c.fov_y_rad},
+          {"width", video.width},
+          {"height", video.height},
+          {"follow_z", 0.5 * (z_min + z_max)}};
+}
+
 }  // namespace
 
 json RunPageData(const PageRun& run) {
@@ -348,6 +370,7 @@ json RunPageData(const PageRun& run) {
   data["events"] = std::move(events);
   AddPlots(run, data);
   AddReplay(run, data);
+  data["camera"] = run.video ? CameraJson(*run.video, rec) : json(nullptr);
   return data;
 }
 

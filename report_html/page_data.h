@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "controller/robot/joint_roles.h"
+#include "engine/render/video_spec.h"
 #include "engine/robot/robot_description.h"
 #include "engine/world/recording.h"
 #include "engine/world/world_spec.h"
@@ -21,6 +22,9 @@ struct PageRun {
   const RobotDescription& robot;
   const std::vector<SurfaceSpec>& surfaces;
   const JointRoles& roles;
+  /// The scenario's video camera and size: the page's "video" view shows what `--snapshot`
+  /// renders (the browser tests compare the two). Null: none.
+  const VideoSpec* video = nullptr;
 };
 
 /// Position quantum of the replay's poses [m] (0.1 mm) and the scale of its unit quaternions.
@@ -30,8 +34,8 @@ inline constexpr double kPageQuaternionScale = 32767;
 inline constexpr double kPageReplayRate = 200;
 
 /// The JSON of one run: {"summary" (summary.json's object), "expectations" (with "time"),
-/// "t", "phases", "events", "series", "plots", "replay"}. Throws std::runtime_error when a
-/// visual's mesh file cannot be read.
+/// "t", "phases", "events", "series", "plots", "replay", "camera"}. Throws std::runtime_error when
+/// a visual's mesh file cannot be read.
 nlohmann::ordered_json RunPageData(const PageRun& run);
 
 }  // namespace ukemi

@@ -355,6 +355,64 @@ TEST(ReportPage, ScreenshotShowsTheRobot) {
   EXPECT_GT(robot, 2000u) << "the screenshot shows no robot: " << shot;
 }
 
+/// Pixels of a magenta robot (r and b well above g): the EGL snapshot's lit magenta and the
+/// page's flat one alike.
+std::vector<bool> MagentaMask(const Pixels& p) {
+  std::vector<bool> mask(static_cast<size_t>(p.width) * static_cast<size_t>(p.height));
+  for (size_t i = 0; i < mask.size(); ++i) {
+    const int r = p.rgba[4 * i], g = p.rgba[4 * i + 1], b = p.rgba[4 * i + 2];
+    mask[i] = std::min(r, b) - g > 50;
+  }
+  return mask;
+}
+
+// The page's view of the video camera (#selftest=shot:T,video,silhouette) shows the robot
+// where `--snapshot T` (engine/render, EGL) does: the same run with the robot's visuals made
+// magenta, both images 1280 x 720, silhouettes' IoU >= 0.8.
+TEST(ReportPage, SilhouetteMatchesTheEglSnapshot) {
+  const Runs& r = TheRuns();
+  ASSERT_EQ(r.run_code, 1) << r.run_err;
+  const fs::path robot = kOut / "hrp4like_magenta";
+  fs::remove_all(robot);
+  fs::copy(fs::path(UKEMI_TEST_SOURCE_DIR) / "robots" / "hrp4like", robot,
+           fs::copy_options::recursive);
+  const std::string urdf = ReadWholeFile(robot / "hrp4like.urdf");
+  std::ofstream(robot / "hrp4like.urdf")
+      << std::regex_replace(urdf, std::regex("rgba=\"[^\"]*\""), "rgba=\"1 0 1 1\"");
+  const fs::path scene = kOut / "magenta.fall";
+  std::ofstream(scene) << "include \"" << (kOut / "front_fall_report.fall").string() << "\"\n"
+                       << "robot \"" << (robot / "hrp4like.urdf").string()
+                       << "\" posture half_sitting\n";
+  const fs::path dir = kOut / "magenta";
+  const int code = Shell(ShellQuote(UKEMI_EXE) + " run " + ShellQuote(scene.string()) +
+                             " --report --snapshot 1.0 -q -o " + ShellQuote(dir.string()),
+                         kOut / "magenta_stdout.txt", kOut / "magenta_stderr.txt");
+  ASSERT_EQ(code, 1) << ReadWholeFile(kOut / "magenta_stderr.txt");
+  if (!fs::exists(dir / "snapshot_1s.png"))
+    GTEST_SKIP() << "no EGL snapshot (a build without the renderer, or no EGL device): "
+                 << ReadWholeFile(kOut / "magenta_stderr.txt");
+  const fs::path shot = kOut / "magenta_page_t1.0.png";
+  Chromium(dir / "report.html", "#selftest=shot:1.0,video,silhouette",
+           "--window-size=1280,720 --screenshot=" + ShellQuote(shot.string()), "magenta");
+  const std::optional<Pixels> page = ReadPng(shot), egl = ReadPng(dir / "snapshot_1s.png");
+  ASSERT_TRUE(page) << shot;
+  ASSERT_TRUE(egl);
+  ASSERT_EQ(page->width, egl->width);
+  ASSERT_EQ(page->height, egl->height);
+  const std::vector<bool> a = MagentaMask(*page), b = MagentaMask(*egl);
+  size_t both = 0, either = 0, in_a = 0, in_b = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    both += a[i] && b[i] ? 1 : 0;
+    either += a[i] || b[i] ? 1 : 0;
+    in_a += a[i] ? 1 : 0;
+    in_b += b[i] ? 1 : 0;
+  }
+  ASSERT_GT(in_b, 5000u) << "the EGL snapshot shows no magenta robot";
+  const double iou = static_cast<double>(both) / static_cast<double>(either);
+  std::printf("silhouettes at t = 1 s: page %zu px, EGL %zu px, IoU %.3f\n", in_a, in_b, iou);
+  EXPECT_GE(iou, 0.8);
+}
+
 TEST(ReportPage, CompareShowsBothStrategiesOnOneScrubber) {
   const Runs& r = TheRuns();
   EXPECT_EQ(r.compare_code, 1) << r.compare_err;
