@@ -297,10 +297,35 @@ function makeReplay(run, r, parent) {
     return arrows[i];
   }
   const root = groups[0];
-  // The camera looks at the robot's start from the front left, 3.5 m away.
+  // The camera starts as the scenario's video camera (a follow camera aimed at the middle of
+  // the base's path, then left to the user's orbit), else 3.5 m from the robot's start.
   const p0 = poses[0];
-  const target = new THREE.Vector3(p0[0], p0[1], Math.max(0.4, p0[2] * 0.6));
-  camera.position.set(target.x + 2.2, target.y - 2.6, target.z + 1.0);
+  const c0 = run.camera;
+  let target = new THREE.Vector3(p0[0], p0[1], Math.max(0.4, p0[2] * 0.6));
+  if (c0 && c0.mode === 'follow') {
+    // Aimed at the middle of the ground the base covers during the run.
+    let lo = [p0[0], p0[1]], hi = [p0[0], p0[1]];
+    for (let f = 0; f < nf; ++f)
+      for (let k = 0; k < 2; ++k) {
+        lo[k] = Math.min(lo[k], p0[7 * f + k]);
+        hi[k] = Math.max(hi[k], p0[7 * f + k]);
+      }
+    target = new THREE.Vector3(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), c0.follow_z);
+    const ce = Math.cos(c0.elevation);
+    camera.position.set(
+        target.x + c0.distance * ce * Math.cos(c0.azimuth),
+        target.y + c0.distance * ce * Math.sin(c0.azimuth),
+        target.z + c0.distance * Math.sin(c0.elevation));
+  } else if (c0) {
+    target = new THREE.Vector3(c0.target[0], c0.target[1], c0.target[2]);
+    camera.position.set(c0.position[0], c0.position[1], c0.position[2]);
+  } else {
+    camera.position.set(target.x + 2.2, target.y - 2.6, target.z + 1.0);
+  }
+  if (c0) {
+    camera.fov = c0.fov_y * 180 / Math.PI;
+    camera.updateProjectionMatrix();
+  }
   camera.lookAt(target);
   const orbit = new THREE.OrbitControls(camera, renderer.domElement);
   orbit.target.copy(target);
