@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
+#include "report_html/report_page.h"
 #include "sweep/push_boundary.h"
 #include "sweep/sweep_maps.h"
 #include "sweep/sweep_outputs.h"
@@ -92,8 +94,49 @@ std::string CheckMapMetric(const std::string& metric) {
   return "unknown metric '" + metric + "' for --metric (numeric metrics: " + list + ")";
 }
 
+namespace {
+
+/// The sweep page's data (report_html/report_page.h WriteSweepPage): each finished run's values,
+/// verdict, metric and the file its cell links to, relative to `out`.
+nlohmann::ordered_json SweepPageData(const SweepResults& results, const std::string& out,
+                                     const std::string& metric) {
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  for (const SweepRun& r : results.found) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::array(),
+                           texts = nlohmann::ordered_json::array();
+    for (const VariationValue& v : r.record.values) {
+      values.push_back(std::isfinite(v.si) ? nlohmann::ordered_json(v.si) : nullptr);
+      texts.push_back(v.text);
+    }
+    nlohmann::ordered_json value = nullptr;
+    if (r.has_summary) {
+      const nlohmann::ordered_json summary = ReadRunSummary(r);
+      if (summary.contains("metrics") && summary["metrics"].contains(metric) &&
+          summary["metrics"][metric].is_number())
+        value = summary["metrics"][metric];
+    }
+    const fs::path folder(r.folder);
+    std::error_code ec;
+    const char* page = fs::exists(folder / "report.html", ec) ? "report.html" : "summary.json";
+    const std::string link =
+        r.has_summary ? (fs::path(r.folder).lexically_relative(out) / page).generic_string() : "";
+    runs.push_back({{"index", r.record.index},
+                    {"values", values},
+                    {"texts", texts},
+                    {"passed", r.record.passed},
+                    {"code", r.record.exit_code},
+                    {"metric", value},
+                    {"link", link}});
+  }
+  return {{"scenario", results.scenario}, {"keys", results.keys},
+          {"units", results.units},       {"metric", metric},
+          {"runs", results.runs},         {"found", runs}};
+}
+
+}  // namespace
+
 MergeResult MergeSweep(const std::vector<std::string>& dirs, const std::string& out,
-                       const std::string& metric) {
+                       const std::string& metric, bool report) {
   MergeResult merged;
   merged.out_dir = out;
   merged.error = CheckMapMetric(metric);
@@ -131,6 +174,11 @@ MergeResult MergeSweep(const std::vector<std::string>& dirs, const std::string& 
     WriteSweepJunit((dir / "junit.xml").string(), *results);
     for (const std::string& png : WriteSweepMaps(out, *results, metric))
       files.push_back(fs::path(png).filename().string());
+    if (report) {
+      WriteSweepPage((dir / "report.html").string(), "sweep: " + results->scenario,
+                     SweepPageData(*results, out, metric));
+      files.push_back("report.html");
+    }
   } catch (const std::exception& e) {
     merged.code = ExitCode::kRuntimeFailure;
     merged.messages = fmt::format("error: cannot write the sweep outputs: {}\n", e.what());

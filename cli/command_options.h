@@ -20,7 +20,7 @@ struct CommandOptions {
   std::vector<std::string> snapshots;    ///< --snapshot T, as written ("0.8s").
   std::string junit;                     ///< --junit FILE (run).
   bool plots = false;                    ///< --plots (run, compare): PNG plots (docs/plots.md).
-  bool report = false;                   ///< --report (run, compare): report.html.
+  bool report = false;                   ///< --report (run, compare, sweep, merge): report.html.
   bool quiet = false;
   bool strict = false;  ///< --strict (check): warnings are errors (exit 2).
   int jobs = 1;

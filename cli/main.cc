@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--no-timeseries", sweep.no_timeseries,
                       "Keep no timeseries.csv per run (about 2 MB per simulated second each)");
   sweep_cmd->add_option("--metric", sweep.metric, "Metric of the map (default imu_peak_mps2)");
+  sweep_cmd->add_flag("--report", sweep.report,
+                      "Write report.html: the map (polar for direction x magnitude), cells linked "
+                      "to the runs");
   AddCommon(*sweep_cmd, sweep);
 
   CLI::App* merge_cmd =
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
   merge_cmd->add_option("-o,--out", merge.out, "Where to write (default the first DIR)");
   merge_cmd->add_option("--metric", merge.metric, "Metric of the map (default imu_peak_mps2)");
+  merge_cmd->add_flag("--report", merge.report, "Write report.html: the map as a page");
   merge_cmd->add_flag("-q,--quiet", merge.quiet, "Do not list the files written");
 
   ukemi::Gains1dProblem gains1d;

@@ -7,8 +7,8 @@
 namespace ukemi {
 
 ExitCode MergeAndPrint(const std::vector<std::string>& dirs, const std::string& out,
-                       const std::string& metric, bool quiet) {
-  const MergeResult merged = MergeSweep(dirs, out, metric);
+                       const std::string& metric, bool quiet, bool report) {
+  const MergeResult merged = MergeSweep(dirs, out, metric, report);
   if (!merged.error.empty()) {
     PrintUsageError(merged.error);
     return merged.code;
@@ -26,7 +26,7 @@ ExitCode MergeAndPrint(const std::vector<std::string>& dirs, const std::string& 
 
 ExitCode MergeCommand(const CommandOptions& options) {
   const std::string out = options.out.empty() ? options.scenes.front() : options.out;
-  return MergeAndPrint(options.scenes, out, options.metric, options.quiet);
+  return MergeAndPrint(options.scenes, out, options.metric, options.quiet, options.report);
 }
 
 }  // namespace ukemi

@@ -11,9 +11,9 @@ namespace ukemi {
 
 ExitCode MergeCommand(const CommandOptions& options);
 
-/// MergeSweep(dirs, out, metric), printing its summary (and, unless `quiet`, the files
+/// MergeSweep(dirs, out, metric, report), printing its summary (and, unless `quiet`, the files
 /// written) and its errors. Also used by an unsharded `ukemi sweep` when it ends.
 ExitCode MergeAndPrint(const std::vector<std::string>& dirs, const std::string& out,
-                       const std::string& metric, bool quiet);
+                       const std::string& metric, bool quiet, bool report = false);
 
 }  // namespace ukemi

@@ -78,8 +78,8 @@ ExitCode SweepCommand(const CommandOptions& options) {
           shard.index, shard.count, state.in_shard, done.failed, state.out_dir.c_str());
     return done.code;
   }
-  return WorseExitCode(
-      done.code, MergeAndPrint({state.out_dir}, state.out_dir, options.metric, options.quiet));
+  return WorseExitCode(done.code, MergeAndPrint({state.out_dir}, state.out_dir, options.metric,
+                                                options.quiet, options.report));
 }
 
 }  // namespace ukemi

@@ -1,8 +1,8 @@
 // The report page (docs/outputs.md "The report"): reads the JSON in #ukemi-data (written by
 // report_html/page_data.cc) and builds the verdicts, metrics, timeline, plots (Chart.js) and the
-// 3D replay (three.js). One time is shared by everything: the scrubber, the plots' cursors and
-// the replays. `#selftest=...` in the URL runs checks for the browser tests
-// (tests/report_html/) and writes their results into the element #ukemi-selftest.
+// 3D replay (three.js), or a sweep's map (renderSweep). One time is shared by everything: the
+// scrubber, the plots' cursors and the replays. `#selftest=...` in the URL runs checks for the
+// browser tests (tests/report_html/) and writes their results into the element #ukemi-selftest.
 /* global THREE, Chart */
 'use strict';
 
@@ -21,6 +21,10 @@ const palette = [
   '#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22',
   '#17becf'
 ];
+if (data.sweep) {
+  renderSweep(data);
+  return;
+}
 
 function el(tag, attrs, children) {
   const e = document.createElement(tag);
@@ -714,5 +718,183 @@ if (hash.startsWith('#selftest=')) {
   const out = el('pre', {id: 'ukemi-selftest'});
   out.textContent = JSON.stringify(results);
   document.body.appendChild(out);
+}
+
+// ---- A sweep's page (report_page.h SweepPageHtml): the map of its runs, each cell a link.
+// Polar when a key is a push's direction (radians) and another is numeric: the direction is the
+// angle (from +x toward +y, counter-clockwise), the other key the ring. Otherwise a grid.
+function renderSweep(data) {
+  const sw = data.sweep;
+  app.appendChild(el('h1', {text: data.title}));
+  app.appendChild(el('p', {
+    text: sw.found.length + ' of ' + sw.runs + ' runs; cells: green every run passed, red one ' +
+        'failed, grey not simulated; the number is the largest ' + sw.metric + '.'
+  }));
+  const dir = sw.keys.findIndex((k, i) => /direction$/.test(k) && sw.units[i] === 'rad');
+  const numeric = (i) => sw.found.every((r) => typeof r.values[i] === 'number');
+  const ring = sw.keys.findIndex((k, i) => i !== dir && numeric(i));
+  const across = dir >= 0 && ring >= 0 ? dir : (sw.keys.length > 0 ? 0 : -1);
+  const up = dir >= 0 && ring >= 0 ? ring : (sw.keys.length > 1 ? 1 : -1);
+  // Cells: the runs sharing the two axes' values.
+  const cells = new Map();
+  for (const r of sw.found) {
+    const key = (across >= 0 ? r.texts[across] : '') + '|' + (up >= 0 ? r.texts[up] : '');
+    if (!cells.has(key)) {
+      cells.set(key, {
+        a: across >= 0 ? r.values[across] : 0,
+        at: across >= 0 ? r.texts[across] : '',
+        u: up >= 0 ? r.values[up] : 0,
+        ut: up >= 0 ? r.texts[up] : '',
+        runs: []
+      });
+    }
+    cells.get(key).runs.push(r);
+  }
+  const verdict = (c) => c.runs.some((r) => r.link === '') ?
+      'none' :
+      (c.runs.every((r) => r.passed) ? 'passed' : 'failed');
+  const colors = {passed: '#2e9d48', failed: '#d23c3c', none: '#a0a0a0'};
+  const largest = (c) => {
+    const v = c.runs.map((r) => r.metric).filter((x) => typeof x === 'number');
+    return v.length ? Math.max(...v) : null;
+  };
+  const describe = (c) =>
+      c.runs
+          .map(
+              (r) => 'run ' + r.index + ' (' + r.texts.join(', ') +
+                  '): ' + (r.passed ? 'passed' : 'failed') + ', ' + sw.metric + ' ' + fmt(r.metric))
+          .join('\n');
+  const list = [...cells.values()];
+  const holder = el('div', {id: 'sweep-map'});
+  app.appendChild(holder);
+  const NS = 'http://www.w3.org/2000/svg';
+  const svg = (tag, attrs) => {
+    const e = document.createElementNS(NS, tag);
+    for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+    return e;
+  };
+  const link = (c, shape) => {
+    const first = c.runs.find((r) => r.link !== '');
+    const a = svg('a', first ? {href: first.link} : {});
+    shape.setAttribute('class', 'cell');
+    shape.setAttribute('data-passed', verdict(c));
+    shape.setAttribute('data-runs', c.runs.map((r) => r.index).join(','));
+    shape.setAttribute('data-link', first ? first.link : '');
+    shape.setAttribute('fill', colors[verdict(c)]);
+    shape.setAttribute('stroke', '#fff');
+    const title = svg('title');
+    title.textContent = describe(c);
+    shape.appendChild(title);
+    a.appendChild(shape);
+    return a;
+  };
+  const W = 640, H = 640, cx = W / 2, cy = H / 2;
+  const map = svg('svg', {width: W, height: H, viewBox: '0 0 ' + W + ' ' + H, 'font-size': 12});
+  holder.appendChild(map);
+  if (dir >= 0 && ring >= 0) {
+    map.setAttribute('data-map', 'polar');
+    const rings = [...new Set(list.map((c) => c.u))].sort((x, y) => x - y);
+    const dirs = [...new Set(list.map((c) => c.a))].sort((x, y) => x - y);
+    let gap = 2 * Math.PI;
+    for (let i = 0; i < dirs.length; ++i) {
+      const next = i + 1 < dirs.length ? dirs[i + 1] : dirs[0] + 2 * Math.PI;
+      if (dirs.length > 1) gap = Math.min(gap, next - dirs[i]);
+    }
+    const half = Math.min(gap, dirs.length > 1 ? gap : Math.PI / 3) / 2;
+    const R0 = 50, R1 = 250, dr = (R1 - R0) / rings.length;
+    const pt = (r, a) =>
+        (cx + r * Math.cos(a)).toFixed(2) + ' ' + (cy - r * Math.sin(a)).toFixed(2);
+    for (const c of list) {
+      const i = rings.indexOf(c.u);
+      const r0 = R0 + i * dr, r1 = r0 + dr, a0 = c.a - half, a1 = c.a + half;
+      const large = a1 - a0 > Math.PI ? 1 : 0;
+      const d = 'M ' + pt(r1, a0) + ' A ' + r1 + ' ' + r1 + ' 0 ' + large + ' 0 ' + pt(r1, a1) +
+          ' L ' + pt(r0, a1) + ' A ' + r0 + ' ' + r0 + ' 0 ' + large + ' 1 ' + pt(r0, a0) + ' Z';
+      map.appendChild(link(c, svg('path', {d})));
+      const v = largest(c);
+      if (v !== null) {
+        const t = svg('text', {
+          x: cx + (r0 + dr / 2) * Math.cos(c.a),
+          y: cy - (r0 + dr / 2) * Math.sin(c.a) + 4,
+          'text-anchor': 'middle',
+          fill: '#fff',
+          'pointer-events': 'none'
+        });
+        t.textContent = fmt(v);
+        map.appendChild(t);
+      }
+    }
+    for (const c of list) {
+      if (rings.indexOf(c.u) !== rings.length - 1) continue;
+      const t = svg('text', {
+        x: cx + (R1 + 22) * Math.cos(c.a),
+        y: cy - (R1 + 22) * Math.sin(c.a) + 4,
+        'text-anchor': 'middle'
+      });
+      t.textContent = c.at;
+      map.appendChild(t);
+    }
+    rings.forEach((u, i) => {
+      map.appendChild(svg('circle', {cx, cy, r: R0 + (i + 1) * dr, fill: 'none', stroke: '#ccc'}));
+    });
+    const ringTexts = rings.map((u) => list.find((c) => c.u === u).ut);
+    const caption = el('p', {class: 'hint'});
+    caption.textContent = 'angle: ' + sw.keys[dir] + ' (0 = +x, counter-clockwise toward +y); ' +
+        'rings, inside out: ' + sw.keys[ring] + ' = ' + ringTexts.join(', ');
+    holder.appendChild(caption);
+  } else {
+    map.setAttribute('data-map', 'grid');
+    const xs = [...new Set(list.map((c) => c.at))], ys = [...new Set(list.map((c) => c.ut))];
+    const cw = Math.min(120, (W - 120) / Math.max(1, xs.length));
+    const ch = Math.min(60, (H - 80) / Math.max(1, ys.length));
+    for (const c of list) {
+      const x = 100 + xs.indexOf(c.at) * cw, y = 20 + (ys.length - 1 - ys.indexOf(c.ut)) * ch;
+      map.appendChild(link(c, svg('rect', {x, y, width: cw - 2, height: ch - 2})));
+      const v = largest(c);
+      const t =
+          svg('text', {x: x + cw / 2, y: y + ch / 2 + 4, 'text-anchor': 'middle', fill: '#fff'});
+      t.textContent = v === null ? '' : fmt(v);
+      map.appendChild(t);
+    }
+    xs.forEach((x, i) => {
+      const t = svg(
+          'text', {x: 100 + (i + 0.5) * cw, y: 20 + ys.length * ch + 16, 'text-anchor': 'middle'});
+      t.textContent = x;
+      map.appendChild(t);
+    });
+    ys.forEach((y, i) => {
+      const t = svg('text', {x: 94, y: 20 + (ys.length - 0.5 - i) * ch + 4, 'text-anchor': 'end'});
+      t.textContent = y;
+      map.appendChild(t);
+    });
+    const caption = el('p', {class: 'hint'});
+    caption.textContent = 'across: ' + (sw.keys[across] || '–') + '; up: ' + (sw.keys[up] || '–');
+    holder.appendChild(caption);
+  }
+  // Every run, with its link.
+  const table = el('table', {class: 'sweep-runs'});
+  table.appendChild(
+      el('tr', {},
+         ['run'].concat(sw.keys, ['verdict', sw.metric, 'page']).map((h) => el('th', {text: h}))));
+  for (const r of sw.found) {
+    const a = r.link ? el('a', {href: r.link, text: r.link}) : el('span', {text: 'not simulated'});
+    table.appendChild(el(
+        'tr', {'data-index': String(r.index)},
+        [el('td', {text: String(r.index)})].concat(r.texts.map((t) => el('td', {text: t}))).concat([
+          el('td', {class: r.passed ? 'pass' : 'fail', text: r.passed ? 'passed' : 'failed'}),
+          el('td', {text: fmt(r.metric)}), el('td', {}, [a])
+        ])));
+  }
+  app.appendChild(el('h2', {text: 'Runs'}));
+  app.appendChild(table);
+  if ((window.location.hash || '').startsWith('#selftest')) {
+    const out = el('pre', {id: 'ukemi-selftest'});
+    out.textContent = JSON.stringify({
+      map: map.getAttribute('data-map'),
+      cells: document.querySelectorAll('.cell').length,
+      errors: window.ukemiErrors || []
+    });
+    document.body.appendChild(out);
+  }
 }
 })();

@@ -34,11 +34,8 @@ std::string ScriptSafe(std::string_view text) {
   return out;
 }
 
-}  // namespace
-
-std::string ReportPageHtml(const std::string& title, const std::vector<PageRun>& runs) {
-  nlohmann::ordered_json data{{"title", title}, {"runs", nlohmann::ordered_json::array()}};
-  for (const PageRun& run : runs) data["runs"].push_back(RunPageData(run));
+/// The page of `data` ({"title", "runs"} or {"title", "sweep"}), page.js drawing it.
+std::string PageHtml(const std::string& title, const nlohmann::ordered_json& data) {
   const PageAssets& assets = EmbeddedPageAssets();
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -60,6 +57,23 @@ std::string ReportPageHtml(const std::string& title, const std::vector<PageRun>&
   }
   html += "</body>\n</html>\n";
   return html;
+}
+
+}  // namespace
+
+std::string ReportPageHtml(const std::string& title, const std::vector<PageRun>& runs) {
+  nlohmann::ordered_json data{{"title", title}, {"runs", nlohmann::ordered_json::array()}};
+  for (const PageRun& run : runs) data["runs"].push_back(RunPageData(run));
+  return PageHtml(title, data);
+}
+
+std::string SweepPageHtml(const std::string& title, const nlohmann::ordered_json& sweep) {
+  return PageHtml(title, {{"title", title}, {"sweep", sweep}});
+}
+
+void WriteSweepPage(const std::string& path, const std::string& title,
+                    const nlohmann::ordered_json& sweep) {
+  WriteFileAtomically(path, SweepPageHtml(title, sweep));
 }
 
 void WriteReportPage(const std::string& path, const std::string& title,

@@ -14,6 +14,16 @@ namespace ukemi {
 /// on one scrubber), titled `title`.
 std::string ReportPageHtml(const std::string& title, const std::vector<PageRun>& runs);
 
+/// The page of a sweep: `sweep` is {"scenario", "keys", "units" (SI, per key), "metric", "runs"
+/// (in the sweep), "found": [{"index", "values" (SI, per key), "texts" (as written), "passed",
+/// "code", "metric" (its value or null), "link" (relative to the page)}]}. The map is polar when
+/// a key is a push's direction and another is numeric (direction × magnitude), else a grid.
+std::string SweepPageHtml(const std::string& title, const nlohmann::ordered_json& sweep);
+
+/// Writes SweepPageHtml to `path` atomically; throws on failure.
+void WriteSweepPage(const std::string& path, const std::string& title,
+                    const nlohmann::ordered_json& sweep);
+
 /// Writes ReportPageHtml to `path` atomically (report/atomic_write.h); throws on failure.
 void WriteReportPage(const std::string& path, const std::string& title,
                      const std::vector<PageRun>& runs);

@@ -37,8 +37,10 @@ const std::vector<std::string>& MapMetrics();
 std::string CheckMapMetric(const std::string& metric);
 
 /// Merges the runs found in `dirs` into `out`. `metric` names the summary.json metric of the
-/// map (e.g. "imu_peak_mps2"; CheckMapMetric, else nothing is merged). Never throws.
+/// map (e.g. "imu_peak_mps2"; CheckMapMetric, else nothing is merged). `report`: also
+/// out/report.html, the map as a page (polar for a push's direction × magnitude), each cell a
+/// link to its run's report.html or summary.json (docs/outputs.md "The report"). Never throws.
 MergeResult MergeSweep(const std::vector<std::string>& dirs, const std::string& out,
-                       const std::string& metric);
+                       const std::string& metric, bool report = false);
 
 }  // namespace ukemi

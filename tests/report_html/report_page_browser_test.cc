@@ -39,7 +39,8 @@ int Shell(const std::string& command, const fs::path& out, const fs::path& err) 
 }
 
 /// scenes/front_fall.fall in `dir`, its includes made absolute, with `extra` lines appended.
-fs::path FrontFallScene(const fs::path& dir, const std::string& extra) {
+fs::path FrontFallScene(const fs::path& dir, const std::string& extra,
+                        const std::string& name = "front_fall_report.fall") {
   const fs::path scenes = fs::path(UKEMI_TEST_SOURCE_DIR) / "scenes";
   std::stringstream in(ReadWholeFile(scenes / "front_fall.fall"));
   std::string text;
@@ -49,7 +50,7 @@ fs::path FrontFallScene(const fs::path& dir, const std::string& extra) {
       line.insert(quote + 1, scenes.string() + "/");
     text += line + "\n";
   }
-  const fs::path path = dir / "front_fall_report.fall";
+  const fs::path path = dir / name;
   std::ofstream(path) << text << extra;
   return path;
 }
@@ -444,6 +445,41 @@ TEST(ReportPage, CompareShowsBothStrategiesOnOneScrubber) {
   ASSERT_TRUE(results["link"].contains("scrubber")) << results["link"];
   EXPECT_NEAR(results["link"]["scrubber"].get<double>(), results["link"]["time"].get<double>(),
               1.5e-3);
+}
+
+// `ukemi sweep --report` over a push's direction × magnitude: a polar map of one cell per run
+// whose verdict is the run's summary.json's and whose link is a file of that run.
+TEST(ReportPage, SweepMapIsPolarAndLinksEachRun) {
+  const fs::path scene = FrontFallScene(
+      kOut, "vary push.1.direction in {0 deg, 180 deg}\nvary push.1.magnitude in {100 N, 200 N}\n",
+      "sweep.fall");
+  const fs::path dir = kOut / "sweep";
+  fs::remove_all(dir);
+  const int code = Shell(ShellQuote(UKEMI_EXE) + " sweep " + ShellQuote(scene.string()) +
+                             " --report -q -o " + ShellQuote(dir.string()),
+                         kOut / "sweep_stdout.txt", kOut / "sweep_stderr.txt");
+  EXPECT_TRUE(code == 0 || code == 1) << ReadWholeFile(kOut / "sweep_stderr.txt");
+  const fs::path page = dir / "report.html";
+  ASSERT_TRUE(fs::exists(page)) << ReadWholeFile(kOut / "sweep_stderr.txt");
+  const std::string dom = Chromium(page, "#selftest", "--dump-dom", "sweep");
+  const json results = SelfTest(dom);
+  EXPECT_EQ(results["map"], "polar");
+  EXPECT_EQ(results["cells"], 4);
+  const std::regex cell(
+      "class=\"cell\" data-passed=\"(\\w+)\" data-runs=\"([0-9,]+)\" data-link=\"([^\"]*)\"");
+  int cells = 0;
+  for (std::sregex_iterator it(dom.begin(), dom.end(), cell), end; it != end; ++it, ++cells) {
+    const std::string runs = (*it)[2].str(), link = (*it)[3].str();
+    SCOPED_TRACE("cell of run " + runs);
+    ASSERT_EQ(runs.find(','), std::string::npos);  // One run per cell in a 2 x 2 sweep.
+    const fs::path summary = dir / "runs" / runs / "summary.json";
+    ASSERT_TRUE(fs::exists(summary));
+    EXPECT_EQ((*it)[1].str(),
+              json::parse(ReadWholeFile(summary))["passed"].get<bool>() ? "passed" : "failed");
+    EXPECT_TRUE(fs::exists(dir / link)) << link;
+    EXPECT_EQ(fs::path(link).parent_path(), fs::path("runs") / runs);
+  }
+  EXPECT_EQ(cells, 4);
 }
 
 }  // namespace
