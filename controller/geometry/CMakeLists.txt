@@ -1,7 +1,8 @@
 # Computational geometry shared by the controller's stages: the 3-D convex hull as a canonical
 # triangle mesh (CGAL::convex_hull_3, used by landing/ and polytopes/) and the 2-D convex hull by
 # Andrew's monotone chain (used by detection/ and polytopes/), the closest point of a segment
-# (detection/, landing/). CGAL stays private to hull_mesh.cc.
+# (detection/, landing/) and the closest points of two 3-D segments (wbc/, robot/). CGAL stays
+# private to hull_mesh.cc.
 find_package(CGAL CONFIG REQUIRED)
 add_library(ukemi_controller_geometry STATIC
   hull_mesh.cc

@@ -4,4 +4,4 @@ add_library(ukemi_controller_robot fall_robot.cc fall_robot_draft.cc capsule_dra
             servo_gains.cc standing_posture.cc)
 target_include_directories(ukemi_controller_robot PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_controller_robot PUBLIC ukemi_controller_wbc ukemi_engine_types
-                      PRIVATE fmt::fmt ukemi_warnings)
+                      PRIVATE ukemi_controller_geometry fmt::fmt ukemi_warnings)

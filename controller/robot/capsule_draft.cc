@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "controller/geometry/segment.h"
 #include "controller/robot/fall_robot_draft.h"
 #include "engine/robot/kinematic_tree.h"
 
@@ -41,33 +42,12 @@ bool FitCapsule(const std::vector<std::pair<Eigen::Vector3d, double>>& spheres, 
   return true;
 }
 
-/// The closest distance between segments p0p1 and q0q1 (clamped closest points).
+/// The closest distance between segments p0p1 and q0q1.
 double SegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                        const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
-  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   double s = 0, t = 0;
-  if (a < 1e-12 && e < 1e-12) return r.norm();
-  if (a < 1e-12) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e < 1e-12) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-12 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p0 + s * d1) - (q0 + t * d2)).norm();
+  geometry::ClosestOnSegments(p0, p1, q0, q1, s, t);
+  return ((p0 + s * (p1 - p0)) - (q0 + t * (q1 - q0))).norm();
 }
 
 }  // namespace

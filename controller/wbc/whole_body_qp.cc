@@ -5,45 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "controller/geometry/segment.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::wbc {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// Closest points of segments p1–q1 and p2–q2 (parameters s, t in [0, 1]).
-void ClosestOnSegments(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
-                       const Eigen::Vector3d& p2, const Eigen::Vector3d& q2, double& s, double& t) {
-  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  constexpr double eps = 1e-12;
-  if (a <= eps && e <= eps) {
-    s = t = 0;
-    return;
-  }
-  if (a <= eps) {
-    s = 0;
-    t = std::clamp(f / e, 0.0, 1.0);
-    return;
-  }
-  const double c = d1.dot(r);
-  if (e <= eps) {
-    t = 0;
-    s = std::clamp(-c / a, 0.0, 1.0);
-    return;
-  }
-  const double b = d1.dot(d2), denom = a * e - b * b;
-  s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-  t = (b * s + f) / e;
-  if (t < 0) {
-    t = 0;
-    s = std::clamp(-c / a, 0.0, 1.0);
-  } else if (t > 1) {
-    t = 1;
-    s = std::clamp((b - c) / a, 0.0, 1.0);
-  }
-}
 
 /// The damped bound on the speed toward a limit at distance d (≤ 0: no bound needed yet).
 double DampedSpeed(double d, double interaction, double safety, double damping) {
@@ -60,7 +28,7 @@ double CapsuleDistance(const RobotModel& model, const Capsule& a, const Capsule&
   const Eigen::Vector3d b0 = model.CalcPointPosition(fb, b.a),
                         b1 = model.CalcPointPosition(fb, b.b);
   double s = 0, t = 0;
-  ClosestOnSegments(a0, a1, b0, b1, s, t);
+  geometry::ClosestOnSegments(a0, a1, b0, b1, s, t);
   const Eigen::Vector3d ca = a0 + s * (a1 - a0), cb = b0 + t * (b1 - b0);
   if (p_a) *p_a = ca;
   if (p_b) *p_b = cb;

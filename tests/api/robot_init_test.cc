@@ -205,6 +205,37 @@ TEST(RobotInit, RobotsItHasNeverSeen) {
   }
 }
 
+// A moving link whose published inertia is impossible (the shoulder and elbow links of one
+// vendor's humanoid fail the triangle inequality by a factor of 5): refused with the link and
+// the clause that fixes it; with --repair inertia drafted, the repair noted, the scenes say
+// `repair inertia` and stand.
+TEST(RobotInit, ImpossibleInertiaIsRefusedThenRepaired) {
+  const fs::path dir = FreshDir("inertia");
+  std::ofstream(dir / "robot.urdf") << Replaced(
+      Read(kRobots[0].urdf),
+      "<inertia ixx=\"0.0038954\" ixy=\"0\" ixz=\"0\" iyy=\"0.0038954\" iyz=\"0\" "
+      "izz=\"0.00049\"/>",
+      "<inertia ixx=\"0.0004\" ixy=\"0\" ixz=\"0\" iyy=\"0.0004\" iyz=\"0\" izz=\"0.004\"/>");
+  RobotInitOptions o;
+  o.urdf = (dir / "robot.urdf").string();
+  o.out_dir = (dir / "files").string();
+  const RobotInitResult refused = InitRobot(o);
+  EXPECT_EQ(refused.code, ExitCode::kInvalidInput);
+  EXPECT_NE(refused.error.find("link 'R_forearm'"), std::string::npos) << refused.error;
+  EXPECT_NE(refused.error.find("repair inertia"), std::string::npos) << refused.error;
+  EXPECT_FALSE(fs::exists(dir / "files"));
+  o.repair_inertia = true;
+  const RobotInitResult repaired = InitRobot(o);
+  ASSERT_EQ(repaired.code, ExitCode::kOk) << repaired.error;
+  bool noted = false;
+  for (const std::string& n : repaired.notes)
+    noted |= n.find("repair inertia: link 'R_forearm'") == 0;
+  EXPECT_TRUE(noted);
+  EXPECT_NE(Read(dir / "files/robot.fall").find("\" repair inertia\n"), std::string::npos);
+  const RunResult stand = Simulate(LoadScene((dir / "files/stand.fall").string()));
+  EXPECT_EQ(stand.code, ExitCode::kOk) << stand.messages;
+}
+
 TEST(RobotInit, WritesNothingOverExistingFilesUnlessForced) {
   const fs::path dir = FreshDir("existing");
   std::ofstream(dir / "fall_controller.txt") << "# mine\n";
