@@ -85,8 +85,9 @@ RobotInitResult InitRobot(const RobotInitOptions& o) {
     const std::string found_srdf = FindRobotSrdf(robot);
     const std::string srdf = !o.srdf.empty() ? o.srdf : found_srdf;
     // An SRDF a scene would not find by itself: its armature goes into robot.fall.
+    std::error_code same_ec;
     const bool srdf_explicit =
-        !o.srdf.empty() && (found_srdf.empty() || !fs::equivalent(found_srdf, o.srdf));
+        !o.srdf.empty() && (found_srdf.empty() || !fs::equivalent(found_srdf, o.srdf, same_ec));
     if (!srdf.empty()) ApplySrdfRotorParams(srdf, robot);
     // Where each joint's armature came from.
     std::map<std::string, int> sources;
@@ -173,7 +174,7 @@ RobotInitResult InitRobot(const RobotInitOptions& o) {
       r += fmt::format(
           "# Armature from {} (<rotor_params>), which a scene does not find by itself.\n", srdf);
       for (const BodyDescription& b : robot.bodies)
-        if (b.joint.armature > 0 && b.joint.armature_source == srdf)
+        if (b.joint.armature > 0 && b.joint.armature_source.rfind(srdf, 0) == 0)
           r += fmt::format("joint {} armature {} {}\n", b.joint.name, Number(b.joint.armature),
                            b.joint.type == JointType::kPrismatic ? "kg" : "kg*m^2");
     }

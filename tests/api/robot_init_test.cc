@@ -281,6 +281,30 @@ TEST(RobotInit, TheRepositorysTalosFilesAreWhatItWrites) {
     EXPECT_EQ(Read(dir / f), Read(repo / f)) << f << ": rerun `ukemi robot init` (its README)";
 }
 
+TEST(RobotInit, AnSrdfElsewhereGivesTheScenesItsArmature) {
+  // An SRDF a scene would not find beside the URDF (--srdf): its <rotor_params> become `joint
+  // ... armature` lines of robot.fall, so that the scenes carry them.
+  const fs::path dir = FreshDir("srdf");
+  fs::copy_file(UKEMI_SHARED_DIR "/robots/example-robot-data/robots/talos_data/srdf/talos.srdf",
+                dir / "mine.srdf");
+  RobotInitOptions o;
+  o.urdf = kRobots[2].urdf;
+  o.srdf = (dir / "mine.srdf").string();
+  o.out_dir = (dir / "files").string();
+  o.search_dirs = StandardRobotDirs();
+  ASSERT_EQ(InitRobot(o).code, ExitCode::kOk);
+  const std::string robot = Read(dir / "files/robot.fall");
+  EXPECT_NE(robot.find("joint leg_left_4_joint armature 0.1 kg*m^2\n"), std::string::npos) << robot;
+  // The one found beside the URDF gives no such lines: a scene finds it by itself.
+  EXPECT_EQ(Read(fs::path(UKEMI_SOURCE_DIR) / "robots/talos_reduced/robot.fall").find(" armature "),
+            std::string::npos);
+  // A missing SRDF is an input error naming it.
+  o.srdf = (dir / "none.srdf").string();
+  const RobotInitResult missing = InitRobot(o);
+  EXPECT_EQ(missing.code, ExitCode::kInvalidInput);
+  EXPECT_NE(missing.error.find("none.srdf"), std::string::npos) << missing.error;
+}
+
 TEST(RobotInit, ARefusedRobotIsAnInputErrorWithItsReason) {
   const fs::path dir = FreshDir("refused");
   std::ofstream(dir / "arm.urdf")
