@@ -205,6 +205,37 @@ TEST(RobotInit, RobotsItHasNeverSeen) {
   }
 }
 
+// A moving link whose published inertia is impossible (the shoulder and elbow links of one
+// vendor's humanoid fail the triangle inequality by a factor of 5): refused with the link and
+// the clause that fixes it; with --repair inertia drafted, the repair noted, the scenes say
+// `repair inertia` and stand.
+TEST(RobotInit, ImpossibleInertiaIsRefusedThenRepaired) {
+  const fs::path dir = FreshDir("inertia");
+  std::ofstream(dir / "robot.urdf") << Replaced(
+      Read(kRobots[0].urdf),
+      "<inertia ixx=\"0.0038954\" ixy=\"0\" ixz=\"0\" iyy=\"0.0038954\" iyz=\"0\" "
+      "izz=\"0.00049\"/>",
+      "<inertia ixx=\"0.0004\" ixy=\"0\" ixz=\"0\" iyy=\"0.0004\" iyz=\"0\" izz=\"0.004\"/>");
+  RobotInitOptions o;
+  o.urdf = (dir / "robot.urdf").string();
+  o.out_dir = (dir / "files").string();
+  const RobotInitResult refused = InitRobot(o);
+  EXPECT_EQ(refused.code, ExitCode::kInvalidInput);
+  EXPECT_NE(refused.error.find("link 'R_forearm'"), std::string::npos) << refused.error;
+  EXPECT_NE(refused.error.find("repair inertia"), std::string::npos) << refused.error;
+  EXPECT_FALSE(fs::exists(dir / "files"));
+  o.repair_inertia = true;
+  const RobotInitResult repaired = InitRobot(o);
+  ASSERT_EQ(repaired.code, ExitCode::kOk) << repaired.error;
+  bool noted = false;
+  for (const std::string& n : repaired.notes)
+    noted |= n.find("repair inertia: link 'R_forearm'") == 0;
+  EXPECT_TRUE(noted);
+  EXPECT_NE(Read(dir / "files/robot.fall").find("\" repair inertia\n"), std::string::npos);
+  const RunResult stand = Simulate(LoadScene((dir / "files/stand.fall").string()));
+  EXPECT_EQ(stand.code, ExitCode::kOk) << stand.messages;
+}
+
 TEST(RobotInit, WritesNothingOverExistingFilesUnlessForced) {
   const fs::path dir = FreshDir("existing");
   std::ofstream(dir / "fall_controller.txt") << "# mine\n";
@@ -248,6 +279,30 @@ TEST(RobotInit, TheRepositorysTalosFilesAreWhatItWrites) {
   const fs::path repo = fs::path(UKEMI_SOURCE_DIR) / "robots/talos_reduced";
   for (const char* f : {"fall_controller.txt", "standing.txt", "robot.fall"})
     EXPECT_EQ(Read(dir / f), Read(repo / f)) << f << ": rerun `ukemi robot init` (its README)";
+}
+
+TEST(RobotInit, AnSrdfElsewhereGivesTheScenesItsArmature) {
+  // An SRDF a scene would not find beside the URDF (--srdf): its <rotor_params> become `joint
+  // ... armature` lines of robot.fall, so that the scenes carry them.
+  const fs::path dir = FreshDir("srdf");
+  fs::copy_file(UKEMI_SHARED_DIR "/robots/example-robot-data/robots/talos_data/srdf/talos.srdf",
+                dir / "mine.srdf");
+  RobotInitOptions o;
+  o.urdf = kRobots[2].urdf;
+  o.srdf = (dir / "mine.srdf").string();
+  o.out_dir = (dir / "files").string();
+  o.search_dirs = StandardRobotDirs();
+  ASSERT_EQ(InitRobot(o).code, ExitCode::kOk);
+  const std::string robot = Read(dir / "files/robot.fall");
+  EXPECT_NE(robot.find("joint leg_left_4_joint armature 0.1 kg*m^2\n"), std::string::npos) << robot;
+  // The one found beside the URDF gives no such lines: a scene finds it by itself.
+  EXPECT_EQ(Read(fs::path(UKEMI_SOURCE_DIR) / "robots/talos_reduced/robot.fall").find(" armature "),
+            std::string::npos);
+  // A missing SRDF is an input error naming it.
+  o.srdf = (dir / "none.srdf").string();
+  const RobotInitResult missing = InitRobot(o);
+  EXPECT_EQ(missing.code, ExitCode::kInvalidInput);
+  EXPECT_NE(missing.error.find("none.srdf"), std::string::npos) << missing.error;
 }
 
 TEST(RobotInit, ARefusedRobotIsAnInputErrorWithItsReason) {
