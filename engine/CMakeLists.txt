@@ -24,6 +24,7 @@ target_link_libraries(ukemi_engine_types PUBLIC Eigen3::Eigen Threads::Threads
 
 add_library(ukemi_engine_robot
   robot/urdf_loader.cc
+  robot/urdf_prevalidate.cc
   robot/joint_table.cc
   robot/contact_spheres.cc
   robot/package_uri.cc
