@@ -39,9 +39,8 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
     throw InputError(spec.where, "strategy '" + spec.strategy + "' cannot be run by this build",
                      "use none, stiff, oneshot, zero, adaptive or adaptive_mpc");
   const RobotSpec& robot = scenario.world.robot;
-  const std::string file = !robot.fall_controller_file.empty()
-                               ? robot.fall_controller_file
-                               : fall::FindFallRobotFile(robot.urdf_path, robot_dirs);
+  const std::string file =
+      fall::FallRobotFileFor(robot.fall_controller_file, robot.urdf_path, robot_dirs);
   // adaptive_mpc's preview needs the limbs (hands, feet) the robot-side file names.
   const bool needs_limbs =
       *gains == fall::GainStrategy::kStiff || *gains == fall::GainStrategy::kAdaptiveMpc;

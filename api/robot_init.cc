@@ -124,7 +124,7 @@ RobotInitResult InitRobot(const RobotInitOptions& o) {
     fall::ServoGainOptions gain_options;
     gain_options.period = o.period_s;
     const fall::ServoGainDraft gains =
-        fall::DraftServoGains(robot, standing.q, standing, gain_options);
+        fall::DraftServoGains(robot, standing.q, draft, standing, gain_options);
     result.notes.insert(result.notes.end(), draft.notes.begin(), draft.notes.end());
     result.notes.insert(result.notes.end(), standing.notes.begin(), standing.notes.end());
     result.notes.insert(result.notes.end(), gains.notes.begin(), gains.notes.end());

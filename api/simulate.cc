@@ -100,9 +100,8 @@ struct Prepared {
 /// none, or when it does not read (a strategy that needs it reports that error itself).
 std::optional<fall::FallRobot> ReadRobotFile(const Scenario& scenario, const World& world) {
   const RobotSpec& robot = scenario.world.robot;
-  const std::string file = !robot.fall_controller_file.empty()
-                               ? robot.fall_controller_file
-                               : fall::FindFallRobotFile(robot.urdf_path, StandardRobotDirs());
+  const std::string file =
+      fall::FallRobotFileFor(robot.fall_controller_file, robot.urdf_path, StandardRobotDirs());
   if (file.empty()) return std::nullopt;
   try {
     return fall::ReadFallRobot(file, world.model());

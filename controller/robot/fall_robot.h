@@ -81,4 +81,11 @@ int JointIndex(const RobotModel& model, const std::string& joint);
 std::string FindFallRobotFile(const std::string& urdf_path,
                               const std::vector<std::string>& robot_dirs);
 
+/// The robot-side file of a scene's robot: the one its `fall controller "FILE"` clause names
+/// (`explicit_file`, resolved), else FindFallRobotFile(urdf_path, robot_dirs).
+inline std::string FallRobotFileFor(const std::string& explicit_file, const std::string& urdf_path,
+                                    const std::vector<std::string>& robot_dirs) {
+  return !explicit_file.empty() ? explicit_file : FindFallRobotFile(urdf_path, robot_dirs);
+}
+
 }  // namespace ukemi::fall

@@ -13,19 +13,20 @@ namespace ukemi::fall {
 
 ServoGainDraft DraftServoGains(const RobotDescription& robot,
                                const std::map<std::string, double>& posture,
-                               const StandingPosture& standing, const ServoGainOptions& opt) {
+                               const FallRobotDraft& roles, const StandingPosture& standing,
+                               const ServoGainOptions& opt) {
   const KinematicTree t(robot, posture);
   const int n = static_cast<int>(t.size());
   std::map<std::string, double> leg_holding;
   for (const HoldingTorque& h : standing.holding) leg_holding[h.joint] = std::abs(h.torque);
-  // The feet: the bodies of the legs' last holding joints' subtrees that reach the lowest point.
+  // The feet are the draft's (its left_foot and right_foot limbs); the soles their lowest point.
   double sole = std::numeric_limits<double>::infinity();
-  for (int b = 0; b < n; ++b) sole = std::min(sole, t.Lowest(b));
   std::vector<int> feet;
-  for (int b = 0; b < n; ++b)
-    if (t.Lowest(b) <= sole + 0.01 &&
-        (t.body(b).parent < 0 || t.Lowest(t.body(b).parent) > sole + 0.01))
-      feet.push_back(b);
+  for (const DraftLimb& l : roles.limbs)
+    if (l.name == "left_foot" || l.name == "right_foot") {
+      feet.push_back(robot.FindBody(l.frame));
+      sole = std::min(sole, t.Lowest(feet.back()));
+    }
   const auto stance = [&](int b) {
     for (int f : feet)
       if (t.IsAncestor(b, f)) return true;

@@ -54,12 +54,13 @@ struct ServoGainDraft {
   std::vector<std::string> notes;
 };
 
-/// The gains at `posture` (joint → q; joints not listed at 0). The leg joints hold what
+/// The gains at `posture` (joint → q; joints not listed at 0), the feet being the left_foot and
+/// right_foot limbs of `roles`. The leg joints hold what
 /// `standing.holding` says (each sole carrying its share of the weight); every other joint holds
 /// the weight of the bodies beyond it. Deterministic.
 ServoGainDraft DraftServoGains(const RobotDescription& robot,
                                const std::map<std::string, double>& posture,
-                               const StandingPosture& standing,
+                               const FallRobotDraft& roles, const StandingPosture& standing,
                                const ServoGainOptions& options = {});
 
 }  // namespace ukemi::fall
