@@ -49,9 +49,10 @@ std::string Boundary(const PushBoundary& b) {
 
 /// summary.json's metrics that are not numbers: a map of one would be all grey.
 const std::vector<std::string>& NonNumericMetrics() {
-  static const std::vector<std::string> kNames = {"joints_at_limit",     "first_impact_bodies",
-                                                  "max_excursion_joint", "qp_backend",
-                                                  "fall_type",           "landings"};
+  static const std::vector<std::string> kNames = {
+      "joints_at_limit", "first_impact_bodies", "max_excursion_joint",
+      "k_chatter_joint", "qp_backend",          "fall_type",
+      "landings"};
   return kNames;
 }
 
@@ -62,19 +63,13 @@ bool Contains(const std::vector<std::string>& v, const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& MapMetrics() {
-  static const std::vector<std::string> kNames = {"imu_peak_mps2",
-                                                  "imu_peak_z_mps2",
-                                                  "joint_limit_hits",
-                                                  "fall_detected_s",
-                                                  "first_impact_s",
-                                                  "first_impact_peak_force_n",
-                                                  "max_torque_ratio",
-                                                  "max_joint_excursion_rad",
-                                                  "final_com_speed_mps",
-                                                  "rest_time_s",
-                                                  "min_singularity_angle_deg",
-                                                  "control_ticks",
-                                                  "qp_solves",
+  static const std::vector<std::string> kNames = {"imu_peak_mps2",    "imu_peak_z_mps2",
+                                                  "joint_limit_hits", "fall_detected_s",
+                                                  "first_impact_s",   "first_impact_peak_force_n",
+                                                  "max_torque_ratio", "max_joint_excursion_rad",
+                                                  "k_chatter",        "final_com_speed_mps",
+                                                  "rest_time_s",      "min_singularity_angle_deg",
+                                                  "control_ticks",    "qp_solves",
                                                   "qp_failures"};
   return kNames;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ukemi {
 namespace {
@@ -90,6 +91,30 @@ void ComputeExcursion(const Recording& rec, Metrics& m) {
   if (joint < rec.joint_names.size()) m.max_excursion_joint = rec.joint_names[joint];
 }
 
+void ComputeGainChatter(const Recording& rec, Metrics& m) {
+  const size_t nj = rec.nj();
+  const size_t n = std::min(rec.num_samples(), nj == 0 ? 0 : rec.K.size() / nj);
+  if (!m.first_impact_s || n == 0) return;
+  size_t s0 = 0;
+  while (s0 < n && rec.t[s0] < *m.first_impact_s) ++s0;
+  for (size_t j = 0; j < nj; ++j) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, variation = 0;
+    for (size_t s = s0; s < n; ++s) {
+      const double k = rec.Joint(rec.K, s, j);
+      lo = std::min(lo, k);
+      hi = std::max(hi, k);
+      if (s > s0) variation += std::abs(k - rec.Joint(rec.K, s - 1, j));
+    }
+    // A range below 1e-9 of the gain (or of 1 N·m/rad) is rounding, not a change.
+    if (!(hi - lo > 1e-9 * std::max(1.0, std::abs(hi)))) continue;
+    const double chatter = variation / (hi - lo);
+    if (!m.k_chatter || chatter > *m.k_chatter) {
+      m.k_chatter = chatter;
+      m.k_chatter_joint = j < rec.joint_names.size() ? rec.joint_names[j] : "";
+    }
+  }
+}
+
 void ComputeRest(const Recording& rec, const MetricOptions& options, Metrics& m) {
   const size_t n = std::min(rec.num_samples(), rec.com_velocity.size());
   if (n == 0) return;
@@ -176,6 +201,7 @@ Metrics ComputeMetrics(const Recording& recording, const MetricOptions& options)
   ComputeFirstImpact(recording, RecordPeriod(recording, options), m);
   ComputeTorqueRatio(recording, m);
   ComputeExcursion(recording, m);
+  ComputeGainChatter(recording, m);
   ComputeRest(recording, options, m);
   m.control_ticks = recording.control_ticks;
   ComputeController(recording, m);

@@ -27,6 +27,13 @@ struct Metrics {
   /// samples after it of |q(t) − q(t_impact)| [rad], and that joint.
   std::optional<double> max_joint_excursion_rad;
   std::string max_excursion_joint;
+  /// Gain chatter after the first impact (issue "Safe falls on every humanoid"): per joint whose
+  /// K changed after it, the total variation of K over those samples divided by its range
+  /// (max − min) [-]: 1 for a monotone rise or fall, 2 for a rise and a return, far more for K
+  /// jumping between its bounds from tick to tick. The largest over joints, and that joint;
+  /// nullopt when no joint's K changed (stiff, none, zero) or without an impact.
+  std::optional<double> k_chatter;
+  std::string k_chatter_joint;
   std::optional<double> final_com_speed_mps;  ///< ‖v_WCom‖ at the last sample [m/s].
   /// First time at or after the first impact (t = 0 without impact) from which ‖v_WCom‖ stays
   /// below MetricOptions::rest_speed_mps until the end [s].

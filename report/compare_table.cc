@@ -31,12 +31,13 @@ KneeStop KneeStopOf(const Recording& recording, const JointRoles& roles) {
 
 std::vector<TableRow> StrategyTableRows(const std::vector<CompareEntry>& entries,
                                         const std::vector<KneeStop>& knee) {
-  std::vector<TableRow> rows = {
-      {"fall detected", {}}, {"IMU peak", {}},         {"IMU peak z", {}},
-      {"knee stop hit", {}}, {"joint limit hits", {}}, {"max torque ratio", {}},
-      {"max excursion", {}}, {"first impact", {}},     {"least singularity angle", {}},
-      {"rest time", {}},     {"QP solves", {}},        {"QP failures", {}},
-      {"passed", {}}};
+  std::vector<TableRow> rows = {{"fall detected", {}},    {"IMU peak", {}},
+                                {"IMU peak z", {}},       {"knee stop hit", {}},
+                                {"joint limit hits", {}}, {"max torque ratio", {}},
+                                {"max excursion", {}},    {"K chatter", {}},
+                                {"first impact", {}},     {"least singularity angle", {}},
+                                {"rest time", {}},        {"QP solves", {}},
+                                {"QP failures", {}},      {"passed", {}}};
   for (size_t i = 0; i < entries.size(); ++i) {
     const CompareEntry& e = entries[i];
     const Metrics& m = e.report.metrics;
@@ -59,6 +60,7 @@ std::vector<TableRow> StrategyTableRows(const std::vector<CompareEntry>& entries
         m.max_joint_excursion_rad
             ? FormatQuantity(m.max_joint_excursion_rad, "rad") + " " + m.max_excursion_joint
             : "-",
+        m.k_chatter ? FormatQuantity(m.k_chatter, "") + " " + m.k_chatter_joint : "-",
         FormatQuantity(m.first_impact_s, "s"),
         FormatQuantity(m.min_singularity_angle_deg, "deg"),
         FormatQuantity(m.rest_time_s, "s"),

@@ -41,6 +41,8 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
   j["max_torque_ratio"] = Optional(m.max_torque_ratio);
   j["max_joint_excursion_rad"] = Optional(m.max_joint_excursion_rad);
   j["max_excursion_joint"] = m.max_excursion_joint;
+  j["k_chatter"] = Optional(m.k_chatter);
+  j["k_chatter_joint"] = m.k_chatter_joint;
   j["final_com_speed_mps"] = Optional(m.final_com_speed_mps);
   j["rest_time_s"] = Optional(m.rest_time_s);
   j["min_singularity_angle_deg"] = Optional(m.min_singularity_angle_deg);

@@ -378,8 +378,8 @@ TEST(CompareTable, NewRowsInTheTableAndInCompareJson) {
   EXPECT_EQ(keys,
             (std::vector<std::string>{"fall detected", "IMU peak", "IMU peak z", "knee stop hit",
                                       "joint limit hits", "max torque ratio", "max excursion",
-                                      "first impact", "least singularity angle", "rest time",
-                                      "QP solves", "QP failures", "passed"}));
+                                      "K chatter", "first impact", "least singularity angle",
+                                      "rest time", "QP solves", "QP failures", "passed"}));
 }
 
 }  // namespace

@@ -103,6 +103,32 @@ TEST(MetricsTest, MaxJointExcursionIsMeasuredFromTheFirstImpact) {
   EXPECT_EQ(m.max_excursion_joint, "L_KNEE_P");
 }
 
+TEST(MetricsTest, GainChatterIsTotalVariationOverRangeAfterTheFirstImpact) {
+  Recording r = MakeRecording();              // Both joints' K at 1000 N·m/rad throughout.
+  EXPECT_FALSE(ComputeMetrics(r).k_chatter);  // no impact
+  r.first_contacts = {{"BODY", "ground", 0.3, false}};
+  const size_t n = r.num_samples();
+  // Joint 0: K jumps to 0 before the impact (not counted), then rises once to 3000 and stays:
+  // a monotone rise from 1000, chatter 1. Joint 1: between 0 and 1000 every 10 samples after
+  // 0.5 s: each change is its whole range, so the chatter is the number of changes.
+  for (size_t s = 0; s < n; ++s) {
+    if (r.t[s] < 0.2) r.K[s * 2 + 0] = 0;
+    if (r.t[s] > 0.6) r.K[s * 2 + 0] = 3000;
+  }
+  EXPECT_NEAR(*ComputeMetrics(r).k_chatter, 1.0, 1e-12);
+  EXPECT_EQ(ComputeMetrics(r).k_chatter_joint, "R_KNEE_P");
+  int changes = 0;
+  for (size_t s = 0; s < n; ++s)
+    if (r.t[s] >= 0.5 && (s / 10) % 2 == 1) r.K[s * 2 + 1] = 0;
+  for (size_t s = 1; s < n; ++s)
+    if (r.t[s] >= 0.3 && r.K[s * 2 + 1] != r.K[(s - 1) * 2 + 1]) ++changes;
+  const Metrics m = ComputeMetrics(r);
+  ASSERT_TRUE(m.k_chatter);
+  EXPECT_NEAR(*m.k_chatter, changes, 1e-9);
+  EXPECT_GT(changes, 20);
+  EXPECT_EQ(m.k_chatter_joint, "L_KNEE_P");
+}
+
 TEST(MetricsTest, RestTimeWhenComSpeedDropsBelowOneCentimetrePerSecond) {
   // v(t) = 1 − t m/s until it reaches 0: below 0.01 m/s for t > 0.99 s, first sample 0.991 s.
   Recording r = MakeRecording();

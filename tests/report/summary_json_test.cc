@@ -30,12 +30,34 @@ const std::vector<std::string> kTopKeys = {
     "robot"};
 const std::vector<std::string> kExpectationKeys = {"text", "line", "passed",
                                                    "measured", "limit", "unit"};
-const std::vector<std::string> kMetricKeys = {
-    "imu_peak_mps2",     "imu_peak_z_mps2",     "joint_limit_hits", "joints_at_limit",
-    "fall_detected_s",   "first_impact_s",      "first_impact_bodies", "first_impact_peak_force_n", "max_torque_ratio", "max_joint_excursion_rad", "max_excursion_joint",
-    "final_com_speed_mps", "rest_time_s",       "min_singularity_angle_deg", "control_ticks",
-    "qp_solve_ms_median", "qp_solve_ms_max",    "realtime_factor", "qp_solves", "qp_failures",
-    "control_tick_ms_median", "control_tick_ms_max", "controller_time_s", "qp_backend", "fall_type", "landings"};
+const std::vector<std::string> kMetricKeys = {"imu_peak_mps2",
+                                              "imu_peak_z_mps2",
+                                              "joint_limit_hits",
+                                              "joints_at_limit",
+                                              "fall_detected_s",
+                                              "first_impact_s",
+                                              "first_impact_bodies",
+                                              "first_impact_peak_force_n",
+                                              "max_torque_ratio",
+                                              "max_joint_excursion_rad",
+                                              "max_excursion_joint",
+                                              "k_chatter",
+                                              "k_chatter_joint",
+                                              "final_com_speed_mps",
+                                              "rest_time_s",
+                                              "min_singularity_angle_deg",
+                                              "control_ticks",
+                                              "qp_solve_ms_median",
+                                              "qp_solve_ms_max",
+                                              "realtime_factor",
+                                              "qp_solves",
+                                              "qp_failures",
+                                              "control_tick_ms_median",
+                                              "control_tick_ms_max",
+                                              "controller_time_s",
+                                              "qp_backend",
+                                              "fall_type",
+                                              "landings"};
 
 TEST(SummaryJsonTest, KeysExactlyAsDesignedAndInOrder) {
   const nlohmann::ordered_json j = SummaryJson(testing::MakeReport());
