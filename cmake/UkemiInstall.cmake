@@ -13,7 +13,7 @@ set(UKEMI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ukemi)
 set(UKEMI_INSTALL_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/ukemi)
 
 # The libraries behind ukemi::ukemi, exported as ukemi::<name without the ukemi_ prefix>.
-set(_ukemi_libs ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_report_html ukemi_image
+set(_ukemi_libs ukemi_builtin_controllers ukemi_sweep ukemi_plot ukemi_canvas ukemi_report_html ukemi_image
     ukemi_report
     ukemi_expect ukemi_dsl
     ukemi_controller ukemi_controller_fall ukemi_controller_wbc ukemi_controller_tasks
@@ -135,7 +135,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(_ukemi_dev_depends "libeigen3-dev, liburdfdom-dev, libassimp-dev, libtinyxml-dev, nlohmann-json3-dev, libfmt-dev, pkg-config, libcgal-dev, libalglib-dev, coinor-libipopt-dev, zlib1g-dev")
+set(_ukemi_dev_depends "libeigen3-dev, liburdfdom-dev, libassimp-dev, libtinyxml-dev, nlohmann-json3-dev, libfmt-dev, pkg-config, libcgal-dev, libalglib-dev, coinor-libipopt-dev, zlib1g-dev, libcairo2-dev, fonts-dejavu-core")
 if(TARGET ukemi_render)
   string(APPEND _ukemi_dev_depends ", libegl-dev, libgl-dev")
 endif()

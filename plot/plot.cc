@@ -4,11 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <tuple>
 
-#include "image/bitmap_font.h"
 #include "image/png_writer.h"
+#include "plot/canvas.h"
 #include "report/atomic_write.h"
 
 namespace ukemi::plot {
@@ -17,15 +18,13 @@ namespace {
 
 constexpr Rgb kBlack{0, 0, 0};
 constexpr Rgb kWhite{255, 255, 255};
-constexpr int kTextScale = 2;  // 10×16 px glyphs (descenders included), 12 px advance
+constexpr double kTitleSize = 16, kLabelSize = 13, kTickSize = 12, kLegendSize = 12;
 constexpr int kTickLength = 5;
-
-void SetPixel(Image& image, int x, int y, Rgb color) { image.Fill(x, y, 1, 1, color); }
-
-Rgb PixelAt(const Image& image, int x, int y) {
-  const std::uint8_t* p = image.at(x, y);
-  return {p[0], p[1], p[2]};
-}
+constexpr int kMargin = 10;
+constexpr int kSwatch = 22;  // legend swatch length [px]
+// The legend (right of the plot area) takes at most this share of the width; longer names are
+// cut with an ellipsis.
+constexpr double kMaxLegendShare = 0.32;
 
 Rgb Blend(Rgb below, Rgb over, double opacity) {
   Rgb out;
@@ -65,81 +64,15 @@ std::pair<double, double> Range(const Axis& axis, std::vector<double> values) {
   return {lo - pad, hi + pad};
 }
 
-/// Stamps a thickness × thickness square at (x, y), clipped to the frame.
-void Stamp(Image& image, const Frame& f, int x, int y, int thickness, Rgb color) {
-  const int from = -(thickness / 2), to = (thickness - 1) / 2;
-  for (int dy = from; dy <= to; ++dy)
-    for (int dx = from; dx <= to; ++dx) {
-      const int px = x + dx, py = y + dy;
-      if (px >= f.left && px <= f.right && py >= f.top && py <= f.bottom)
-        SetPixel(image, px, py, color);
-    }
-}
-
-/// Liang–Barsky: clips the segment (in unrounded pixel coordinates) to the frame.
-bool Clip(const Frame& f, double& x0, double& y0, double& x1, double& y1) {
-  double t0 = 0.0, t1 = 1.0;
-  const double dx = x1 - x0, dy = y1 - y0;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {x0 - f.left, f.right - x0, y0 - f.top, f.bottom - y0};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0.0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-    if (t0 > t1) return false;
-  }
-  const double ax = x0 + t0 * dx, ay = y0 + t0 * dy, bx = x0 + t1 * dx, by = y0 + t1 * dy;
-  x0 = ax;
-  y0 = ay;
-  x1 = bx;
-  y1 = by;
-  return true;
-}
-
-/// Bresenham between two pixels; `dash` > 0: on for 7 of every 12 steps (counter carried over).
-void DrawLine(Image& image, const Frame& f, int x0, int y0, int x1, int y1, int thickness,
-              Rgb color, bool dashed, int& step) {
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  int err = dx + dy;
-  for (;;) {
-    if (!dashed || step % 12 < 7) Stamp(image, f, x0, y0, thickness, color);
-    ++step;
-    if (x0 == x1 && y0 == y1) break;
-    const int e2 = 2 * err;
-    if (e2 >= dy) {
-      err += dy;
-      x0 += sx;
-    }
-    if (e2 <= dx) {
-      err += dx;
-      y0 += sy;
-    }
-  }
-}
-
 double ColumnExact(const Frame& f, double x) {
   return f.left + (x - f.x_min) / (f.x_max - f.x_min) * (f.right - f.left);
 }
 double RowExact(const Frame& f, double y) {
   return f.bottom - (y - f.y_min) / (f.y_max - f.y_min) * (f.bottom - f.top);
 }
-
-/// The segment between two data points, clipped and rasterized.
-void DrawDataSegment(Image& image, const Frame& f, double xa, double ya, double xb, double yb,
-                     int thickness, Rgb color, bool dashed, int& step) {
-  double x0 = ColumnExact(f, xa), y0 = RowExact(f, ya), x1 = ColumnExact(f, xb),
-         y1 = RowExact(f, yb);
-  if (!Clip(f, x0, y0, x1, y1)) return;
-  DrawLine(image, f, static_cast<int>(std::lround(x0)), static_cast<int>(std::lround(y0)),
-           static_cast<int>(std::lround(x1)), static_cast<int>(std::lround(y1)), thickness, color,
-           dashed, step);
+/// The canvas point at the centre of the pixel (x, y) maps to.
+Point At(const Frame& f, double x, double y) {
+  return {ColumnExact(f, x) + 0.5, RowExact(f, y) + 0.5};
 }
 
 struct LegendEntry {
@@ -151,8 +84,9 @@ struct LegendEntry {
   bool dashed;
 };
 
-void DrawLegend(Image& image, const Frame& f, const Plot& plot) {
+std::vector<LegendEntry> LegendEntries(const Plot& plot) {
   std::vector<LegendEntry> entries;
+  if (!plot.legend) return entries;
   for (const Region& r : plot.regions)
     if (!r.name.empty())
       entries.push_back({LegendEntry::Kind::kRegion, r.name, r.color, r.opacity, 1, false});
@@ -164,39 +98,117 @@ void DrawLegend(Image& image, const Frame& f, const Plot& plot) {
       entries.push_back({s.style == Series::Style::kLine ? LegendEntry::Kind::kSeriesLine
                                                          : LegendEntry::Kind::kMarker,
                          s.name, s.color, 1.0, s.thickness, false});
+  return entries;
+}
+
+/// `text` cut (at a UTF-8 character boundary) and ended with "…" to fit `width` at `size`.
+std::string Fit(const std::string& text, double size, double width) {
+  if (TextWidth(text, size) <= width) return text;
+  std::string cut = text;
+  while (!cut.empty()) {
+    do cut.pop_back();
+    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80);
+    if (!cut.empty()) cut.pop_back();  // the lead byte of that character
+    if (TextWidth(cut + "\xE2\x80\xA6", size) <= width) return cut + "\xE2\x80\xA6";
+  }
+  return "\xE2\x80\xA6";
+}
+
+/// The legend's names as drawn and the width of its column [px] (0: no legend).
+std::pair<std::vector<std::string>, int> LegendLayout(const Plot& plot,
+                                                      const std::vector<LegendEntry>& entries) {
+  std::vector<std::string> names;
+  if (entries.empty()) return {names, 0};
+  const double max_text = kMaxLegendShare * plot.width - (kSwatch + 8 + 2 * 6);
+  double text = 0;
+  for (const LegendEntry& e : entries) {
+    names.push_back(Fit(e.name, kLegendSize, std::max(20.0, max_text)));
+    text = std::max(text, TextWidth(names.back(), kLegendSize));
+  }
+  return {names, static_cast<int>(std::ceil(6 + kSwatch + 8 + text + 6))};
+}
+
+void DrawLegend(Canvas& canvas, const Frame& f, const std::vector<LegendEntry>& entries,
+                const std::vector<std::string>& names, int width) {
   if (entries.empty()) return;
-  int text_width = 0;
-  for (const LegendEntry& e : entries)
-    text_width = std::max(text_width, TextWidth(e.name, kTextScale));
-  const int row_height = TextHeight(kTextScale) + 6;
-  const int w = 6 + 20 + 6 + text_width + 6, h = 6 + row_height * static_cast<int>(entries.size());
-  const int x = f.right - 6 - w, y = f.top + 6;
-  image.Fill(x, y, w, h, kWhite);
-  image.Fill(x, y, w, 1, kBlack);
-  image.Fill(x, y + h - 1, w, 1, kBlack);
-  image.Fill(x, y, 1, h, kBlack);
-  image.Fill(x + w - 1, y, 1, h, kBlack);
-  Frame inside = f;  // swatches are clipped to the legend box, which is within the frame
+  const FontMetrics m = Metrics(kLegendSize);
+  const double row = std::ceil(m.height()) + 6;
+  const double x = f.right + 1 + 12, y = f.top;
+  const double h = 6 + row * static_cast<double>(entries.size());
+  canvas.StrokeRect(x + 0.5, y + 0.5, width - 1, h - 1, Rgb{160, 160, 160}, 1.0);
   for (size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
-    const int ry = y + 6 + row_height * static_cast<int>(i);
-    const int mid = ry + TextHeight(kTextScale) / 2;
+    const double top = y + 6 + row * static_cast<double>(i);
+    const double mid = std::floor(top + m.height() / 2) + 0.5;
+    const double sx = x + 6;
     switch (e.kind) {
       case LegendEntry::Kind::kRegion:
-        image.Fill(x + 6, ry, 20, TextHeight(kTextScale), Blend(kWhite, e.color, e.opacity));
+        canvas.FillRect(sx, top, kSwatch, std::ceil(m.height()), Blend(kWhite, e.color, e.opacity));
         break;
       case LegendEntry::Kind::kLine:
-      case LegendEntry::Kind::kSeriesLine: {
-        int step = 0;
-        DrawLine(image, inside, x + 6, mid, x + 25, mid, e.thickness, e.color, e.dashed, step);
+        canvas.Line({sx, mid}, {sx + kSwatch, mid}, e.color, e.thickness,
+                    e.dashed ? std::vector<double>{7, 5} : std::vector<double>{});
+        break;
+      case LegendEntry::Kind::kSeriesLine:
+        canvas.Line({sx, mid}, {sx + kSwatch, mid}, e.color, e.thickness);
+        break;
+      case LegendEntry::Kind::kMarker: {
+        const int t = std::max(e.thickness, 3);
+        canvas.FillRect(std::floor(sx + kSwatch / 2.0) - t / 2, std::floor(mid) - t / 2, t, t,
+                        e.color);
         break;
       }
-      case LegendEntry::Kind::kMarker:
-        Stamp(image, inside, x + 16, mid, std::max(e.thickness, 3), e.color);
-        break;
     }
-    DrawText(image, x + 32, ry, e.name, kBlack, kTextScale);
+    canvas.Text(sx + kSwatch + 8, mid, names[i], kLegendSize, kBlack, HAlign::kLeft,
+                VAlign::kMiddle);
   }
+}
+
+/// A small triangle on the frame's top (`up`) or bottom edge at column `col`, pointing out of the
+/// plot: the series left the y range there.
+void ClipMark(Canvas& canvas, const Frame& f, double col, bool up, Rgb color) {
+  const double half = 5, depth = 8;
+  const double edge = up ? f.top + 1.0 : f.bottom;
+  const double inner = up ? edge + depth : edge - depth;
+  canvas.FillPolygon({{col - half, inner}, {col + half, inner}, {col, edge}}, color);
+}
+
+/// The line series' points as canvas polylines (broken at non-finite points), and where they leave
+/// the y range: one mark per excursion, at its extreme point's column.
+void DrawLineSeries(Canvas& canvas, const Frame& f, const Series& s,
+                    std::vector<std::tuple<double, bool, Rgb>>& marks) {
+  std::vector<Point> run;
+  auto flush = [&] {
+    if (!run.empty()) canvas.Polyline(run, s.color, s.thickness);
+    run.clear();
+  };
+  int side = 0;  // +1 above, -1 below the range in the current excursion, 0 inside
+  double extreme = 0, extreme_x = 0;
+  auto end_excursion = [&] {
+    if (side != 0 && extreme_x >= f.x_min && extreme_x <= f.x_max)
+      marks.emplace_back(ColumnExact(f, extreme_x) + 0.5, side > 0, s.color);
+    side = 0;
+  };
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+      flush();
+      end_excursion();
+      continue;
+    }
+    run.push_back(At(f, s.x[i], s.y[i]));
+    const int now = s.y[i] > f.y_max ? 1 : s.y[i] < f.y_min ? -1 : 0;
+    if (now != side) {
+      end_excursion();
+      side = now;
+      extreme = s.y[i];
+      extreme_x = s.x[i];
+    } else if (now != 0 && (now > 0 ? s.y[i] > extreme : s.y[i] < extreme)) {
+      extreme = s.y[i];
+      extreme_x = s.x[i];
+    }
+  }
+  flush();
+  end_excursion();
 }
 
 }  // namespace
@@ -233,15 +245,20 @@ Frame Layout(const Plot& plot) {
   std::tie(f.x_min, f.x_max) = Range(plot.x, xs);
   std::tie(f.y_min, f.y_max) = Range(plot.y, ys);
   const std::vector<double> y_ticks = Ticks(f.y_min, f.y_max);
-  int label_width = 0;
+  double label_width = 0;
   for (double v : y_ticks)
-    label_width = std::max(label_width, TextWidth(TickLabel(v, TickStep(y_ticks)), kTextScale));
-  const int text_h = TextHeight(kTextScale);
-  f.left = 10 + label_width + 4 + kTickLength;
-  f.top = 12 + (plot.title.empty() ? 0 : text_h + 10) + (plot.y.label.empty() ? 0 : text_h + 8);
-  f.right = plot.width - 1 - 24;
-  f.bottom =
-      plot.height - 1 - (kTickLength + 4 + text_h + 8) - (plot.x.label.empty() ? 0 : text_h + 8);
+    label_width = std::max(label_width, TextWidth(TickLabel(v, TickStep(y_ticks)), kTickSize));
+  const double tick_h = Metrics(kTickSize).height(), label_h = Metrics(kLabelSize).height();
+  const double title_h = Metrics(kTitleSize).height();
+  const int legend_w = LegendLayout(plot, LegendEntries(plot)).second;
+  f.left = static_cast<int>(std::ceil(kMargin + (plot.y.label.empty() ? 0 : label_h + 6) +
+                                      label_width + 4 + kTickLength));
+  f.top =
+      static_cast<int>(std::ceil(kMargin + (plot.title.empty() ? 0 : title_h + 8) + tick_h / 2));
+  f.right = plot.width - 1 - (legend_w > 0 ? legend_w + 12 + kMargin : 2 * kMargin);
+  f.bottom = plot.height - 1 -
+             static_cast<int>(std::ceil(kTickLength + 3 + tick_h + 4 +
+                                        (plot.x.label.empty() ? 0 : label_h + 4) + kMargin / 2));
   return f;
 }
 
@@ -252,76 +269,71 @@ Image Render(const Plot& plot) {
     if (s.x.size() != s.y.size())
       throw std::invalid_argument("plot: series '" + s.name + "' has x and y of different sizes");
   const Frame f = Layout(plot);
-  Image image(plot.width, plot.height, kWhite);
+  Canvas canvas(plot.width, plot.height, kWhite);
+  const std::vector<double> x_ticks = Ticks(f.x_min, f.x_max), y_ticks = Ticks(f.y_min, f.y_max);
 
   // Regions: pixel by pixel, every region at one pixel before the next pixel (so a predicate may
   // cache the evaluation shared by several regions at one point).
   if (!plot.regions.empty())
-    for (int row = f.top; row <= f.bottom; ++row)
-      for (int col = f.left; col <= f.right; ++col) {
-        const double x = f.XAt(col), y = f.YAt(row);
-        Rgb c = PixelAt(image, col, row);
-        bool changed = false;
-        for (const Region& r : plot.regions)
-          if (r.inside && r.inside(x, y)) {
-            c = Blend(c, r.color, r.opacity);
-            changed = true;
-          }
-        if (changed) SetPixel(image, col, row, c);
-      }
+    canvas.EditPixels(f.left, f.top, f.right, f.bottom, [&](int col, int row, Rgb& c) {
+      const double x = f.XAt(col), y = f.YAt(row);
+      for (const Region& r : plot.regions)
+        if (r.inside && r.inside(x, y)) c = Blend(c, r.color, r.opacity);
+    });
 
+  // The data area: [left, right + 1] × [top, bottom + 1] in canvas units (whole pixels).
+  canvas.Clip(f.left, f.top, f.right - f.left + 1, f.bottom - f.top + 1);
+  // Reference lines span whole pixels from the frame's left edge: a dash of 7 px on, 5 off,
+  // starting at column `left`.
   for (const ReferenceLine& l : plot.lines) {
-    int step = 0;
-    DrawDataSegment(image, f, f.x_min, l.y, f.x_max, l.y, l.thickness, l.color, l.dashed, step);
+    const double r = std::floor(RowExact(f, l.y) + 0.5) + 0.5;
+    canvas.Line({double(f.left), r}, {f.right + 1.0, r}, l.color, l.thickness,
+                l.dashed ? std::vector<double>{7, 5} : std::vector<double>{});
   }
-
+  std::vector<std::tuple<double, bool, Rgb>> marks;
   for (const Series& s : plot.series) {
-    int step = 0;
-    for (size_t i = 0; i < s.x.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      if (s.style == Series::Style::kMarkers) {
+    if (s.style == Series::Style::kMarkers || s.x.size() == 1) {
+      // Squares of thickness × thickness pixels centred on the data's pixel.
+      for (size_t i = 0; i < s.x.size(); ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
         if (s.x[i] < f.x_min || s.x[i] > f.x_max || s.y[i] < f.y_min || s.y[i] > f.y_max) continue;
-        Stamp(image, f, f.Column(s.x[i]), f.Row(s.y[i]), s.thickness, s.color);
-      } else if (i + 1 < s.x.size() && std::isfinite(s.x[i + 1]) && std::isfinite(s.y[i + 1])) {
-        DrawDataSegment(image, f, s.x[i], s.y[i], s.x[i + 1], s.y[i + 1], s.thickness, s.color,
-                        false, step);
-      } else if (s.x.size() == 1) {
-        Stamp(image, f, f.Column(s.x[i]), f.Row(s.y[i]), s.thickness, s.color);
+        canvas.FillRect(f.Column(s.x[i]) - s.thickness / 2, f.Row(s.y[i]) - s.thickness / 2,
+                        s.thickness, s.thickness, s.color);
       }
+    } else {
+      DrawLineSeries(canvas, f, s, marks);
     }
   }
+  for (const auto& [col, up, color] : marks) ClipMark(canvas, f, col, up, color);
+  canvas.ResetClip();
 
-  // Axes frame, ticks and their labels.
-  image.Fill(f.left, f.top, f.right - f.left + 1, 1, kBlack);
-  image.Fill(f.left, f.bottom, f.right - f.left + 1, 1, kBlack);
-  image.Fill(f.left, f.top, 1, f.bottom - f.top + 1, kBlack);
-  image.Fill(f.right, f.top, 1, f.bottom - f.top + 1, kBlack);
-  const int text_h = TextHeight(kTextScale);
-  const std::vector<double> x_ticks = Ticks(f.x_min, f.x_max), y_ticks = Ticks(f.y_min, f.y_max);
+  // Axes frame (1 px on the outermost pixels of the area), ticks and their labels.
+  canvas.StrokeRect(f.left + 0.5, f.top + 0.5, f.right - f.left, f.bottom - f.top, kBlack, 1.0);
   for (double v : x_ticks) {
-    const int col = f.Column(v);
-    image.Fill(col, f.bottom + 1, 1, kTickLength, kBlack);
-    const std::string label = TickLabel(v, TickStep(x_ticks));
-    DrawText(image, col - TextWidth(label, kTextScale) / 2 + 1, f.bottom + kTickLength + 4, label,
-             kBlack, kTextScale);
+    const double col = f.Column(v) + 0.5;
+    canvas.Line({col, f.bottom + 1.0}, {col, f.bottom + 1.0 + kTickLength}, kBlack, 1.0);
+    canvas.Text(col, f.bottom + 1.0 + kTickLength + 3, TickLabel(v, TickStep(x_ticks)), kTickSize,
+                kBlack, HAlign::kCenter, VAlign::kTop);
   }
   for (double v : y_ticks) {
-    const int row = f.Row(v);
-    image.Fill(f.left - kTickLength, row, kTickLength, 1, kBlack);
-    const std::string label = TickLabel(v, TickStep(y_ticks));
-    DrawText(image, f.left - kTickLength - 4 - TextWidth(label, kTextScale) + 2, row - text_h / 2,
-             label, kBlack, kTextScale);
+    const double row = f.Row(v) + 0.5;
+    canvas.Line({f.left - 1.0 * kTickLength, row}, {double(f.left), row}, kBlack, 1.0);
+    canvas.Text(f.left - kTickLength - 4.0, row, TickLabel(v, TickStep(y_ticks)), kTickSize, kBlack,
+                HAlign::kRight, VAlign::kMiddle);
   }
   if (!plot.title.empty())
-    DrawText(image, (plot.width - TextWidth(plot.title, kTextScale)) / 2, 12, plot.title, kBlack,
-             kTextScale);
+    canvas.Text(plot.width / 2.0, kMargin, plot.title, kTitleSize, kBlack, HAlign::kCenter,
+                VAlign::kTop);
   if (!plot.x.label.empty())
-    DrawText(image, (f.left + f.right - TextWidth(plot.x.label, kTextScale)) / 2,
-             f.bottom + kTickLength + 4 + text_h + 8, plot.x.label, kBlack, kTextScale);
+    canvas.Text((f.left + f.right + 1) / 2.0, plot.height - kMargin / 2.0, plot.x.label, kLabelSize,
+                kBlack, HAlign::kCenter, VAlign::kBottom);
   if (!plot.y.label.empty())
-    DrawText(image, 10, f.top - text_h - 8, plot.y.label, kBlack, kTextScale);
-  if (plot.legend) DrawLegend(image, f, plot);
-  return image;
+    canvas.Text(kMargin, (f.top + f.bottom + 1) / 2.0, plot.y.label, kLabelSize, kBlack,
+                HAlign::kCenter, VAlign::kTop, std::numbers::pi / 2);
+  const std::vector<LegendEntry> entries = LegendEntries(plot);
+  const auto [names, legend_w] = LegendLayout(plot, entries);
+  DrawLegend(canvas, f, entries, names, legend_w);
+  return canvas.ToImage();
 }
 
 void WritePng(const std::string& path, const Plot& plot) {

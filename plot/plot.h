@@ -1,11 +1,12 @@
 #pragma once
 // Line plots as PNG (docs/plots.md): named series of (x, y) points drawn as lines or markers,
 // dashed horizontal reference lines (e.g. joint limits), filled regions given by a predicate
-// (e.g. where a constraint is violated in a parameter plane), axes with ticks and labels, a
-// title and a legend. Drawn on the one raster (image/image.h: its 1×1 Fill as the pixel setter),
-// labelled in the one bitmap font (image/bitmap_font.h) and saved with the PNG writer, atomically.
-// Deterministic: the same Plot gives the same bytes. No anti-aliasing, so a point lands on a
-// computable pixel.
+// (e.g. where a constraint is violated in a parameter plane), axes with 1-2-5 ticks labelled on
+// both axes, a title and a legend right of the plot area (outside the data). Where a line leaves
+// a fixed y range, a triangle on that edge points out at the excursion's extreme. Drawn by cairo
+// in DejaVu Sans (plot/canvas.h), anti-aliased, at the unrounded positions the Frame maps data
+// to (a point at a pixel's centre lands on that pixel); saved with the PNG writer, atomically.
+// Deterministic: the same Plot gives the same bytes.
 #include <functional>
 #include <string>
 #include <vector>
@@ -54,12 +55,13 @@ struct Plot {
   std::vector<Region> regions;       ///< Drawn first,
   std::vector<ReferenceLine> lines;  ///< then these,
   std::vector<Series> series;        ///< then the series, in order.
-  bool legend = true;                ///< Top-right corner of the plot area.
+  bool legend = true;                ///< Right of the plot area, top-aligned with it.
 };
 
 /// Where the plot area is and how data maps onto it. Columns left..right and rows top..bottom
 /// (inclusive) are inside the axes frame; x_min maps to column `left`, x_max to `right`, y_min
-/// to row `bottom`, y_max to row `top`, linearly, rounded to the nearest pixel.
+/// to row `bottom`, y_max to row `top`, linearly (Column and Row round to the nearest pixel;
+/// lines are drawn at the unrounded position).
 struct Frame {
   int left = 0, top = 0, right = 0, bottom = 0;
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;

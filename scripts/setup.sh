@@ -20,6 +20,7 @@ PACKAGES=(
   zlib1g-dev parallel slurm-wlm munge
   jq universal-ctags
   libjs-three libjs-chart.js chromium
+  libcairo2-dev fonts-dejavu-core
 )
 
 missing=()

@@ -153,17 +153,20 @@ TEST(Plot, FrameMapsTheRangeLinearlyOntoThePlotArea) {
   EXPECT_EQ(f.Column(1.0), f.right);
   EXPECT_EQ(f.Row(0.0), f.bottom);
   EXPECT_EQ(f.Row(1.0), f.top);
-  EXPECT_EQ(f.Row(0.5), f.bottom - (f.bottom - f.top + 1) / 2);
+  EXPECT_NEAR(f.Row(0.5), (f.bottom + f.top) / 2.0, 0.5);
   EXPECT_DOUBLE_EQ(f.XAt(f.left), 0.0);
   EXPECT_DOUBLE_EQ(f.YAt(f.top), 1.0);
 }
 
 TEST(Plot, AHorizontalLineIsDrawnOnTheComputedRow) {
+  // Anti-aliased lines are drawn where the data map to, unrounded: a y at a row's centre
+  // (YAt(row)) colours that row exactly and only it.
   Plot p = UnitPlot();
-  p.series.push_back({"", {0.0, 1.0}, {0.5, 0.5}, kRed, Series::Style::kLine, 1});
-  const Image image = Render(p);
-  const Frame f = Layout(p);
+  const Frame f = Layout(p);  // fixed ranges: the frame does not depend on the series
   const int row = f.Row(0.5);
+  const double y = f.YAt(row);
+  p.series.push_back({"", {0.0, 1.0}, {y, y}, kRed, Series::Style::kLine, 1});
+  const Image image = Render(p);
   // Every column strictly inside the frame, on that row only (the frame's border is drawn last).
   for (int col = f.left + 1; col < f.right; ++col) {
     EXPECT_EQ(PixelAt(image, col, row), kRed) << col;
@@ -173,12 +176,32 @@ TEST(Plot, AHorizontalLineIsDrawnOnTheComputedRow) {
   EXPECT_EQ(Count(image, kRed), f.right - f.left - 1);
 }
 
+TEST(Plot, ALineBetweenTwoRowsIsSharedByBoth) {
+  // Half-way between two rows' centres: both rows get about half the line's coverage (cairo
+  // samples coverage on a sub-pixel grid, so not exactly half), the rows beyond none.
+  Plot p = UnitPlot();
+  const Frame f = Layout(p);
+  const int row = f.Row(0.5);
+  const double y = (f.YAt(row) + f.YAt(row + 1)) / 2;
+  p.series.push_back({"", {0.0, 1.0}, {y, y}, kRed, Series::Style::kLine, 1});
+  const Image image = Render(p);
+  const int col = f.Column(0.5);
+  const Rgb upper = PixelAt(image, col, row), lower = PixelAt(image, col, row + 1);
+  auto coverage = [](Rgb c) { return (255.0 - c[1]) / (255.0 - kRed[1]); };
+  EXPECT_NEAR(coverage(upper), 0.5, 0.1);
+  EXPECT_NEAR(coverage(lower), 0.5, 0.1);
+  EXPECT_NEAR(coverage(upper) + coverage(lower), 1.0, 0.03);
+  EXPECT_EQ(PixelAt(image, col, row - 1), kWhite);
+  EXPECT_EQ(PixelAt(image, col, row + 2), kWhite);
+}
+
 TEST(Plot, AThickLineCoversItsRow) {
   Plot p = UnitPlot();
-  p.series.push_back({"", {0.0, 1.0}, {0.25, 0.25}, kRed, Series::Style::kLine, 3});
-  const Image image = Render(p);
   const Frame f = Layout(p);
   const int row = f.Row(0.25), col = f.Column(0.5);
+  const double y = f.YAt(row);
+  p.series.push_back({"", {0.0, 1.0}, {y, y}, kRed, Series::Style::kLine, 3});
+  const Image image = Render(p);
   for (int dy = -1; dy <= 1; ++dy) EXPECT_EQ(PixelAt(image, col, row + dy), kRed);
   EXPECT_EQ(PixelAt(image, col, row - 2), kWhite);
   EXPECT_EQ(PixelAt(image, col, row + 2), kWhite);
@@ -198,18 +221,36 @@ TEST(Plot, MarkersColorTheExpectedPixels) {
   EXPECT_EQ(Count(image, kRed), 3 * 9);
 }
 
-TEST(Plot, ADiagonalGoesThroughItsEndPixels) {
+TEST(Plot, AThickDiagonalCoversThePixelsItPassesThrough) {
+  // Anti-aliased: the pixels whose centres lie on a 3 px wide line are covered whole (a pixel's
+  // corners are within 0.71 px of its centre), the pixels 3 rows off the line are not touched.
+  Plot p = UnitPlot();
+  p.series.push_back({"", {0.1, 0.9}, {0.2, 0.8}, kRed, Series::Style::kLine, 3});
+  const Image image = Render(p);
+  const Frame f = Layout(p);
+  for (double x : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    const double y = 0.2 + (x - 0.1) * 0.75;
+    EXPECT_EQ(PixelAt(image, f.Column(x), f.Row(y)), kRed) << x;
+    EXPECT_EQ(PixelAt(image, f.Column(x), f.Row(y) - 3), kWhite) << x;
+    EXPECT_EQ(PixelAt(image, f.Column(x), f.Row(y) + 3), kWhite) << x;
+  }
+  // Nothing beyond the round caps (radius 1.5 px).
+  EXPECT_EQ(PixelAt(image, f.Column(0.1) - 3, f.Row(0.2)), kWhite);
+  EXPECT_EQ(PixelAt(image, f.Column(0.9) + 3, f.Row(0.8)), kWhite);
+}
+
+TEST(Plot, LinesAreAntiAliased) {
+  // A 1 px line at 37 degrees has partly covered pixels: neither white nor red, but a blend.
   Plot p = UnitPlot();
   p.series.push_back({"", {0.1, 0.9}, {0.2, 0.8}, kRed, Series::Style::kLine, 1});
   const Image image = Render(p);
-  const Frame f = Layout(p);
-  EXPECT_EQ(PixelAt(image, f.Column(0.1), f.Row(0.2)), kRed);
-  EXPECT_EQ(PixelAt(image, f.Column(0.9), f.Row(0.8)), kRed);
-  int middle = 0;  // the endpoints are rounded to pixels, so the middle is within a row
-  for (int dy = -1; dy <= 1; ++dy) middle += PixelAt(image, f.Column(0.5), f.Row(0.5) + dy) == kRed;
-  EXPECT_EQ(middle, 1);
-  // One pixel per column of a line less steep than 45 degrees.
-  EXPECT_EQ(Count(image, kRed), f.Column(0.9) - f.Column(0.1) + 1);
+  int partial = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const Rgb c = PixelAt(image, x, y);
+      partial += c != kWhite && c != kRed && c[0] >= kRed[0] && c[1] > kRed[1];
+    }
+  EXPECT_GT(partial, 100);
 }
 
 TEST(Plot, AReferenceLineIsDashedAcrossThePlot) {
@@ -267,12 +308,55 @@ TEST(Plot, LegendTitleAndLabelsAreDrawn) {
   for (int y = 0; y < f.top - 20; ++y)
     for (int x = 0; x < image.width(); ++x) title_ink += PixelAt(image, x, y) != kWhite;
   EXPECT_GT(title_ink, 0);
-  // The legend swatch: red pixels in the top-right quarter, away from the series at y = 0.
-  int legend_red = 0;
-  for (int y = f.top; y < (f.top + f.bottom) / 2; ++y)
-    for (int x = (f.left + f.right) / 2; x <= f.right; ++x)
-      legend_red += PixelAt(image, x, y) == kRed;
-  EXPECT_EQ(legend_red, 20);
+  // The legend is outside the plot area, right of it: its swatch is a 22 px red line on a row
+  // of its own, beside the frame's top; inside the frame only the series (on the bottom edge,
+  // under the frame line) could be red.
+  int legend_red = 0, inside_red = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      if (PixelAt(image, x, y) != kRed) continue;
+      if (x > f.right && y >= f.top && y < (f.top + f.bottom) / 2)
+        ++legend_red;
+      else if (x >= f.left && x <= f.right && y >= f.top && y <= f.bottom)
+        ++inside_red;
+    }
+  EXPECT_EQ(legend_red, 22);
+  EXPECT_EQ(inside_red, 0);
+  EXPECT_LT(f.right, fb.right);  // room was made for the legend
+  // Tick labels on both axes: ink left of the frame and below it.
+  int left_ink = 0, below_ink = 0;
+  for (int y = f.top; y <= f.bottom; ++y)
+    for (int x = 0; x < f.left - 6; ++x) left_ink += PixelAt(image, x, y) != kWhite;
+  for (int y = f.bottom + 6; y < image.height(); ++y)
+    for (int x = f.left; x <= f.right; ++x) below_ink += PixelAt(image, x, y) != kWhite;
+  EXPECT_GT(left_ink, 50);
+  EXPECT_GT(below_ink, 50);
+}
+
+TEST(Plot, ASeriesClippedByTheYRangeIsMarkedAtTheEdge) {
+  // y in [0, 1]; the series peaks at 3 at x = 0.5 and dips to -2 at x = 0.8.
+  Plot p = UnitPlot();
+  p.series.push_back({"",
+                      {0.0, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0},
+                      {0.5, 0.5, 3.0, 0.5, 0.5, -2.0, 0.5, 0.5},
+                      kRed,
+                      Series::Style::kLine,
+                      1});
+  const Image image = Render(p);
+  const Frame f = Layout(p);
+  // A filled triangle pointing up, just under the top edge, at the peak's column; one pointing
+  // down above the bottom edge at the dip's column. The line itself is 1 px wide and steep
+  // there, so 5 px right of it only a mark can be red.
+  auto red_near = [&](int col, int row) {
+    int n = 0;
+    for (int dx = -3; dx <= 3; ++dx) n += PixelAt(image, col + dx, row) == kRed;
+    return n;
+  };
+  EXPECT_GE(red_near(f.Column(0.5), f.top + 6), 4);
+  EXPECT_GE(red_near(f.Column(0.8), f.bottom - 6), 4);
+  // Nowhere else along the edges.
+  EXPECT_EQ(red_near(f.Column(0.2), f.top + 6), 0);
+  EXPECT_EQ(red_near(f.Column(0.2), f.bottom - 6), 0);
 }
 
 TEST(Plot, TicksAreNiceNumbers) {
@@ -303,7 +387,15 @@ TEST(Plot, RenderingIsDeterministic) {
   p.legend = true;
   p.series.push_back({"a", {0.0, 0.3, 1.0}, {0.2, 0.9, 0.4}, kRed});
   p.regions.push_back({"r", [](double x, double y) { return x * x + y * y < 0.5; }});
-  EXPECT_EQ(EncodePng(Render(p)), EncodePng(Render(p)));
+  const std::string first = EncodePng(Render(p));
+  EXPECT_EQ(first, EncodePng(Render(p)));
+  // And the file: written twice, byte-identical.
+  const fs::path dir = fs::path(::testing::TempDir()) / "ukemi_plot_determinism";
+  fs::remove_all(dir);
+  WritePng((dir / "a.png").string(), p);
+  WritePng((dir / "b.png").string(), p);
+  EXPECT_EQ(ReadFile(dir / "a.png"), ReadFile(dir / "b.png"));
+  EXPECT_EQ(ReadFile(dir / "a.png"), first);
 }
 
 TEST(Plot, RejectsBadInput) {
