@@ -15,4 +15,4 @@ add_library(ukemi_sweep
 target_include_directories(ukemi_sweep PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(ukemi_sweep
   PUBLIC ukemi_report ukemi_image nlohmann_json::nlohmann_json
-  PRIVATE ukemi_warnings fmt::fmt)
+  PRIVATE ukemi_canvas ukemi_warnings fmt::fmt)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -395,6 +396,94 @@ TEST(SweepMaps, NoMapsForThreeKeys) {
   results->keys.push_back("ground.friction");
   results->units.push_back("");
   EXPECT_TRUE(WriteSweepMaps(tmp.Sub("a"), *results, "imu_peak_mps2").empty());
+}
+
+Rgb MapPixel(const Image& image, std::pair<int, int> at) {
+  const std::uint8_t* p = image.at(at.first, at.second);
+  return {p[0], p[1], p[2]};
+}
+
+SweepResults Collected(const SyntheticSweep& sweep, TempDir& tmp) {
+  sweep.WriteAll(tmp.Sub("a"));
+  std::string error;
+  auto results = CollectSweepResults({tmp.Sub("a")}, error);
+  EXPECT_TRUE(results) << error;
+  return results ? *results : SweepResults{};
+}
+
+TEST(SweepMaps, DirectionTimesMagnitudeIsPolar) {
+  // 4 magnitudes (100..400 N, passing up to 250 N) × 3 directions (0, 90, 180 deg).
+  TempDir tmp;
+  const SweepResults results = Collected(SyntheticSweep{}, tmp);
+  const std::optional<SweepMapImage> map = DrawSweepMap(results, "imu_peak_mps2", true);
+  ASSERT_TRUE(map);
+  EXPECT_TRUE(map->polar);
+  ASSERT_EQ(map->cell_centres.size(), 12u);
+  const Rgb pass{46, 160, 67}, fail{214, 39, 40}, white{255, 255, 255};
+  for (const auto& [key, at] : map->cell_centres) {
+    const bool passed = key.rfind("100 N|", 0) == 0 || key.rfind("200 N|", 0) == 0;
+    EXPECT_EQ(MapPixel(map->image, at), passed ? pass : fail) << key;
+  }
+  // The angle is the direction, counter-clockwise from +x (right): 90 deg above 0 deg's
+  // height, 180 deg left of the centre; the radius grows with the magnitude.
+  const auto at = [&](const std::string& key) { return map->cell_centres.at(key); };
+  const auto c0 = at("100 N|0 deg"), c90 = at("100 N|90 deg"), c180 = at("100 N|180 deg");
+  EXPECT_NEAR(c0.second, c180.second, 1);
+  EXPECT_LT(c90.second, c0.second - 20);
+  EXPECT_NEAR(c90.first, (c0.first + c180.first) / 2.0, 1);
+  const double cx = (c0.first + c180.first) / 2.0, cy = c0.second;
+  auto radius = [&](std::pair<int, int> p) { return std::hypot(p.first - cx, p.second - cy); };
+  EXPECT_LT(radius(at("100 N|0 deg")), radius(at("200 N|0 deg")));
+  EXPECT_LT(radius(at("200 N|0 deg")), radius(at("300 N|0 deg")));
+  EXPECT_LT(radius(at("300 N|0 deg")), radius(at("400 N|0 deg")));
+  EXPECT_NEAR(radius(at("400 N|90 deg")), radius(at("400 N|180 deg")), 1.5);
+  // 250 deg (between 180 deg's sector, which ends at 225, and 0 deg's, from 315) holds no cell:
+  // the background there. (The rings are labelled at 270 deg, the middle of that gap.)
+  const double r = radius(at("300 N|0 deg")), a = 250 * M_PI / 180;
+  EXPECT_EQ(MapPixel(map->image, {static_cast<int>(cx + r * std::cos(a)),
+                                  static_cast<int>(cy - r * std::sin(a))}),
+            white);
+}
+
+TEST(SweepMaps, OneDirectionIsAGridWithItsCellsInOrder) {
+  TempDir tmp;
+  SyntheticSweep sweep;
+  sweep.directions = 1;
+  const SweepResults results = Collected(sweep, tmp);
+  const std::optional<SweepMapImage> map = DrawSweepMap(results, "imu_peak_mps2", true);
+  ASSERT_TRUE(map);
+  EXPECT_FALSE(map->polar);
+  ASSERT_EQ(map->cell_centres.size(), 4u);
+  const Rgb pass{46, 160, 67}, fail{214, 39, 40};
+  int last_x = -1;
+  for (const char* m : {"100 N", "200 N", "300 N", "400 N"}) {
+    const auto at = map->cell_centres.at(std::string(m) + "|0 deg");
+    EXPECT_EQ(MapPixel(map->image, at), m[0] <= '2' ? pass : fail) << m;
+    EXPECT_GT(at.first, last_x) << m;  // magnitudes across, increasing
+    last_x = at.first;
+  }
+  // Tick labels: ink under the cells and left of them.
+  const auto first = map->cell_centres.at("100 N|0 deg");
+  int below = 0, left = 0;
+  for (int y = first.second + 25; y < first.second + 45 && y < map->image.height(); ++y)
+    for (int x = 0; x < map->image.width(); ++x) below += MapPixel(map->image, {x, y})[0] < 128;
+  for (int y = first.second - 8; y <= first.second + 8; ++y)
+    for (int x = 0; x < first.first - 30; ++x) left += MapPixel(map->image, {x, y})[0] < 128;
+  EXPECT_GT(below, 30);
+  EXPECT_GT(left, 10);
+}
+
+TEST(SweepMaps, MapsAreDeterministic) {
+  TempDir tmp;
+  const SweepResults results = Collected(SyntheticSweep{}, tmp);
+  const std::vector<std::string> a = WriteSweepMaps(tmp.Sub("x"), results, "imu_peak_mps2");
+  const std::vector<std::string> b = WriteSweepMaps(tmp.Sub("y"), results, "imu_peak_mps2");
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(Read(a[i]), Read(b[i])) << a[i];
+    EXPECT_EQ(Read(a[i]), EncodePng(DrawSweepMap(results, "imu_peak_mps2", i == 0)->image));
+  }
 }
 
 }  // namespace
