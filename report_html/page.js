@@ -25,6 +25,27 @@ if (data.sweep) {
   renderSweep(data);
   return;
 }
+// Times and series come quantized (page_data.cc Quantized): {e, d}, value i = (d[0] + ... +
+// d[i]) × 10^e, null: no value (NaN, a gap in the plot).
+function decodeQuantized(q) {
+  const out = new Array(q.d.length);
+  const k = Math.pow(10, Math.abs(q.e));
+  let sum = 0;
+  for (let i = 0; i < q.d.length; ++i) {
+    const d = q.d[i];
+    if (d === null) {
+      out[i] = NaN;
+      continue;
+    }
+    sum += d;
+    out[i] = q.e < 0 ? sum / k : sum * k;
+  }
+  return out;
+}
+for (const run of runs) {
+  run.t = decodeQuantized(run.t);
+  for (const s of run.series) s.y = decodeQuantized(s);
+}
 
 function el(tag, attrs, children) {
   const e = document.createElement(tag);

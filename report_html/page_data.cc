@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/robot/mesh_loader.h"
@@ -15,7 +16,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-/// `v` rounded to 4 significant digits (the plots' resolution; keeps the JSON short).
+/// `v` rounded to 4 significant digits (shapes, colours, limits; keeps the JSON short).
 double Short(double v) {
   if (!std::isfinite(v) || v == 0) return 0;
   const double scale = std::pow(10.0, 3 - std::floor(std::log10(std::abs(v))));
@@ -48,9 +49,37 @@ json Rgba(const Eigen::Vector4d& c) {
   return json::array({Short(c[0]), Short(c[1]), Short(c[2]), Short(c[3])});
 }
 
-json Series(const std::string& name, std::vector<double> y) {
-  for (double& v : y) v = Short(v);
-  return json{{"name", name}, {"y", std::move(y)}};
+/// `y` quantized (page.js decodes it): {"e": E, "d": [...]} where value i is an integer × 10^E and
+/// d[i] its difference to the last finite value before it (0 before the first); null for a
+/// non-finite value, which leaves the running integer as it was. E = floor(log10(max |y|)) - 3:
+/// the largest magnitude keeps 4 significant digits, every value the same absolute quantum
+/// (10^E), and a smooth series' differences are short integers. Every sample stays (spikes too).
+json Quantized(const std::vector<double>& y, std::optional<int> exponent = std::nullopt) {
+  double peak = 0;
+  for (double v : y)
+    if (std::isfinite(v)) peak = std::max(peak, std::abs(v));
+  const int e = exponent   ? *exponent
+                : peak > 0 ? static_cast<int>(std::floor(std::log10(peak))) - 3
+                           : 0;
+  const double scale = std::pow(10.0, std::abs(e));
+  json d = json::array();
+  long last = 0;
+  for (double v : y) {
+    if (!std::isfinite(v)) {
+      d.push_back(nullptr);
+      continue;
+    }
+    const long q = std::lround(e < 0 ? v * scale : v / scale);
+    d.push_back(q - last);
+    last = q;
+  }
+  return json{{"e", e}, {"d", std::move(d)}};
+}
+
+json Series(const std::string& name, const std::vector<double>& y) {
+  json s = Quantized(y);
+  s["name"] = name;
+  return s;
 }
 
 /// One joint's column of a flattened [sample * nj + j] series.
@@ -88,11 +117,12 @@ std::vector<size_t> PlottedJoints(const Recording& rec, const JointRoles& roles)
 }
 
 /// The plots being built: {"id", "title", "unit", "series": [indices into `series`],
-/// "limits": [{"name", "y"}]}, and the series they draw ({"name", "y": one per sample}).
+/// "limits": [{"name", "y"}]}, and the series they draw ({"name", "e", "d"}: Quantized, one value
+/// per sample).
 struct PlotSet {
   json series = json::array(), plots = json::array();
-  size_t Add(const std::string& name, std::vector<double> y) {
-    series.push_back(Series(name, std::move(y)));
+  size_t Add(const std::string& name, const std::vector<double>& y) {
+    series.push_back(Series(name, y));
     return series.size() - 1;
   }
 };
@@ -355,9 +385,7 @@ json RunPageData(const PageRun& run) {
     expectations.push_back(std::move(e));
   }
   data["expectations"] = std::move(expectations);
-  std::vector<double> t;
-  for (double x : rec.t) t.push_back(std::round(x * 1e6) / 1e6);
-  data["t"] = std::move(t);
+  data["t"] = Quantized(rec.t, -6);  // [µs], the steps as differences
   // Phases as runs: [[first sample, name], ...].
   json phases = json::array();
   for (size_t s = 0; s < rec.phase.size(); ++s)

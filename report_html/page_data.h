@@ -34,8 +34,10 @@ inline constexpr double kPageQuaternionScale = 32767;
 inline constexpr double kPageReplayRate = 200;
 
 /// The JSON of one run: {"summary" (summary.json's object), "expectations" (with "time"),
-/// "t", "phases", "events", "series", "plots", "replay", "camera"}. Throws std::runtime_error when
-/// a visual's mesh file cannot be read.
+/// "t", "phases", "events", "series", "plots", "replay", "camera"}. "t" (in µs) and each series'
+/// values are quantized integers, each the difference to the one before ({"e", "d"}: value =
+/// integer × 10^e; a series keeps 4 significant digits of its largest magnitude). Throws
+/// std::runtime_error when a visual's mesh file cannot be read.
 nlohmann::ordered_json RunPageData(const PageRun& run);
 
 }  // namespace ukemi
