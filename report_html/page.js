@@ -691,13 +691,90 @@ window.ukemiReport = {
 };
 setTime(0);
 
-// ---- Self-test (tests/report_html/): #selftest=base:0.5,1,2;link:0.3;shot:1.2
+// ---- Self-test (tests/report_html/): #selftest=base:0.5,1,2;link:0.3;shot:1.2;zoom:1,1.5;toggle:0
+// Steps run in order; zoom and toggle send mouse events to a plot's canvas.
 const hash = decodeURIComponent(window.location.hash || '');
-if (hash.startsWith('#selftest=')) {
-  const results = {};
+// A mouse event at the chart's pixel (x, y) (canvas coordinates) for its canvas.
+function mouseEvent(chart, type, x, y, extra) {
+  const rect = chart.canvas.getBoundingClientRect();
+  const init = Object.assign(
+      {clientX: rect.left + x, clientY: rect.top + y, bubbles: true, cancelable: true},
+      extra || {});
+  return type === 'wheel' ? new WheelEvent(type, init) : new MouseEvent(type, init);
+}
+// Dispatched on the canvas: page.js's own listeners (drag, wheel) run at once.
+function mouseAt(chart, type, x, y, extra) {
+  chart.canvas.dispatchEvent(mouseEvent(chart, type, x, y, extra));
+}
+// Handed to Chart.js as its canvas listener does a frame later (DomPlatform's throttled proxy
+// calls chart._eventHandler with the event at canvas pixel (x, y)): headless chromium's virtual
+// time runs too few animation frames to wait for it.
+function chartEventAt(chart, type, x, y) {
+  chart._eventHandler({type, chart, native: mouseEvent(chart, type, x, y), x, y});
+}
+if (hash.startsWith('#selftest='))
+  (async () => {
+    const results = {};
+    try {
+      await selfTestSteps(results);
+    } catch (e) {
+      console.error('self-test: ' + (e && e.stack ? e.stack : e));
+    }
+    results.charts = charts.length;
+    results.errors = window.ukemiErrors || [];
+    const out = el('pre', {id: 'ukemi-selftest'});
+    out.textContent = JSON.stringify(results);
+    document.body.appendChild(out);
+  })();
+async function selfTestSteps(results) {
   for (const part of hash.slice('#selftest='.length).split(';')) {
     const [name, arg] = part.split(':');
-    if (name === 'base') {
+    if (name === 'zoom') {
+      // zoom:T0,T1: drags across the first plot from T0 to T1, then turns the mouse wheel one
+      // step back at the middle, then clicks Reset zoom; every plot's time range after each.
+      const [t0, t1] = arg.split(',').map(parseFloat);
+      const c = charts[0];
+      const ranges = () => charts.map((k) => [k.scales.x.min, k.scales.x.max]);
+      const y = (c.chartArea.top + c.chartArea.bottom) / 2;
+      const x0 = c.scales.x.getPixelForValue(t0), x1 = c.scales.x.getPixelForValue(t1);
+      const timeBefore = state.time;
+      mouseAt(c, 'mousedown', x0, y);
+      mouseAt(c, 'mousemove', x1, y);
+      mouseAt(c, 'mouseup', x1, y);
+      const drag = ranges();
+      mouseAt(c, 'wheel', c.scales.x.getPixelForValue((t0 + t1) / 2), y, {deltaY: 100});
+      const wheel = ranges();
+      resetZoom.click();
+      results.zoom = {
+        pixel: (c.scales.x.max - c.scales.x.min) / (c.chartArea.right - c.chartArea.left),
+        drag,
+        wheel,
+        reset: ranges(),
+        end: state.end,
+        timeBefore,
+        timeAfter: state.time
+      };
+    } else if (name === 'toggle') {
+      // toggle:P: clicks the first legend entry of plot P twice; whether its series is visible
+      // before, after the first click and after the second.
+      const c = charts[parseInt(arg, 10)];
+      const box = c.legend.legendHitBoxes[0];
+      const click = () =>
+          chartEventAt(c, 'click', box.left + box.width / 2, box.top + box.height / 2);
+      const before = c.isDatasetVisible(0);
+      click();
+      const hidden = !c.isDatasetVisible(0);
+      click();
+      results.toggle = {
+        plot: c.canvas.parentElement.getAttribute('data-plot'),
+        label: c.data.datasets[0].label,
+        datasets: c.data.datasets.length,
+        before,
+        hidden,
+        again: c.isDatasetVisible(0),
+        othersVisible: c.data.datasets.every((d, i) => i === 0 || c.isDatasetVisible(i))
+      };
+    } else if (name === 'base') {
       results.base = arg.split(',').map(parseFloat).map((t) => {
         scrubber.value = String(t);
         scrubber.dispatchEvent(new Event('input'));
@@ -734,11 +811,6 @@ if (hash.startsWith('#selftest=')) {
       results.shot = {time: state.time};
     }
   }
-  results.charts = charts.length;
-  results.errors = window.ukemiErrors || [];
-  const out = el('pre', {id: 'ukemi-selftest'});
-  out.textContent = JSON.stringify(results);
-  document.body.appendChild(out);
 }
 
 // ---- A sweep's page (report_page.h SweepPageHtml): the map of its runs, each cell a link.

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -336,6 +337,52 @@ TEST(ReportPage, VerdictsMatchSummaryAndScrubberMovesTheRobot) {
   EXPECT_GT(link["time"].get<double>(), 0.5);
 }
 
+// The plots zoom together: a drag across the first plot from 1 s to 1.5 s sets every plot's time
+// axis to that range, one wheel step back widens it by 1.25 about the middle, Reset zoom restores
+// the whole run; none of it moves the scrubber. A click on a legend entry hides its series and a
+// second click shows it again, the plot's other series staying visible. Real mouse events on the
+// canvases (page.js #selftest=zoom:...;toggle:...).
+TEST(ReportPage, PlotsZoomTogetherAndLegendTogglesASeries) {
+  const Runs& r = TheRuns();
+  const fs::path page = r.run_dir / "report.html";
+  ASSERT_TRUE(fs::exists(page)) << r.run_err;
+  const std::string dom = Chromium(page, "#selftest=zoom:1,1.5;toggle:0", "--dump-dom", "zoom");
+  const json results = SelfTest(dom);
+  ASSERT_TRUE(results.contains("zoom")) << results;
+  const json& z = results["zoom"];
+  const int charts = results["charts"].get<int>();
+  EXPECT_GT(charts, 10);
+  const double end = z["end"].get<double>(), pixel = z["pixel"].get<double>();
+  EXPECT_NEAR(end, 3.0, 0.01);
+  EXPECT_GT(pixel, 0.0);
+  EXPECT_LT(pixel, 0.02);  // a plot is over 150 px wide
+  auto expect_all = [&](const json& ranges, double lo, double hi, double tolerance,
+                        const char* what) {
+    ASSERT_EQ(ranges.size(), static_cast<size_t>(charts)) << what;
+    for (size_t i = 0; i < ranges.size(); ++i) {
+      EXPECT_NEAR(ranges[i][0].get<double>(), lo, tolerance) << what << ", plot " << i;
+      EXPECT_NEAR(ranges[i][1].get<double>(), hi, tolerance) << what << ", plot " << i;
+    }
+  };
+  // Within two pixels of the dragged times (the drag ends are pixels).
+  expect_all(z["drag"], 1.0, 1.5, 2 * pixel, "drag");
+  const double lo = z["drag"][0][0].get<double>(), hi = z["drag"][0][1].get<double>();
+  const double mid = (1.0 + 1.5) / 2;  // the wheel turned at the middle
+  expect_all(z["wheel"], mid - (mid - lo) * 1.25, mid + (hi - mid) * 1.25, 2 * pixel, "wheel");
+  expect_all(z["reset"], 0.0, end, 1e-9, "reset");
+  EXPECT_DOUBLE_EQ(z["timeAfter"].get<double>(), z["timeBefore"].get<double>());
+
+  ASSERT_TRUE(results.contains("toggle")) << results;
+  const json& t = results["toggle"];
+  EXPECT_EQ(t["plot"], "imu");
+  EXPECT_EQ(t["label"], "|f|");
+  EXPECT_GE(t["datasets"].get<int>(), 4);
+  EXPECT_TRUE(t["before"].get<bool>());
+  EXPECT_TRUE(t["hidden"].get<bool>());
+  EXPECT_TRUE(t["again"].get<bool>());
+  EXPECT_TRUE(t["othersVisible"].get<bool>());
+}
+
 TEST(ReportPage, ScreenshotShowsTheRobot) {
   const Runs& r = TheRuns();
   const fs::path page = r.run_dir / "report.html";
@@ -447,6 +494,41 @@ TEST(ReportPage, CompareShowsBothStrategiesOnOneScrubber) {
               1.5e-3);
 }
 
+// Issue 30's budget: a 14-run comparison's page is at most 25 MB. The page is its scripts and
+// style (the same for any number of runs) plus one JSON object per run, so the stiff,adaptive
+// comparison's page, with its largest run (adaptive's, which adds K and B) counted 14 times,
+// bounds it.
+TEST(ReportPage, AFourteenRunComparisonFitsIn25MB) {
+  const Runs& r = TheRuns();
+  const fs::path page = r.compare_dir / "report.html";
+  ASSERT_TRUE(fs::exists(page)) << r.compare_err;
+  const std::string html = ReadWholeFile(page);
+  const std::string open = "<script type=\"application/json\" id=\"ukemi-data\">";
+  const size_t begin = html.find(open);
+  ASSERT_NE(begin, std::string::npos);
+  const size_t end = html.find("</script>", begin);
+  ASSERT_NE(end, std::string::npos);
+  std::string text = html.substr(begin + open.size(), end - begin - open.size());
+  const size_t data_bytes = text.size();
+  for (size_t at = text.find("<\\/"); at != std::string::npos; at = text.find("<\\/", at))
+    text.erase(at + 1, 1);
+  const json data = json::parse(text);
+  ASSERT_EQ(data["runs"].size(), 2u);
+  size_t largest = 0;
+  for (const json& run : data["runs"]) {
+    const size_t bytes = run.dump().size();
+    largest = std::max(largest, bytes);
+    std::printf("run %s: %zu bytes of page data (series %zu, replay %zu)\n",
+                run["summary"]["strategy"].get<std::string>().c_str(), bytes,
+                run["series"].dump().size(), run["replay"].dump().size());
+  }
+  const size_t rest = html.size() - data_bytes;  // scripts, style, markup
+  const size_t fourteen = rest + 14 * largest;
+  std::printf("page of 2 runs: %zu bytes; without the runs' data: %zu; 14 runs: %zu bytes\n",
+              html.size(), rest, fourteen);
+  EXPECT_LE(fourteen, 25u * 1000 * 1000);
+}
+
 // `ukemi sweep --report` over a push's direction × magnitude: a polar map of one cell per run
 // whose verdict is the run's summary.json's and whose link is a file of that run.
 TEST(ReportPage, SweepMapIsPolarAndLinksEachRun) {
@@ -480,6 +562,27 @@ TEST(ReportPage, SweepMapIsPolarAndLinksEachRun) {
     EXPECT_EQ(fs::path(link).parent_path(), fs::path("runs") / runs);
   }
   EXPECT_EQ(cells, 4);
+
+  // A run folder that holds a page: after `ukemi merge --report`, that run's cell links to its
+  // report.html, the others still to their summary.json. (The page put there is the run test's:
+  // a sweep keeps no pages by itself.)
+  fs::copy_file(TheRuns().run_dir / "report.html", dir / "runs" / "0" / "report.html",
+                fs::copy_options::overwrite_existing);
+  const int merged =
+      Shell(ShellQuote(UKEMI_EXE) + " merge " + ShellQuote(dir.string()) + " --report -q",
+            kOut / "merge_stdout.txt", kOut / "merge_stderr.txt");
+  EXPECT_TRUE(merged == 0 || merged == 1) << ReadWholeFile(kOut / "merge_stderr.txt");
+  const std::string again = Chromium(page, "#selftest", "--dump-dom", "sweep_pages");
+  SelfTest(again);
+  std::map<std::string, std::string> links;
+  for (std::sregex_iterator it(again.begin(), again.end(), cell), end; it != end; ++it)
+    links[(*it)[2].str()] = (*it)[3].str();
+  ASSERT_EQ(links.size(), 4u);
+  for (const auto& [run, link] : links) {
+    SCOPED_TRACE("cell of run " + run);
+    EXPECT_EQ(link, "runs/" + run + (run == "0" ? "/report.html" : "/summary.json"));
+    EXPECT_TRUE(fs::exists(dir / link));
+  }
 }
 
 }  // namespace
