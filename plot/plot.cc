@@ -39,6 +39,7 @@ std::string TickLabel(double v, double step) {
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   std::string s = buf;
   if (s.find_first_not_of("-0.") == std::string::npos) s = s.substr(s[0] == '-' ? 1 : 0);
+  if (!s.empty() && s[0] == '-') s.replace(0, 1, "\xE2\x88\x92");  // U+2212 MINUS SIGN
   return s;
 }
 
