@@ -99,6 +99,8 @@ nlohmann::ordered_json FilledMetricsJson() {
   m.joints_at_limit = {"R_KNEE_P"};
   m.first_impact_bodies = {"R_hand"};
   m.max_excursion_joint = "R_KNEE_P";
+  m.k_chatter = 1.0;
+  m.k_chatter_joint = "R_KNEE_P";
   m.qp_backend = "goldfarb_idnani";
   m.fall_type = "front";
   m.landings.push_back(Metrics::Landing{});
