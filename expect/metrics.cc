@@ -72,12 +72,24 @@ void ComputeTorqueRatio(const Recording& rec, Metrics& m) {
   }
 }
 
+/// The samples of a per-joint `series` from the first impact on: [first, end); first == end
+/// without an impact or samples.
+struct AfterImpact {
+  size_t first = 0, end = 0;
+};
+AfterImpact SamplesAfterImpact(const Recording& rec, const std::vector<double>& series,
+                               const Metrics& m) {
+  const size_t nj = rec.nj();
+  AfterImpact a;
+  a.end = std::min(rec.num_samples(), nj == 0 ? 0 : series.size() / nj);
+  if (!m.first_impact_s) return {a.end, a.end};
+  while (a.first < a.end && rec.t[a.first] < *m.first_impact_s) ++a.first;
+  return a;
+}
+
 void ComputeExcursion(const Recording& rec, Metrics& m) {
   const size_t nj = rec.nj();
-  const size_t n = std::min(rec.num_samples(), nj == 0 ? 0 : rec.q.size() / nj);
-  if (!m.first_impact_s || n == 0) return;
-  size_t s0 = 0;
-  while (s0 < n && rec.t[s0] < *m.first_impact_s) ++s0;
+  const auto [s0, n] = SamplesAfterImpact(rec, rec.q, m);
   if (s0 >= n) return;
   double best = 0;
   size_t joint = 0;
@@ -93,10 +105,8 @@ void ComputeExcursion(const Recording& rec, Metrics& m) {
 
 void ComputeGainChatter(const Recording& rec, Metrics& m) {
   const size_t nj = rec.nj();
-  const size_t n = std::min(rec.num_samples(), nj == 0 ? 0 : rec.K.size() / nj);
-  if (!m.first_impact_s || n == 0) return;
-  size_t s0 = 0;
-  while (s0 < n && rec.t[s0] < *m.first_impact_s) ++s0;
+  const auto [s0, n] = SamplesAfterImpact(rec, rec.K, m);
+  if (s0 >= n) return;
   for (size_t j = 0; j < nj; ++j) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo, variation = 0;
     for (size_t s = s0; s < n; ++s) {
