@@ -3,7 +3,7 @@
 find_program(UKEMI_CHROMIUM NAMES chromium chromium-browser)
 if(TARGET ukemi AND UKEMI_CHROMIUM)
   find_package(ZLIB REQUIRED)
-  add_executable(report_html_browser_tests report_page_browser_test.cc)
+  add_executable(report_html_browser_tests run_page_browser_test.cc compare_sweep_page_browser_test.cc)
   target_include_directories(report_html_browser_tests PRIVATE ${UKEMI_SOURCE_DIR})
   target_compile_definitions(report_html_browser_tests PRIVATE
     UKEMI_EXE="$<TARGET_FILE:ukemi>" UKEMI_CHROMIUM="${UKEMI_CHROMIUM}"
