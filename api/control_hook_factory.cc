@@ -76,6 +76,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.preview.threads = spec.mpc_threads;
   config.compliance.limit_horizon_s = spec.limit_horizon_s;
   config.compliance.gain_rate_weight = spec.gain_rate_weight;
+  config.compliance.limit_stiff = spec.limit_stiff;
   config.reshaping.raised_aim_height = spec.pull_up_m;
   for (const auto& [task, weight] : spec.task_weights)
     if (!fall::SetFallWeight(config.reshaping.weights, task, weight))

@@ -415,6 +415,7 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   if (const double* n = s.Get<double>("mpc_threads")) c.mpc_threads = static_cast<int>(*n);
   c.limit_horizon_s = Si(s, "limit_horizon", c.limit_horizon_s);
   if (const double* w = s.Get<double>("gain_rate")) c.gain_rate_weight = *w;
+  if (const bool* on = s.Get<bool>("limit_stiff")) c.limit_stiff = *on;
   c.pull_up_m = Si(s, "pull_up", c.pull_up_m);
 }
 

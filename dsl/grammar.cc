@@ -365,6 +365,8 @@ std::vector<StatementSpec> MakeGrammar() {
       Clause("limits horizon", "limit_horizon",
              Quantity(kDuration, Range::kNonNegative, "the joint-limit horizon"),
              "limits horizon 50 ms"),
+      Clause("limits stiff", "limit_stiff", Of(ValueType::kSwitch, "stiff near a limit"),
+             "limits stiff on|off"),
       Clause("pull up", "pull_up",
              Quantity(kLength, Range::kNonNegative, "the hands' pull-up height"), "pull up 0.2 m"),
       Clause("gain rate", "gain_rate",

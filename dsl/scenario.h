@@ -44,6 +44,9 @@ struct ControllerSpec {
   /// `gain rate W`: the adaptive QP penalizes W (‖K − K_prev‖² + ‖B − B_prev‖²); 0: not (the
   /// thesis's Eq. 3.25).
   double gain_rate_weight = 0;
+  /// `limits stiff on`: the adaptive QP keeps a joint that could no longer stop short of a limit
+  /// at least as stiff as at detection (gains::AdaptiveQpSettings::limit_stiffness); off: not.
+  bool limit_stiff = false;
   bool impact_anticipation = true;
   /// `pull up 0.2 m`: a hand landing on a raised surface (a box's or a table's top) is pulled up
   /// (§2.3): its arm aims that high above the BIP [m]; 0: not (the arms keep Fig. 2.4's angle).

@@ -61,6 +61,12 @@ ComplianceStage::ComplianceStage(ComplianceConfig config, const FallRobot& robot
 
 void ComplianceStage::Start(const ServoCommand& cmd) {
   K0_ = cmd.K;
+  if (adaptive_ && config_.limit_stiff) {  // Stiff near a limit: the gains the fall started with
+                                           // (AdaptiveQpSettings).
+    gains::AdaptiveQpSettings a = adaptive_->settings();
+    a.limit_stiffness = K0_;
+    adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
+  }
   B0_ = cmd.B;
 }
 

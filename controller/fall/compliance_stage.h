@@ -57,6 +57,9 @@ struct ComplianceConfig {
   /// w_Δ of the adaptive QP's gain-rate term (gains::AdaptiveQpSettings::gain_rate_weight;
   /// not the thesis's): 0, none.
   double gain_rate_weight = 0;
+  /// Stiff near a limit (gains::AdaptiveQpSettings::limit_stiffness, not the thesis's): a joint
+  /// that could no longer stop short of a limit keeps at least the gain it had at detection.
+  bool limit_stiff = false;
 };
 
 class ComplianceStage {

@@ -45,6 +45,7 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
   CheckSize(others.B, nj, "NonSelectedServos::B", others.K.size() == 0);
   CheckSize(previous.K, nj, "PreviousGains::K", true);
   CheckSize(previous.B, nj, "PreviousGains::B", previous.K.size() == 0);
+  CheckSize(s.limit_stiffness, nj, "limit_stiffness", true);
   if (!(s.dt > 0)) Fail("dt = " + std::to_string(s.dt) + ", must be > 0");
   if (s.generators < 1) Fail("generators = " + std::to_string(s.generators) + ", must be ≥ 1");
   std::vector<int> slot(static_cast<size_t>(nj), -1);  // Joint → index in K, B.
@@ -209,6 +210,26 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
     const int j = selected[static_cast<size_t>(i)];
     qp.x_upper(k0 + i) = PerJoint(s.max_stiffness, s.max_stiffness_per_joint, j);
     qp.x_upper(b0 + i) = PerJoint(s.max_damping, s.max_damping_per_joint, j);
+  }
+  if (s.limit_stiffness.size() == nj) {
+    // A joint that braking at ā = ½ (τ̄ − |c|)/H_jj (its own inertia, armature included) could
+    // no longer stop short of the band before a limit keeps K_lim: its servo then pushes away from
+    // the limit with the torque it has, where K → 0 let the impact drive it into its stop.
+    const Eigen::VectorXd &q = model.joint_q(), &qd = model.joint_qd();
+    constexpr double kTorqueShare = 0.9;  // K e within 0.9 τ̄: B ė keeps some of the row.
+    for (int i = 0; i < ns; ++i) {
+      const int j = selected[static_cast<size_t>(i)];
+      const double inertia = M(off + j, off + j);
+      if (!std::isfinite(effort(j)) || inertia <= 0 || out.e(i) == 0) continue;
+      const double brake = std::max(1.0, 0.5 * (effort(j) - std::abs(c(off + j))) / inertia);
+      const bool up = qd(j) > 0;  // Heading for the upper limit.
+      const double d = up ? model.joint_upper()(j) - q(j) : q(j) - model.joint_lower()(j);
+      if (!std::isfinite(d) || d > s.limit_band + qd(j) * qd(j) / (2 * brake)) continue;
+      if (up == (out.e(i) > 0)) continue;  // K e would push it toward that limit.
+      qp.x_lower(k0 + i) =
+          std::min({s.limit_stiffness(j), kTorqueShare * effort(j) / std::abs(out.e(i)),
+                    qp.x_upper(k0 + i)});
+    }
   }
   if (s.joint_limit_horizon > 0) {
     // Not the thesis's (§3.3.2 keeps limits out of the constraints): the selected joints' q̈

@@ -74,6 +74,13 @@ struct AdaptiveQpSettings {
   /// in Eq. 3.25, which penalizes only their size and lets them jump between ticks) [same unit
   /// as w_K]; 0: none, the thesis's objective.
   double gain_rate_weight = 0;
+  /// Per joint (num_joints; empty: none, the thesis's QP), the stiffness K_lim a selected joint
+  /// keeps at least while it heads for a limit that braking at half its torque could not stop it
+  /// short of by `limit_band`: K ≥ min(K_lim, 0.9 τ̄/|e|) when K e pushes it away from that limit
+  /// (not the thesis's, which leaves limits to the posture task, §3.3.2; docs/controller.md,
+  /// "Stiff near a limit").
+  Eigen::VectorXd limit_stiffness;
+  double limit_band = 0.1;  ///< [rad]
 };
 
 /// The PD gains (num_joints each, by joint) of the servos of the joints outside the selection;

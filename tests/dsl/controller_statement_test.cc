@@ -103,6 +103,9 @@ TEST(Controller, PullUp) {
 TEST(Controller, GainRate) {
   EXPECT_EQ(MustParse("controller adaptive gain rate 1e-3\n").controller.gain_rate_weight, 1e-3);
   EXPECT_EQ(MustParse("controller adaptive\n").controller.gain_rate_weight, 0);
+  EXPECT_TRUE(MustParse("controller adaptive limits stiff on\n").controller.limit_stiff);
+  EXPECT_FALSE(MustParse("controller adaptive limits stiff off\n").controller.limit_stiff);
+  EXPECT_FALSE(MustParse("controller adaptive\n").controller.limit_stiff);
 }
 
 TEST(Controller, External) {

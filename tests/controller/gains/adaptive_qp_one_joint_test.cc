@@ -3,6 +3,7 @@
 //   - the optimal K, B (interior and with B at its bound B̄);
 //   - no task and no load: the gains are 0;
 //   - the optional joint-limit bounds over a horizon, and the optional gain-rate term;
+//   - the optional stiffness floor of a joint that could no longer stop short of a limit;
 //   - torque limits that cannot hold the dynamics: a non-ok status, no throw, no NaN;
 //   - bad arguments throw.
 #include <gtest/gtest.h>
@@ -168,6 +169,42 @@ TEST(AdaptiveQpOneJoint, LimitHorizonBoundsTheAccelerationToKeepTheLimit) {
       AdaptiveQp(s).Build(at_limit, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
   EXPECT_NEAR(p2.qp.x_lower(0), 20, 1e-9);
   EXPECT_NEAR(p2.qp.x_upper(0), 20, 1e-9);
+}
+
+TEST(AdaptiveQpOneJoint, StiffNearALimitItCannotStopShortOf) {
+  // I = 0.5, τ̄ = 100, no bias: braking at ā = ½ τ̄ / I = 100 rad/s². At 5 rad/s toward the lower
+  // limit (−3) the floor starts at d ≤ band + v²/2ā = 0.1 + 0.125 = 0.225 rad.
+  AdaptiveQpSettings s;
+  s.limit_stiffness = Eigen::VectorXd::Constant(1, 1000);
+  const auto floor = [&](double q, double qd, double q_ref) {
+    const OneJointModel m(0.5, 0.0, q, qd, 100);
+    const AdaptiveProblem p = AdaptiveQp(s).Build(
+        m, {}, {}, {0}, Eigen::VectorXd::Constant(1, q_ref), Eigen::VectorXd::Zero(1));
+    return p.qp.x_lower(p.stiffness_offset());
+  };
+  EXPECT_EQ(floor(-2.5, -5, -2.0), 0) << "0.5 rad left: it can still stop";
+  // 0.15 rad left: K ≥ min(K_lim, 0.9 τ̄/|e|) with e = 0.85 rad pushing away from the limit.
+  EXPECT_NEAR(floor(-2.85, -5, -2.0), 0.9 * 100 / 0.85, 1e-9);
+  s.limit_stiffness(0) = 50;
+  EXPECT_NEAR(floor(-2.85, -5, -2.0), 50, 1e-12) << "never stiffer than the stiff set";
+  EXPECT_EQ(floor(-2.85, -5, -2.95), 0) << "K e would push it into the limit";
+  EXPECT_EQ(floor(-2.85, 5, -2.0), 0) << "heading away from the lower limit";
+  EXPECT_NEAR(floor(2.85, 5, 2.0), 50, 1e-12) << "the upper limit alike";
+  // The floor is a bound the solvers keep; without limit_stiffness, none (the thesis's QP).
+  const OneJointModel m(0.5, 0.0, -2.85, -5, 100);
+  const Eigen::VectorXd q_ref = Eigen::VectorXd::Constant(1, -2.0);
+  const AdaptiveProblem p = AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+  for (const std::string& backend : qp::QpBackends()) {
+    const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+    ASSERT_TRUE(r.ok()) << backend << ": " << qp::ToString(r.status);
+    EXPECT_GE(AdaptiveQp::Decode(m, p, r.x).K(0), 50 - 1e-6) << backend;
+  }
+  const AdaptiveProblem thesis =
+      AdaptiveQp(AdaptiveQpSettings{}).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(thesis.qp.x_lower(thesis.stiffness_offset()), 0);
+  s.limit_stiffness = Eigen::VectorXd::Constant(2, 1000);
+  EXPECT_THROW(AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1)),
+               std::invalid_argument);
 }
 
 TEST(AdaptiveQpOneJoint, GainRateTermPullsTowardThePreviousGains) {
