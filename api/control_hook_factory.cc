@@ -77,6 +77,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.compliance.limit_horizon_s = spec.limit_horizon_s;
   config.compliance.gain_rate_weight = spec.gain_rate_weight;
   config.compliance.limit_stiff = spec.limit_stiff;
+  config.limit_braking = spec.limit_brake;
   config.reshaping.raised_aim_height = spec.pull_up_m;
   for (const auto& [task, weight] : spec.task_weights)
     if (!fall::SetFallWeight(config.reshaping.weights, task, weight))

@@ -225,7 +225,7 @@ RobotInitResult InitRobot(const RobotInitOptions& o) {
           "# {}: {} ({} N = 200 N x {:.1f} kg / 39 kg, for 0.2 s; drafted by `ukemi robot init`).\n"
           "include \"robot.fall\"\n"
           "scenario \"{} {}\"\n"
-          "controller stiff detect tilt > 15 deg\n"
+          "controller stiff detect tilt > 15 deg limits brake on\n"
           "push {} at ({}, {}, {}) m force ({}, {}, {}) N at 0.5 s for 0.2 s\n"
           "simulate 3 s\n"
           "expect fall detected within 1.5 s for stiff\n"

@@ -416,6 +416,7 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   c.limit_horizon_s = Si(s, "limit_horizon", c.limit_horizon_s);
   if (const double* w = s.Get<double>("gain_rate")) c.gain_rate_weight = *w;
   if (const bool* on = s.Get<bool>("limit_stiff")) c.limit_stiff = *on;
+  if (const bool* on = s.Get<bool>("limit_brake")) c.limit_brake = *on;
   c.pull_up_m = Si(s, "pull_up", c.pull_up_m);
 }
 

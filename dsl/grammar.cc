@@ -365,6 +365,8 @@ std::vector<StatementSpec> MakeGrammar() {
       Clause("limits horizon", "limit_horizon",
              Quantity(kDuration, Range::kNonNegative, "the joint-limit horizon"),
              "limits horizon 50 ms"),
+      Clause("limits brake", "limit_brake", Of(ValueType::kSwitch, "braking before a limit"),
+             "limits brake on|off"),
       Clause("limits stiff", "limit_stiff", Of(ValueType::kSwitch, "stiff near a limit"),
              "limits stiff on|off"),
       Clause("pull up", "pull_up",

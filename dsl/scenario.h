@@ -47,6 +47,9 @@ struct ControllerSpec {
   /// `limits stiff on`: the adaptive QP keeps a joint that could no longer stop short of a limit
   /// at least as stiff as at detection (gains::AdaptiveQpSettings::limit_stiffness); off: not.
   bool limit_stiff = false;
+  /// `limits brake on`: the whole-body QPs also bound each joint's speed toward its limits by
+  /// what its torque can stop (wbc::WbcSettings::braking); off: the damped band alone.
+  bool limit_brake = false;
   bool impact_anticipation = true;
   /// `pull up 0.2 m`: a hand landing on a raised surface (a box's or a table's top) is pulled up
   /// (§2.3): its arm aims that high above the BIP [m]; 0: not (the arms keep Fig. 2.4's angle).

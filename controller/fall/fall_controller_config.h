@@ -27,6 +27,9 @@ struct FallControllerConfig {
   double friction = 0.6;                 ///< μ of the contact model in the QPs (conservative).
   std::string qp_dump_dir;               ///< Dump every 10th QP here (fixtures); empty: none.
   Eigen::Vector3d gravity{0, 0, -9.81};  ///< The scenario's [m/s²].
+  /// The whole-body QPs brake before the joint limits (wbc::WbcSettings::braking; not the
+  /// thesis's, `limits brake on`).
+  bool limit_braking = false;
 };
 
 }  // namespace ukemi::fall

@@ -28,6 +28,7 @@ wbc::WbcSettings WholeBodyStep::LimitBands(const RobotModel& model, bool trunk,
   wbc::WbcSettings s;
   s.dt = config_.period_s;
   s.lambda_weight = config_.reshaping.weights.lambda;
+  s.braking = config_.limit_braking;
   const int nj = model.num_joints();
   s.joint_limit_interaction = Eigen::VectorXd::Constant(nj, s.limit_interaction);
   s.joint_limit_safety = Eigen::VectorXd::Constant(nj, s.limit_safety);

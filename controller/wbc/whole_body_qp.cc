@@ -18,6 +18,24 @@ double DampedSpeed(double d, double interaction, double safety, double damping) 
   return -damping * (d - safety) / (interaction - safety);
 }
 
+/// The deceleration a joint can count on to brake [rad/s²]: half of the torque its limit leaves
+/// beside the bias (gravity, Coriolis), on its own inertia H_jj (armature included). The other
+/// half is left to the tasks and to the coupling with the other joints. None (∞) for a joint
+/// without an effort limit.
+double BrakingAcceleration(double effort, double bias, double inertia) {
+  constexpr double kShare = 0.5, kLeast = 1.0;  // [-], [rad/s²]
+  if (!std::isfinite(effort) || inertia <= 0) return kInf;
+  return std::max(kLeast, kShare * (effort - std::abs(bias)) / inertia);
+}
+
+/// The speed toward a limit at distance d from which braking at `brake` still stops the joint
+/// `stop_at` before the limit, after this period's motion at `speed` (> 0: toward it):
+/// √(2 ā (d − d_stop − ΔT v⁺)), the viability bound of one joint (Del Prete, RA-L 2018).
+double BrakingSpeed(double d, double speed, double dt, double stop_at, double brake) {
+  if (!std::isfinite(brake) || !std::isfinite(d)) return kInf;
+  return std::sqrt(2 * brake * std::max(0.0, d - stop_at - dt * std::max(0.0, speed)));
+}
+
 }  // namespace
 
 double CapsuleDistance(const RobotModel& model, const Capsule& a, const Capsule& b,
@@ -253,7 +271,20 @@ void WholeBodyQp::Build(const RobotModel& model, const std::vector<const tasks::
       speed_lo = std::max(speed_lo, DampedSpeed(q(j) - lo(j), di, ds, s.limit_damping));
     if (std::isfinite(hi(j)) && hi(j) - q(j) < di)
       speed_hi = std::min(speed_hi, -DampedSpeed(hi(j) - q(j), di, ds, s.limit_damping));
+    const double brake =
+        s.braking ? BrakingAcceleration(effort(j), c(off + j), M(off + j, off + j)) : kInf;
+    if (s.braking) {
+      // Outside the band too: never faster toward a limit than braking at ā stops at the band.
+      speed_lo = std::max(speed_lo, -BrakingSpeed(q(j) - lo(j), -qd(j), s.dt, di, brake));
+      speed_hi = std::min(speed_hi, BrakingSpeed(hi(j) - q(j), qd(j), s.dt, di, brake));
+    }
     double a_lo = (speed_lo - qd(j)) / s.dt, a_hi = (speed_hi - qd(j)) / s.dt;
+    if (s.braking) {
+      // A joint already too fast (an impact, a push) is asked to brake with its whole torque
+      // headroom 2ā, not more: more contradicts its torque row and the QP has no point.
+      a_lo = std::min(a_lo, 2 * brake);
+      a_hi = std::max(a_hi, -2 * brake);
+    }
     if (a_lo > a_hi) a_lo = a_hi = 0.5 * (a_lo + a_hi);  // Both limits bind: stay feasible.
     qp.x_lower(off + j) = a_lo;
     qp.x_upper(off + j) = a_hi;

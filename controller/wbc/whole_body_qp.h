@@ -7,7 +7,7 @@
 //   - supporting contacts do not slide nor sink (Eq. 3.22 with v̲ = v̄ = 0 tangentially, v̲ = 0
 //     along the normal: they may lift off);
 //   - joint position limits as damped velocity constraints, joint velocity limits (bounds on q̈
-//     that stay feasible whatever the current state);
+//     consistent with each other; with `braking`, also with each joint's torque headroom);
 //   - self-collision avoidance between capsules (damped distance constraint; below the safety
 //     distance it only forbids getting closer, so it stays feasible).
 // Builds a qp::QpProblem; solving is the caller's (any backend of controller/qp).
@@ -55,6 +55,10 @@ struct WbcSettings {
   double limit_interaction = 0.1, limit_safety = 0.02, limit_damping = 0.5;  // [rad], [rad], ξ
   /// Per joint (size = joints; empty: the two scalars above for every joint), a band of its own.
   Eigen::VectorXd joint_limit_interaction, joint_limit_safety;
+  /// Braking before a limit (not the thesis's; docs/controller.md "Braking before a limit"): the
+  /// speed toward each limit is also at most √(2ā(d − d_i)), what braking at ā = ½(τ̄ − |c|)/H_jj
+  /// stops at the band's edge, and no bound asks a joint to brake harder than 2ā.
+  bool braking = false;
   // Damped self-collision: same law on capsule distances [m].
   double collision_interaction = 0.08, collision_safety = 0.02, collision_damping = 0.5;
   bool torque_limits = true;

@@ -2,8 +2,8 @@
 // robots here, each as published: the files it writes run unedited. stand.fall holds 5 s under
 // `none` with the base moving < 1 cm and tilting < 0.5 deg; the front, back and side falls pass
 // their own expectations under `stiff` (fall detected, first contact on the landing limbs'
-// chains, no joint stop). Also: nothing is written over existing files, --force replaces them,
-// a refused robot is an input error with the reason.
+// chains, no joint stop where that holds yet). Also: nothing is written over existing files,
+// --force replaces them, a refused robot is an input error with the reason.
 #include "ukemi/robot_init.h"
 
 #include <gtest/gtest.h>
@@ -107,9 +107,14 @@ TEST_P(RobotInitTest, Stands5sUnderNone) {
   EXPECT_LT(tilted, 0.5);
 }
 
-// Fall detected and the first contact on the landing limbs' chains, in each direction. The
-// scenes also expect no joint stop, which does not hold everywhere yet (issue "Safe falls on
-// every humanoid"): its result is printed, not asserted.
+// Fall detected and the first contact on the landing limbs' chains, in each direction, and no
+// joint stop (robot init's scenes brake before the limits, `limits brake on`). The stops still
+// open (issue "Safe falls on every humanoid": JVRC-1's side fall, Talos's three, after the
+// impact) are printed, not asserted.
+bool StopsStillOpen(const std::string& robot, const std::string& scene) {
+  return robot == "talos" || (robot == "jvrc1" && scene == "side_fall.fall");
+}
+
 TEST_P(RobotInitTest, FallsForwardBackwardSidewaysUnderStiff) {
   for (const char* scene : {"front_fall.fall", "back_fall.fall", "side_fall.fall"}) {
     const RunResult r = Run(scene);
@@ -117,13 +122,12 @@ TEST_P(RobotInitTest, FallsForwardBackwardSidewaysUnderStiff) {
     EXPECT_TRUE(r.report.complete) << scene;
     int checked = 0;
     for (const ExpectationResult& e : r.report.expectations) {
-      if (e.kind != ExpectationKind::kFallDetectedWithin &&
-          e.kind != ExpectationKind::kFirstContactOn)
+      if (e.kind == ExpectationKind::kNoJointLimitHit && StopsStillOpen(GetParam().name, scene))
         continue;
       ++checked;
       EXPECT_TRUE(e.passed) << scene << ": " << e.text << ": " << e.detail;
     }
-    EXPECT_EQ(checked, 2) << scene;
+    EXPECT_EQ(checked, StopsStillOpen(GetParam().name, scene) ? 2 : 3) << scene;
   }
 }
 

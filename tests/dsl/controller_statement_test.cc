@@ -106,6 +106,9 @@ TEST(Controller, GainRate) {
   EXPECT_TRUE(MustParse("controller adaptive limits stiff on\n").controller.limit_stiff);
   EXPECT_FALSE(MustParse("controller adaptive limits stiff off\n").controller.limit_stiff);
   EXPECT_FALSE(MustParse("controller adaptive\n").controller.limit_stiff);
+  EXPECT_TRUE(MustParse("controller stiff limits brake on\n").controller.limit_brake);
+  EXPECT_FALSE(MustParse("controller stiff limits brake off\n").controller.limit_brake);
+  EXPECT_FALSE(MustParse("controller stiff\n").controller.limit_brake);
 }
 
 TEST(Controller, External) {
