@@ -63,14 +63,16 @@ bool Contains(const std::vector<std::string>& v, const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& MapMetrics() {
-  static const std::vector<std::string> kNames = {"imu_peak_mps2",    "imu_peak_z_mps2",
-                                                  "joint_limit_hits", "fall_detected_s",
-                                                  "first_impact_s",   "first_impact_peak_force_n",
-                                                  "max_torque_ratio", "max_joint_excursion_rad",
-                                                  "k_chatter",        "final_com_speed_mps",
-                                                  "rest_time_s",      "min_singularity_angle_deg",
-                                                  "control_ticks",    "qp_solves",
-                                                  "qp_failures"};
+  static const std::vector<std::string> kNames = {
+      "imu_peak_mps2",    "imu_peak_z_mps2",
+      "joint_limit_hits", "fall_detected_s",
+      "first_impact_s",   "first_impact_peak_force_n",
+      "last_impact_s",    "com_rise_after_last_impact_m",
+      "max_torque_ratio", "max_joint_excursion_rad",
+      "k_chatter",        "final_com_speed_mps",
+      "rest_time_s",      "min_singularity_angle_deg",
+      "control_ticks",    "qp_solves",
+      "qp_failures"};
   return kNames;
 }
 

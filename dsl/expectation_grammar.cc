@@ -13,7 +13,7 @@ using Piece = ExpectationPiece;
 ExpectationForm Form(ExpectationKind kind, std::string_view syntax, std::string_view pattern,
                      Dimension unit, bool needs_fall_detection) {
   ExpectationForm f{kind, syntax, {}, unit, needs_fall_detection};
-  const Dimensions dims = unit == Dimension::kNone ? 0 : Dim(unit);
+  const Dimensions dims = Dim(unit);  // kNone: a plain number.
   while (!pattern.empty()) {
     const size_t sp = pattern.find(' ');
     const std::string_view w = pattern.substr(0, sp);
@@ -54,16 +54,22 @@ std::vector<ExpectationForm> MakeForms() {
       Form(K::kAtRestBy, "at rest by 3 s", "at rest by $L", D::kDuration, false),
       Form(K::kAtRestAfterImpact, "at rest within 2 s of impact", "at rest within $L of impact",
            D::kDuration, false),
+      Form(K::kAtRestAfterLastImpact, "at rest within 1.5 s of last impact",
+           "at rest within $L of last impact", D::kDuration, false),
       Form(K::kNoFallSingularity, "no fall singularity at impact", "no fall singularity at impact",
            D::kNone, true),
       Form(K::kMaxContactForceBelow, "max contact force on R_hand < 400 N",
            "max contact force on $B < $L", D::kForce, false),
       Form(K::kComHeightAboveAtEnd, "com height > 0.3 m at end", "com height > $L at end",
            D::kLength, false),
+      Form(K::kComRiseBelow, "com rise < 3 cm after last impact", "com rise < $L after last impact",
+           D::kLength, false),
       Form(K::kFirstImpactWithin, "first impact within [0.44 s, 0.46 s]",
            "first impact within [ $L , $L2 ]", D::kDuration, false),
       Form(K::kHandsLandNearBip, "hands land within 5 cm of bip", "hands land within $L of bip",
            D::kLength, true),
+      Form(K::kKChatterBelow, "k chatter < 3", "k chatter < $L", D::kNone, false),
+      Form(K::kQpFailuresBelow, "qp failures < 1 %", "qp failures < $L", D::kFraction, false),
   };
 }
 

@@ -212,6 +212,9 @@ std::vector<Token> Lexer::Tokenize() {
       LexNumber();
     } else if (IsAlpha(c)) {
       LexWord();
+    } else if (c == '%') {
+      ++pos_;  // The unit word `%`: `1 %`, `1%`.
+      Emit(TokenKind::kWord, pos_ - 1);
     } else if (IsPunct(c)) {
       ++pos_;
       Emit(TokenKind::kPunct, pos_ - 1);

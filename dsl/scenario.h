@@ -58,26 +58,30 @@ struct ControllerSpec {
 };
 
 enum class ExpectationKind {
-  kNoJointLimitHit,       ///< expect no joint limit hit
-  kImuPeakBelow,          ///< expect imu peak < X g | m/s^2
-  kTorquesWithinLimits,   ///< expect torques within limits
-  kFallDetectedWithin,    ///< expect fall detected within T
-  kNoFallDetected,        ///< expect no fall detected
-  kFirstContactOn,        ///< expect first contact on {bodies}
-  kAtRestBy,              ///< expect at rest by T
-  kAtRestAfterImpact,     ///< expect at rest within T of impact
-  kNoFallSingularity,     ///< expect no fall singularity at impact
-  kMaxContactForceBelow,  ///< expect max contact force on BODY < F
-  kComHeightAboveAtEnd,   ///< expect com height > H at end
-  kFirstImpactWithin,     ///< expect first impact within [T1, T2]
-  kHandsLandNearBip,      ///< expect hands land within D of bip
+  kNoJointLimitHit,        ///< expect no joint limit hit
+  kImuPeakBelow,           ///< expect imu peak < X g | m/s^2
+  kTorquesWithinLimits,    ///< expect torques within limits
+  kFallDetectedWithin,     ///< expect fall detected within T
+  kNoFallDetected,         ///< expect no fall detected
+  kFirstContactOn,         ///< expect first contact on {bodies}
+  kAtRestBy,               ///< expect at rest by T
+  kAtRestAfterImpact,      ///< expect at rest within T of impact
+  kNoFallSingularity,      ///< expect no fall singularity at impact
+  kMaxContactForceBelow,   ///< expect max contact force on BODY < F
+  kComHeightAboveAtEnd,    ///< expect com height > H at end
+  kFirstImpactWithin,      ///< expect first impact within [T1, T2]
+  kHandsLandNearBip,       ///< expect hands land within D of bip
+  kKChatterBelow,          ///< expect k chatter < X
+  kQpFailuresBelow,        ///< expect qp failures < X %
+  kAtRestAfterLastImpact,  ///< expect at rest within T of last impact
+  kComRiseBelow,           ///< expect com rise < H after last impact
 };
 
 struct ExpectationSpec {
   ExpectationKind kind = ExpectationKind::kNoJointLimitHit;
   std::string text;  ///< The expectation as written, after `expect`.
   SourceLocation where;
-  double limit = 0;   ///< In SI (m/s², s, N, m); see `unit`.
+  double limit = 0;   ///< In SI (m/s², s, N, m; a fraction for %); see `unit`.
   double limit2 = 0;  ///< Second bound where there is one (kFirstImpactWithin upper bound).
   std::string unit;   ///< SI unit of `limit` for reports: "m/s^2", "s", "N", "m".
   std::vector<std::string> bodies;  ///< kFirstContactOn; kMaxContactForceBelow (one).

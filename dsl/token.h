@@ -8,7 +8,7 @@
 namespace ukemi {
 
 enum class TokenKind {
-  kWord,     ///< posture, R_KNEE_P, m/s^2 (a word may hold '/', '*', '^' between letters).
+  kWord,     ///< posture, R_KNEE_P, m/s^2, % (a word may hold '/', '*', '^' between letters).
   kNumber,   ///< -0.1, 3, 1e-3
   kString,   ///< "a quoted string"
   kPunct,    ///< one of ( ) , { } [ ] = < >, and `..` on a `vary` line

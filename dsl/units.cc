@@ -30,6 +30,7 @@ const std::vector<Unit>& Units() {
       {"fps", Dimension::kFrequency, 1.0},
       {"s/m", Dimension::kDissipation, 1.0},
       {"kg*m^2", Dimension::kInertia, 1.0},
+      {"%", Dimension::kFraction, 0.01},
   };
   return kUnits;
 }
@@ -72,6 +73,8 @@ std::string_view DimensionName(Dimension d) {
       return "a dissipation";
     case Dimension::kInertia:
       return "an inertia";
+    case Dimension::kFraction:
+      return "a percentage";
   }
   return "a quantity";
 }
@@ -108,6 +111,8 @@ std::string_view SiUnit(Dimension d) {
       return "s/m";
     case Dimension::kInertia:
       return "kg*m^2";
+    case Dimension::kFraction:
+      return "";
   }
   return "";
 }

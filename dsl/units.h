@@ -24,6 +24,7 @@ enum class Dimension {
   kFrequency,        ///< Hz
   kDissipation,      ///< s/m (Hunt–Crossley c, viscous friction)
   kInertia,          ///< kg·m² (joint armature, reflected rotor inertia)
+  kFraction,         ///< A share, written in % and stored as a fraction (1 = 100 %)
 };
 
 /// A set of dimensions, one bit per Dimension (a value may accept several: Pa or N/m).
@@ -48,7 +49,8 @@ std::string DescribeDimensions(Dimensions dims);
 /// "a duration", "a length", ... for one dimension.
 std::string_view DimensionName(Dimension d);
 
-/// The SI unit of a dimension as reports print it: "s", "m", "m/s^2", "N"; "" for kNone.
+/// The SI unit of a dimension as reports print it: "s", "m", "m/s^2", "N"; "" for kNone and
+/// kFraction.
 std::string_view SiUnit(Dimension d);
 
 }  // namespace ukemi

@@ -178,6 +178,10 @@ std::optional<Value> ValueParser::ParseQuantity(Dimensions dims) {
     return std::nullopt;
   }
   cursor_.Next();
+  // A plain number where `dims` allows one; a unit after it must still be of `dims`.
+  const Token& next = cursor_.Peek();
+  if ((dims & Dim(Dimension::kNone)) && !(next.kind == TokenKind::kWord && FindUnit(next.text)))
+    return Value{Quantity{t.number, Dimension::kNone}, t.where};
   const std::optional<Quantity> unit = ParseUnit(dims, t.where);
   if (!unit) return std::nullopt;
   return Value{Quantity{t.number * unit->si, unit->dim}, SpanFrom(t)};

@@ -24,6 +24,7 @@ class ValueParser {
   /// Whether `t` can begin a value of `spec` (picks between `at (x, y, z) m` and `at 1 s`).
   static bool CanStart(const ValueSpec& spec, const Token& t);
 
+  /// A number and its unit of `dims`; a plain number alone when `dims` holds Dimension::kNone.
   std::optional<Value> ParseQuantity(Dimensions dims);
   std::optional<Value> ParseName();
   std::optional<Value> ParseNameSet();

@@ -1,9 +1,11 @@
 #include "expect/evaluate_expectations.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace ukemi {
 namespace {
@@ -115,6 +117,68 @@ void AtRestAfterImpact(const ExpectationSpec& e, const Metrics& m, ExpectationRe
   r.passed = *r.measured <= e.limit;
   r.detail = "CoM speed below 1 cm/s " + Seconds(*r.measured) + " after the first impact (at " +
              Seconds(*m.first_impact_s) + ")";
+}
+
+void AtRestAfterLastImpact(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  if (!m.last_impact_s) {
+    r.detail = "no impact in this run";
+    return;
+  }
+  if (!m.rest_time_s) {
+    r.detail = fmt::format("never at rest after the last impact at {} (final CoM speed {:.3g} m/s)",
+                           Seconds(*m.last_impact_s), m.final_com_speed_mps.value_or(0.0));
+    return;
+  }
+  // At rest from before the last impact on: at rest at it.
+  r.measured = std::max(0.0, *m.rest_time_s - *m.last_impact_s);
+  r.passed = *r.measured <= e.limit;
+  r.detail = "CoM speed below 1 cm/s " + Seconds(*r.measured) + " after the last impact (at " +
+             Seconds(*m.last_impact_s) + ")";
+}
+
+void KChatterBelow(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  r.measured = m.k_chatter.value_or(0.0);
+  r.passed = *r.measured < e.limit;
+  if (m.k_chatter)
+    r.detail = fmt::format("K chatter {:.4g} on {}", *m.k_chatter, m.k_chatter_joint);
+  else if (!m.first_impact_s)
+    r.detail = "no impact, so no gain after it: K chatter 0";
+  else
+    r.detail = "no joint's K changed after the first impact: K chatter 0";
+}
+
+void QpFailuresBelow(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  if (m.qp_solves == 0 && m.qp_failures > 0) {
+    // A QP that could not be built counts as a failure without a solve.
+    r.detail = fmt::format("{} QP failure(s) and no solve", m.qp_failures);
+    return;
+  }
+  r.measured = m.qp_solves == 0
+                   ? 0.0
+                   : static_cast<double>(m.qp_failures) / static_cast<double>(m.qp_solves);
+  r.passed = *r.measured < e.limit;
+  r.detail = m.qp_solves == 0 ? "no QP was solved in this run: 0 % failed"
+                              : fmt::format("{} of {} QP solves failed ({:.3g} %)", m.qp_failures,
+                                            m.qp_solves, 100 * *r.measured);
+}
+
+void ComRiseBelow(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
+  r.limit = e.limit;
+  r.measured = m.com_rise_after_last_impact_m;
+  if (!m.last_impact_s) {
+    r.detail = "no impact in this run, so no last impact to measure the CoM from";
+    return;
+  }
+  if (!m.com_rise_after_last_impact_m) {
+    r.detail = "no sample at or after the last impact at " + Seconds(*m.last_impact_s);
+    return;
+  }
+  r.passed = *m.com_rise_after_last_impact_m < e.limit;
+  r.detail = fmt::format("CoM rose {:.4g} m at most after the last impact (at {})",
+                         *m.com_rise_after_last_impact_m, Seconds(*m.last_impact_s));
 }
 
 void NoFallSingularity(const ExpectationSpec& e, const Metrics& m, ExpectationResult& r) {
@@ -261,6 +325,32 @@ std::optional<double> VerdictTime(const ExpectationSpec& e, const Recording& rec
     case ExpectationKind::kAtRestAfterImpact:
       if (m.rest_time_s) return m.rest_time_s;
       return rec.t.empty() ? std::nullopt : std::optional<double>(rec.t.back());
+    case ExpectationKind::kAtRestAfterLastImpact:
+      if (!m.last_impact_s) return std::nullopt;
+      if (m.rest_time_s) return std::max(*m.rest_time_s, *m.last_impact_s);
+      return rec.t.empty() ? std::nullopt : std::optional<double>(rec.t.back());
+    case ExpectationKind::kKChatterBelow: {
+      // The largest step of the chattering joint's K after the first impact.
+      const auto j = std::find(rec.joint_names.begin(), rec.joint_names.end(), m.k_chatter_joint);
+      const size_t nj = rec.nj();
+      if (!m.k_chatter || !m.first_impact_s || j == rec.joint_names.end()) return std::nullopt;
+      const auto k = static_cast<size_t>(j - rec.joint_names.begin());
+      const size_t n = std::min(rec.num_samples(), rec.K.size() / nj);
+      return TimeOfLargest(rec, n, [&](size_t s) {
+        if (s == 0 || rec.t[s - 1] < *m.first_impact_s) return 0.0;
+        return std::abs(rec.Joint(rec.K, s, k) - rec.Joint(rec.K, s - 1, k));
+      });
+    }
+    case ExpectationKind::kQpFailuresBelow:
+      return std::nullopt;  // A share of the whole run.
+    case ExpectationKind::kComRiseBelow: {
+      // The CoM's highest sample from the last impact on.
+      if (!m.com_rise_after_last_impact_m) return std::nullopt;
+      return TimeOfLargest(rec, std::min(rec.num_samples(), rec.com.size()), [&](size_t s) {
+        return rec.t[s] < *m.last_impact_s ? -std::numeric_limits<double>::infinity()
+                                           : rec.com[s].z();
+      });
+    }
     case ExpectationKind::kMaxContactForceBelow: {
       const std::string written = e.bodies.empty() ? std::string() : e.bodies.front();
       auto it = std::find(rec.contact_bodies.begin(), rec.contact_bodies.end(), written);
@@ -350,6 +440,22 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
       case ExpectationKind::kHandsLandNearBip:
         r.unit = "m";
         HandsLandNearBip(e, metrics, r);
+        break;
+      case ExpectationKind::kKChatterBelow:
+        r.unit.clear();
+        KChatterBelow(e, metrics, r);
+        break;
+      case ExpectationKind::kQpFailuresBelow:
+        r.unit.clear();
+        QpFailuresBelow(e, metrics, r);
+        break;
+      case ExpectationKind::kAtRestAfterLastImpact:
+        r.unit = "s";
+        AtRestAfterLastImpact(e, metrics, r);
+        break;
+      case ExpectationKind::kComRiseBelow:
+        r.unit = "m";
+        ComRiseBelow(e, metrics, r);
         break;
     }
     r.time_s = VerdictTime(e, recording, metrics, robot);

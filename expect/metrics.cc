@@ -60,6 +60,47 @@ void ComputeFirstImpact(const Recording& rec, double period, Metrics& m) {
   }
 }
 
+void ComputeLastImpact(const Recording& rec, double period, const MetricOptions& options,
+                       Metrics& m) {
+  if (!m.first_impact_s) return;
+  m.last_impact_s = m.first_impact_s;
+  const size_t nb = rec.contact_bodies.size();
+  const size_t n = std::min(rec.num_samples(),
+                            rec.contacts_begin.empty() ? size_t{0} : rec.contacts_begin.size() - 1);
+  // Per body: touching at the previous sample, and the last sample time it touched.
+  std::vector<char> before(nb, 0), now(nb, 0);
+  std::vector<std::optional<double>> last_touch(nb);
+  const double after = *m.first_impact_s + period + 1e-9;  // Part of the first impact until then.
+  for (size_t s = 0; s < n; ++s) {
+    std::fill(now.begin(), now.end(), 0);
+    for (size_t c = rec.contacts_begin[s]; c < rec.contacts_begin[s + 1] && c < rec.contacts.size();
+         ++c) {
+      const int k = rec.contacts[c].contact_body;
+      if (k >= 0 && static_cast<size_t>(k) < nb) now[static_cast<size_t>(k)] = 1;
+    }
+    for (size_t k = 0; k < nb; ++k) {
+      if (!now[k]) continue;
+      // Quiet: no touch within impact_quiet_s before (1e-9 s of slack for sample-time rounding).
+      const bool quiet =
+          !last_touch[k] || rec.t[s] - *last_touch[k] > options.impact_quiet_s + 1e-9;
+      if (s > 0 && !before[k] && quiet && rec.t[s] > after) m.last_impact_s = rec.t[s];
+      last_touch[k] = rec.t[s];
+    }
+    before.swap(now);
+  }
+}
+
+void ComputeComRise(const Recording& rec, Metrics& m) {
+  if (!m.last_impact_s) return;
+  const size_t n = std::min(rec.num_samples(), rec.com.size());
+  size_t s0 = 0;
+  while (s0 < n && rec.t[s0] < *m.last_impact_s) ++s0;
+  if (s0 >= n) return;
+  double top = rec.com[s0].z();
+  for (size_t s = s0; s < n; ++s) top = std::max(top, rec.com[s].z());
+  m.com_rise_after_last_impact_m = top - rec.com[s0].z();
+}
+
 void ComputeTorqueRatio(const Recording& rec, Metrics& m) {
   const size_t nj = rec.nj();
   const size_t n = std::min(rec.num_samples(), nj == 0 ? 0 : rec.tau.size() / nj);
@@ -209,6 +250,8 @@ Metrics ComputeMetrics(const Recording& recording, const MetricOptions& options)
   ComputeStops(recording, m);
   ComputeFallDetected(recording, options, m);
   ComputeFirstImpact(recording, RecordPeriod(recording, options), m);
+  ComputeLastImpact(recording, RecordPeriod(recording, options), options, m);
+  ComputeComRise(recording, m);
   ComputeTorqueRatio(recording, m);
   ComputeExcursion(recording, m);
   ComputeGainChatter(recording, m);

@@ -22,6 +22,14 @@ struct Metrics {
   /// Peak total normal contact force on the first-impact bodies over the run (the largest of
   /// them) [N]: "the arm is not crushed" of a side fall.
   std::optional<double> first_impact_peak_force_n;
+  /// The last impact [s]: the latest sample time, more than one record period after
+  /// first_impact_s, at which a contact body touches a surface after touching none at the samples
+  /// of the MetricOptions::impact_quiet_s before it (nor at the previous sample); first_impact_s
+  /// when there is none; nullopt without an impact.
+  std::optional<double> last_impact_s;
+  /// The CoM's highest height over the samples from last_impact_s on minus its height at the
+  /// first of them [m]; 0 when it never rises, nullopt without an impact.
+  std::optional<double> com_rise_after_last_impact_m;
   std::optional<double> max_torque_ratio;  ///< max |τ|/τ_max over limited joints and samples [-].
   /// How far the compliance let the joints give after the first impact: max over joints and
   /// samples after it of |q(t) − q(t_impact)| [rad], and that joint.
@@ -69,6 +77,8 @@ struct MetricOptions {
   /// recording's first two samples.
   double record_period_s = 0;
   double rest_speed_mps = 0.01;  ///< "At rest" threshold on the CoM speed [m/s] (1 cm/s).
+  /// A contact starts an impact when its body touched nothing during this long before [s].
+  double impact_quiet_s = 0.05;
   std::string falling_phase = "falling";  ///< Phase name that marks a detected fall.
 };
 

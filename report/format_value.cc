@@ -15,7 +15,11 @@ std::string WithUnit(const std::string& number, const std::string& unit) {
 const char* Relation(ExpectationKind kind) {
   switch (kind) {
     case ExpectationKind::kImuPeakBelow:
-    case ExpectationKind::kMaxContactForceBelow: return "< ";
+    case ExpectationKind::kMaxContactForceBelow:
+    case ExpectationKind::kKChatterBelow:
+    case ExpectationKind::kQpFailuresBelow:
+    case ExpectationKind::kComRiseBelow:
+      return "< ";
     case ExpectationKind::kComHeightAboveAtEnd: return "> ";
     case ExpectationKind::kNoFallSingularity: return ">= ";
     case ExpectationKind::kNoJointLimitHit: return "= ";

@@ -38,6 +38,8 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
   j["first_impact_s"] = Optional(m.first_impact_s);
   j["first_impact_bodies"] = m.first_impact_bodies;
   j["first_impact_peak_force_n"] = Optional(m.first_impact_peak_force_n);
+  j["last_impact_s"] = Optional(m.last_impact_s);
+  j["com_rise_after_last_impact_m"] = Optional(m.com_rise_after_last_impact_m);
   j["max_torque_ratio"] = Optional(m.max_torque_ratio);
   j["max_joint_excursion_rad"] = Optional(m.max_joint_excursion_rad);
   j["max_excursion_joint"] = m.max_excursion_joint;

@@ -91,9 +91,10 @@ nlohmann::ordered_json FilledMetricsJson() {
   Metrics m;
   for (std::optional<double>* x :
        {&m.imu_peak_mps2, &m.imu_peak_z_mps2, &m.fall_detected_s, &m.first_impact_s,
-        &m.first_impact_peak_force_n, &m.max_torque_ratio, &m.max_joint_excursion_rad,
-        &m.final_com_speed_mps, &m.rest_time_s, &m.min_singularity_angle_deg, &m.qp_solve_ms_median,
-        &m.qp_solve_ms_max, &m.control_tick_ms_median, &m.control_tick_ms_max, &m.controller_time_s,
+        &m.first_impact_peak_force_n, &m.last_impact_s, &m.com_rise_after_last_impact_m,
+        &m.max_torque_ratio, &m.max_joint_excursion_rad, &m.final_com_speed_mps, &m.rest_time_s,
+        &m.min_singularity_angle_deg, &m.qp_solve_ms_median, &m.qp_solve_ms_max,
+        &m.control_tick_ms_median, &m.control_tick_ms_max, &m.controller_time_s,
         &m.realtime_factor})
     *x = 1.0;
   m.joints_at_limit = {"R_KNEE_P"};

@@ -96,6 +96,60 @@ TEST(Expect, AtRestWithinOfImpact) {
             std::string::npos);
 }
 
+TEST(Expect, AtRestWithinOfLastImpact) {
+  const ExpectationSpec e = One("at rest within 1500 ms of last impact");
+  EXPECT_EQ(e.kind, ExpectationKind::kAtRestAfterLastImpact);
+  EXPECT_DOUBLE_EQ(e.limit, 1.5);
+  EXPECT_EQ(e.unit, "s");
+  EXPECT_EQ(One("at rest within 2 s of impact").kind, ExpectationKind::kAtRestAfterImpact);
+  EXPECT_EQ(dsl_test::Errors(dsl_test::kRobotLine + "expect at rest within 1 s of last\n"),
+            R"(t.fall:2:34: error: expected 'impact', got end of line
+  expect at rest within 1 s of last
+                                   ^
+)");
+}
+
+TEST(Expect, KChatterIsAPlainNumber) {
+  const ExpectationSpec e = One("k chatter < 3");
+  EXPECT_EQ(e.kind, ExpectationKind::kKChatterBelow);
+  EXPECT_DOUBLE_EQ(e.limit, 3.0);
+  EXPECT_EQ(e.unit, "");
+  EXPECT_EQ(e.text, "k chatter < 3");
+  EXPECT_EQ(dsl_test::Errors(dsl_test::kRobotLine + "simulate 3 s\nexpect k chatter < 3 g\n"),
+            R"(t.fall:3:22: error: expected a plain number, got 'g'
+  expect k chatter < 3 g
+                       ^
+  hint: 'g' is an acceleration
+)");
+  EXPECT_NE(dsl_test::Errors(dsl_test::kRobotLine + "expect k chatter < 0\n")
+                .find("error: the limit must be positive, got '0'"),
+            std::string::npos);
+}
+
+TEST(Expect, QpFailuresInPercentStoredAsAFraction) {
+  const ExpectationSpec e = One("qp failures < 1 %");
+  EXPECT_EQ(e.kind, ExpectationKind::kQpFailuresBelow);
+  EXPECT_DOUBLE_EQ(e.limit, 0.01);
+  EXPECT_EQ(e.unit, "");
+  EXPECT_DOUBLE_EQ(One("qp failures < 0.5%").limit, 0.005);
+  // A plain number would be ambiguous (0.01 or 1 %?): the unit is required.
+  EXPECT_EQ(dsl_test::Errors(dsl_test::kRobotLine + "expect qp failures < 1\n"),
+            R"(t.fall:2:22: error: missing unit after '1': expected a percentage (%)
+  expect qp failures < 1
+                       ^
+)");
+}
+
+TEST(Expect, ComRiseAfterLastImpact) {
+  const ExpectationSpec e = One("com rise < 3 cm after last impact");
+  EXPECT_EQ(e.kind, ExpectationKind::kComRiseBelow);
+  EXPECT_DOUBLE_EQ(e.limit, 0.03);
+  EXPECT_EQ(e.unit, "m");
+  EXPECT_NE(dsl_test::Errors(dsl_test::kRobotLine + "expect com rise < 3 s after last impact\n")
+                .find("error: expected a length (mm, cm, m), got 's'"),
+            std::string::npos);
+}
+
 TEST(Expect, MaxContactForce) {
   const ExpectationSpec e = One("max contact force on R_hand < 400 N");
   EXPECT_EQ(e.kind, ExpectationKind::kMaxContactForceBelow);

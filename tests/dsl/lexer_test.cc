@@ -94,6 +94,14 @@ TEST(Lexer, NumberGluedToAUnitOrAResolution) {
   EXPECT_FALSE(l.tokens[1].spaced);
 }
 
+TEST(Lexer, PercentIsAUnitWord) {
+  const Lexed l = Lex("1 % 0.5%x");
+  EXPECT_EQ(Kinds(l.tokens), "n(1) w(%) n(0.5) w(%) w(x) NL END ");
+  EXPECT_EQ(l.tokens[3].where.column, 8);
+  EXPECT_EQ(l.tokens[3].where.length, 1);
+  EXPECT_EQ(l.diags, "");
+}
+
 TEST(Lexer, StringsWithEscapes) {
   const Lexed l = Lex(R"(scenario "a \"b\" \\ c")");
   EXPECT_EQ(l.tokens[1].value, "a \"b\" \\ c");

@@ -167,7 +167,7 @@ TEST(SyntaxDiagnostic, UnknownExpectation) {
   EXPECT_EQ(p.text(), R"(t.fall:2:8: error: unknown expectation 'everything'
   expect everything fine
          ^~~~~~~~~~
-  hint: expectations: no joint limit hit; imu peak < 8 g; torques within limits; fall detected within 0.6 s; no fall detected; first contact on {R_foot, L_foot}; at rest by 3 s; at rest within 2 s of impact; no fall singularity at impact; max contact force on R_hand < 400 N; com height > 0.3 m at end; first impact within [0.44 s, 0.46 s]; hands land within 5 cm of bip
+  hint: expectations: no joint limit hit; imu peak < 8 g; torques within limits; fall detected within 0.6 s; no fall detected; first contact on {R_foot, L_foot}; at rest by 3 s; at rest within 2 s of impact; at rest within 1.5 s of last impact; no fall singularity at impact; max contact force on R_hand < 400 N; com height > 0.3 m at end; com rise < 3 cm after last impact; first impact within [0.44 s, 0.46 s]; hands land within 5 cm of bip; k chatter < 3; qp failures < 1 %
 )");
 }
 
@@ -177,7 +177,7 @@ TEST(SyntaxDiagnostic, MissingExpectation) {
   EXPECT_EQ(p.text(), R"(t.fall:2:1: error: missing expectation after 'expect'
   expect
   ^~~~~~
-  hint: expectations: no joint limit hit; imu peak < 8 g; torques within limits; fall detected within 0.6 s; no fall detected; first contact on {R_foot, L_foot}; at rest by 3 s; at rest within 2 s of impact; no fall singularity at impact; max contact force on R_hand < 400 N; com height > 0.3 m at end; first impact within [0.44 s, 0.46 s]; hands land within 5 cm of bip
+  hint: expectations: no joint limit hit; imu peak < 8 g; torques within limits; fall detected within 0.6 s; no fall detected; first contact on {R_foot, L_foot}; at rest by 3 s; at rest within 2 s of impact; at rest within 1.5 s of last impact; no fall singularity at impact; max contact force on R_hand < 400 N; com height > 0.3 m at end; com rise < 3 cm after last impact; first impact within [0.44 s, 0.46 s]; hands land within 5 cm of bip; k chatter < 3; qp failures < 1 %
 )");
 }
 

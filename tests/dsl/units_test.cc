@@ -35,6 +35,7 @@ TEST(Units, ToSi) {
   EXPECT_EQ(Si("Hz"), 1);
   EXPECT_EQ(Si("fps"), 1);
   EXPECT_EQ(Si("s/m"), 1);
+  EXPECT_EQ(Si("%"), 0.01);
   EXPECT_EQ(FindUnit("sec"), nullptr);
   EXPECT_EQ(FindUnit("G"), nullptr);
 }
@@ -43,6 +44,7 @@ TEST(Units, Dimensions) {
   EXPECT_EQ(FindUnit("g")->dimension, Dimension::kAcceleration);
   EXPECT_EQ(FindUnit("N/m")->dimension, Dimension::kLinearStiffness);
   EXPECT_EQ(FindUnit("kPa")->dimension, Dimension::kPressure);
+  EXPECT_EQ(FindUnit("%")->dimension, Dimension::kFraction);
 }
 
 TEST(Units, Describe) {
@@ -53,6 +55,9 @@ TEST(Units, Describe) {
             "a stiffness (Pa, kPa, MPa, N/m)");
   EXPECT_EQ(DescribeDimensions(Dim(Dimension::kAcceleration)), "an acceleration (g, m/s^2)");
   EXPECT_EQ(SiUnit(Dimension::kAcceleration), "m/s^2");
+  EXPECT_EQ(DescribeDimensions(Dim(Dimension::kFraction)), "a percentage (%)");
+  EXPECT_EQ(SiUnit(Dimension::kFraction), "");  // Stored as a fraction: 1 % is 0.01.
+  EXPECT_EQ(DescribeDimensions(Dim(Dimension::kNone)), "a plain number");
 }
 
 TEST(Suggest, EditDistance) {

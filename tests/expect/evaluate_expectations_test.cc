@@ -149,6 +149,125 @@ TEST(EvaluateExpectationsTest, AtRestAfterImpactCountsFromTheFirstImpact) {
   EXPECT_NE(r.detail.find("never at rest"), std::string::npos);
 }
 
+TEST(EvaluateExpectationsTest, AtRestAfterLastImpactCountsFromTheLastImpact) {
+  Recording rec = MakeRecording();
+  for (size_t s = 0; s < rec.num_samples(); ++s)
+    rec.com_velocity[s] = Eigen::Vector3d(0, 0, std::max(0.0, 1.0 - rec.t[s]));  // rest 0.991 s
+  const Scenario within = MakeScenario(ExpectationKind::kAtRestAfterLastImpact, 0.4, 0, "s");
+  ExpectationResult r = EvaluateOne(within, rec);
+  EXPECT_FALSE(r.passed);  // no impact
+  EXPECT_FALSE(r.measured);
+  EXPECT_NE(r.detail.find("no impact"), std::string::npos);
+  // First impact at 0.452 s; R_hand lands at 0.452 s, leaves at 0.5 s, lands again at 0.7 s.
+  rec.contact_bodies.push_back("R_hand");
+  ContactSample hand;
+  hand.contact_body = 2;
+  rec.contacts_begin.assign(1, 0);
+  for (size_t s = 0; s < rec.num_samples(); ++s) {
+    if ((s >= 452 && s < 500) || s >= 700) rec.contacts.push_back(hand);
+    rec.contacts_begin.push_back(rec.contacts.size());
+  }
+  rec.first_contacts = {{"R_hand", "ground", 0.452, false}};
+  r = EvaluateOne(within, rec);
+  EXPECT_TRUE(r.passed) << r.detail;
+  EXPECT_NEAR(*r.measured, 0.991 - 0.7, 1e-9);
+  EXPECT_EQ(r.unit, "s");
+  EXPECT_NEAR(*r.time_s, 0.991, 1e-9);
+  EXPECT_NE(r.detail.find("after the last impact (at 0.7 s)"), std::string::npos) << r.detail;
+  // The same run fails `at rest within 0.4 s of impact` (0.539 s after the first).
+  EXPECT_FALSE(
+      EvaluateOne(MakeScenario(ExpectationKind::kAtRestAfterImpact, 0.4, 0, "s"), rec).passed);
+  EXPECT_FALSE(
+      EvaluateOne(MakeScenario(ExpectationKind::kAtRestAfterLastImpact, 0.25, 0, "s"), rec).passed);
+  // At rest before the last impact: at rest at it, 0 s.
+  for (size_t s = 0; s < rec.num_samples(); ++s)
+    rec.com_velocity[s] = Eigen::Vector3d(0, 0, std::max(0.0, 0.6 - rec.t[s]));
+  r = EvaluateOne(within, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.0);
+  rec.com_velocity.back() = Eigen::Vector3d(1, 0, 0);  // moving at the end: never at rest
+  r = EvaluateOne(within, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.detail.find("never at rest after the last impact at 0.7 s"), std::string::npos)
+      << r.detail;
+}
+
+TEST(EvaluateExpectationsTest, KChatterBelowItsLimitAndZeroWithoutAChange) {
+  Recording rec = MakeRecording();  // K constant: no chatter
+  const Scenario s = MakeScenario(ExpectationKind::kKChatterBelow, 3);
+  ExpectationResult r = EvaluateOne(s, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.0);
+  EXPECT_EQ(r.unit, "");
+  EXPECT_FALSE(r.time_s);
+  rec.first_contacts = {{"BODY", "ground", 0.3, false}};
+  r = EvaluateOne(s, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_NE(r.detail.find("no joint's K changed"), std::string::npos) << r.detail;
+  // L_KNEE_P's K: 1000 → 0 at 0.5 s → 1000 at 0.6 s → 0 at 0.7 s, a step of 1000 each: 3.
+  for (size_t i = 500; i < rec.num_samples(); ++i)
+    rec.K[i * 2 + 1] = (i >= 600 && i < 700) ? 1000 : 0;
+  r = EvaluateOne(s, rec);
+  EXPECT_FALSE(r.passed);  // strictly below
+  EXPECT_NEAR(*r.measured, 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(*r.limit, 3.0);
+  EXPECT_EQ(r.detail, "K chatter 3 on L_KNEE_P");
+  EXPECT_DOUBLE_EQ(*r.time_s, 0.5);  // the first of the largest steps
+  EXPECT_TRUE(EvaluateOne(MakeScenario(ExpectationKind::kKChatterBelow, 3.5), rec).passed);
+}
+
+TEST(EvaluateExpectationsTest, QpFailuresBelowIsTheShareOfFailedSolves) {
+  Recording rec = MakeRecording();
+  const Scenario one_percent = MakeScenario(ExpectationKind::kQpFailuresBelow, 0.01);
+  ExpectationResult r = EvaluateOne(one_percent, rec);  // No QP ran: 0 %.
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.0);
+  EXPECT_NE(r.detail.find("no QP was solved"), std::string::npos);
+  rec.controller.qp_solves = 400;
+  rec.controller.qp_failures = 3;
+  r = EvaluateOne(one_percent, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.0075);
+  EXPECT_DOUBLE_EQ(*r.limit, 0.01);
+  EXPECT_EQ(r.unit, "");
+  EXPECT_EQ(r.detail, "3 of 400 QP solves failed (0.75 %)");
+  rec.controller.qp_failures = 4;  // exactly 1 %: not below
+  r = EvaluateOne(one_percent, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.01);
+  rec.controller.qp_solves = 0;  // failures without a solve (QPs that could not be built)
+  r = EvaluateOne(one_percent, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.measured);
+  EXPECT_EQ(r.detail, "4 QP failure(s) and no solve");
+}
+
+TEST(EvaluateExpectationsTest, ComRiseBelowAfterTheLastImpact) {
+  Recording rec = MakeRecording();  // CoM at 0.7 m throughout
+  const Scenario s = MakeScenario(ExpectationKind::kComRiseBelow, 0.03, 0, "m");
+  ExpectationResult r = EvaluateOne(s, rec);
+  EXPECT_FALSE(r.passed);  // no impact
+  EXPECT_FALSE(r.measured);
+  EXPECT_NE(r.detail.find("no impact"), std::string::npos);
+  rec.first_contacts = {{"BODY", "ground", 0.45, false}};  // the only impact
+  r = EvaluateOne(s, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_DOUBLE_EQ(*r.measured, 0.0);
+  EXPECT_DOUBLE_EQ(*r.time_s, 0.45);
+  EXPECT_EQ(r.unit, "m");
+  rec.com[800].z() = 0.72;  // 2 cm up
+  r = EvaluateOne(s, rec);
+  EXPECT_TRUE(r.passed);
+  EXPECT_NEAR(*r.measured, 0.02, 1e-12);
+  EXPECT_DOUBLE_EQ(*r.time_s, 0.8);
+  rec.com[900].z() = 0.75;  // 5 cm up
+  r = EvaluateOne(s, rec);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NEAR(*r.measured, 0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(*r.time_s, 0.9);
+  EXPECT_NE(r.detail.find("CoM rose 0.05 m"), std::string::npos) << r.detail;
+}
+
 TEST(EvaluateExpectationsTest, NoFallSingularityUsesTheMetricWhenPresent) {
   const Scenario s = MakeScenario(ExpectationKind::kNoFallSingularity);
   const Recording rec = MakeRecording();

@@ -129,6 +129,79 @@ TEST(MetricsTest, GainChatterIsTotalVariationOverRangeAfterTheFirstImpact) {
   EXPECT_EQ(m.k_chatter_joint, "L_KNEE_P");
 }
 
+/// Gives `r` one contact per sample of each body `touching(s)` lists (contact_bodies indices).
+template <typename F>
+void SetContacts(Recording& r, F touching) {
+  r.contacts.clear();
+  r.contacts_begin.assign(1, 0);
+  for (size_t s = 0; s < r.num_samples(); ++s) {
+    for (int k : touching(s)) {
+      ContactSample c;
+      c.contact_body = k;
+      r.contacts.push_back(c);
+    }
+    r.contacts_begin.push_back(r.contacts.size());
+  }
+}
+
+TEST(MetricsTest, LastImpactIsTheLatestContactStartAfterFiftyQuietMilliseconds) {
+  // Samples every 1 ms; bodies 0 and 1 are the soles (touching from t = 0), 2 a hand.
+  Recording r = MakeRecording();
+  r.contact_bodies.push_back("R_hand");
+  auto run = [&](auto hand) {
+    SetContacts(r, [&](size_t s) {
+      std::vector<int> k = {0, 1};
+      if (hand(s)) k.push_back(2);
+      return k;
+    });
+    return ComputeMetrics(r);
+  };
+  auto between = [](size_t a, size_t b) { return [=](size_t s) { return s >= a && s < b; }; };
+  // No impact: no last impact, whatever the samples show.
+  EXPECT_FALSE(run(between(400, 1001)).last_impact_s);
+  r.first_contacts = {{"R_ANKLE_R_LINK", "ground", 0.0, true}, {"R_hand", "ground", 0.3995, false}};
+  // One impact, seen at the next sample (0.4 s, within one record period): the first impact.
+  EXPECT_DOUBLE_EQ(*run(between(400, 1001)).last_impact_s, 0.3995);
+  // The hand leaves at 0.5 s and lands again at 0.6 s, after 100 ms without a touch.
+  auto twice = [](size_t s) { return (s >= 400 && s < 500) || s >= 600; };
+  EXPECT_DOUBLE_EQ(*run(twice).last_impact_s, 0.6);
+  // Last touch at 0.549 s, again at 0.599 s: it touched within the 50 ms before, no impact.
+  EXPECT_DOUBLE_EQ(*run([](size_t s) { return (s >= 400 && s < 550) || s >= 599; }).last_impact_s,
+                   0.3995);
+  // Again at 0.6 s: no touch in [0.55 s, 0.6 s), an impact.
+  EXPECT_DOUBLE_EQ(*run([](size_t s) { return (s >= 400 && s < 550) || s >= 600; }).last_impact_s,
+                   0.6);
+  // Chatter in and out every 10 ms after 0.7 s is one contact; its first start counts.
+  EXPECT_DOUBLE_EQ(*run([](size_t s) {
+                      return (s >= 400 && s < 500) || (s >= 700 && (s / 10) % 2 == 0);
+                    }).last_impact_s,
+                   0.7);
+  // The soles, touching since t = 0, lift at 0.8 s and land at 0.9 s: an impact too.
+  SetContacts(r, [](size_t s) {
+    std::vector<int> k;
+    if (s < 800 || s >= 900) k = {0, 1};
+    if (s >= 400) k.push_back(2);
+    return k;
+  });
+  EXPECT_DOUBLE_EQ(*ComputeMetrics(r).last_impact_s, 0.9);
+}
+
+TEST(MetricsTest, ComRiseIsTheHighestCoMAfterTheLastImpactAboveItsHeightThere) {
+  Recording r = MakeRecording();  // CoM at 0.7 m throughout.
+  r.contact_bodies.push_back("R_hand");
+  SetContacts(r, [](size_t s) { return s >= 600 ? std::vector<int>{2} : std::vector<int>{}; });
+  EXPECT_FALSE(ComputeMetrics(r).com_rise_after_last_impact_m);  // no impact
+  r.first_contacts = {{"BODY", "ground", 0.3, false}};
+  for (size_t s = 0; s < r.num_samples(); ++s) r.com[s].z() = 0.7 - 0.0005 * static_cast<double>(s);
+  r.com[500].z() = 1.0;  // before the last impact (0.6 s): not counted
+  Metrics m = ComputeMetrics(r);
+  ASSERT_TRUE(m.last_impact_s);
+  EXPECT_DOUBLE_EQ(*m.last_impact_s, 0.6);
+  EXPECT_DOUBLE_EQ(*m.com_rise_after_last_impact_m, 0.0);  // only falls after it
+  r.com[800].z() = r.com[600].z() + 0.04;  // a bounce 4 cm above the height at 0.6 s
+  EXPECT_NEAR(*ComputeMetrics(r).com_rise_after_last_impact_m, 0.04, 1e-12);
+}
+
 TEST(MetricsTest, RestTimeWhenComSpeedDropsBelowOneCentimetrePerSecond) {
   // v(t) = 1 − t m/s until it reaches 0: below 0.01 m/s for t > 0.99 s, first sample 0.991 s.
   Recording r = MakeRecording();

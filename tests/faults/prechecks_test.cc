@@ -133,6 +133,7 @@ TEST_F(PrecheckTest, SweepWithAnUnknownMetric) {
                   "ukemi: error: unknown metric 'nosuch_metric' for --metric (numeric "
                   "metrics: imu_peak_mps2, imu_peak_z_mps2, joint_limit_hits, "
                   "fall_detected_s, first_impact_s, first_impact_peak_force_n, "
+                  "last_impact_s, com_rise_after_last_impact_m, "
                   "max_torque_ratio, max_joint_excursion_rad, k_chatter, final_com_speed_mps, "
                   "rest_time_s, min_singularity_angle_deg, control_ticks, qp_solves, "
                   "qp_failures)\n"));

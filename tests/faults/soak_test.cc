@@ -23,8 +23,9 @@ using test::ReadWholeFile;
 /// A metric that is null (how nlohmann writes a NaN or an infinity) where it must be a number.
 /// Always numbers: the IMU peaks, the joint and torque figures, the final CoM speed, the tick
 /// and QP counts. Numbers once the fall is detected: the fall type and the QP solve times; once
-/// a first impact happened, its peak force. The others (the time at rest, the least
-/// singularity angle, ...) are null when the run never reached what they measure.
+/// a first impact happened, its peak force, the last impact and the CoM's rise after it. The
+/// others (the time at rest, the least singularity angle, ...) are null when the run never
+/// reached what they measure.
 std::string NullWhereANumberIsDue(const nlohmann::json& metrics) {
   std::vector<std::string> due = {"imu_peak_mps2",    "imu_peak_z_mps2",     "joint_limit_hits",
                                   "max_torque_ratio", "final_com_speed_mps", "control_ticks",
@@ -32,7 +33,9 @@ std::string NullWhereANumberIsDue(const nlohmann::json& metrics) {
                                   "controller_time_s"};
   if (!metrics["fall_detected_s"].is_null())
     due.insert(due.end(), {"fall_type", "qp_solve_ms_median", "qp_solve_ms_max"});
-  if (!metrics["first_impact_s"].is_null()) due.push_back("first_impact_peak_force_n");
+  if (!metrics["first_impact_s"].is_null())
+    due.insert(due.end(),
+               {"first_impact_peak_force_n", "last_impact_s", "com_rise_after_last_impact_m"});
   std::string nulls;
   for (const std::string& key : due)
     if (!metrics.contains(key) || metrics[key].is_null()) nulls += " " + key;

@@ -38,6 +38,8 @@ const std::vector<std::string> kMetricKeys = {"imu_peak_mps2",
                                               "first_impact_s",
                                               "first_impact_bodies",
                                               "first_impact_peak_force_n",
+                                              "last_impact_s",
+                                              "com_rise_after_last_impact_m",
                                               "max_torque_ratio",
                                               "max_joint_excursion_rad",
                                               "max_excursion_joint",
@@ -132,6 +134,18 @@ TEST(SummaryJsonTest, ValuesAndNulls) {
   EXPECT_TRUE(j["metrics"]["joints_at_limit"].is_array());
   EXPECT_EQ(j["metrics"]["control_ticks"], 200);
   EXPECT_DOUBLE_EQ(j["metrics"]["imu_peak_mps2"].get<double>(), 9.81);
+}
+
+TEST(SummaryJsonTest, LastImpactAndComRiseNullWithoutAnImpact) {
+  RunReport report = testing::MakeReport();
+  nlohmann::ordered_json j = SummaryJson(report);
+  EXPECT_TRUE(j["metrics"]["last_impact_s"].is_null());
+  EXPECT_TRUE(j["metrics"]["com_rise_after_last_impact_m"].is_null());
+  report.metrics.last_impact_s = 0.93;
+  report.metrics.com_rise_after_last_impact_m = 0.012;
+  j = SummaryJson(report);
+  EXPECT_DOUBLE_EQ(j["metrics"]["last_impact_s"].get<double>(), 0.93);
+  EXPECT_DOUBLE_EQ(j["metrics"]["com_rise_after_last_impact_m"].get<double>(), 0.012);
 }
 
 TEST(SummaryJsonTest, IntervalLimitIsAPair) {
