@@ -78,6 +78,10 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.compliance.gain_rate_weight = spec.gain_rate_weight;
   config.compliance.limit_stiff = spec.limit_stiff;
   config.limit_braking = spec.limit_brake;
+  config.no_slip_relax_weight = spec.contacts_relax ? fall::kNoSlipRelaxWeight : 0;
+  config.compliance.no_slip_relax_weight = config.no_slip_relax_weight;
+  config.compliance.monotone_stiffness = spec.gains_monotone;
+  config.preview.gravity_relax_weight = spec.contacts_relax ? fall::kGravityRelaxWeight : 0;
   config.reshaping.raised_aim_height = spec.pull_up_m;
   for (const auto& [task, weight] : spec.task_weights)
     if (!fall::SetFallWeight(config.reshaping.weights, task, weight))

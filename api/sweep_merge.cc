@@ -72,7 +72,7 @@ const std::vector<std::string>& MapMetrics() {
       "k_chatter",        "final_com_speed_mps",
       "rest_time_s",      "min_singularity_angle_deg",
       "control_ticks",    "qp_solves",
-      "qp_failures"};
+      "qp_failures",      "qp_relaxed"};
   return kNames;
 }
 

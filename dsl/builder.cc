@@ -417,6 +417,8 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   if (const double* w = s.Get<double>("gain_rate")) c.gain_rate_weight = *w;
   if (const bool* on = s.Get<bool>("limit_stiff")) c.limit_stiff = *on;
   if (const bool* on = s.Get<bool>("limit_brake")) c.limit_brake = *on;
+  if (const bool* on = s.Get<bool>("contacts_relax")) c.contacts_relax = *on;
+  if (const bool* on = s.Get<bool>("gains_monotone")) c.gains_monotone = *on;
   c.pull_up_m = Si(s, "pull_up", c.pull_up_m);
 }
 

@@ -50,6 +50,13 @@ struct ControllerSpec {
   /// `limits brake on`: the whole-body QPs also bound each joint's speed toward its limits by
   /// what its torque can stop (wbc::WbcSettings::braking); off: the damped band alone.
   bool limit_brake = false;
+  /// `contacts relax on`: a whole-body or adaptive QP its no-sliding rows (Eq. 3.22) make
+  /// infeasible is solved again with them as a cost (fall::kNoSlipRelaxWeight); off: the previous
+  /// command is kept.
+  bool contacts_relax = false;
+  /// `gains monotone on`: after a limb's impact the adaptive QP never lowers its joints' K
+  /// (gains::AdaptiveQpSettings::monotone_stiffness); off: Eq. 3.24's bounds alone.
+  bool gains_monotone = false;
   bool impact_anticipation = true;
   /// `pull up 0.2 m`: a hand landing on a raised surface (a box's or a table's top) is pulled up
   /// (§2.3): its arm aims that high above the BIP [m]; 0: not (the arms keep Fig. 2.4's angle).

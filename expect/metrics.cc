@@ -198,6 +198,7 @@ void ComputeController(const Recording& rec, Metrics& m) {
   m.min_singularity_angle_deg = log.min_singularity_angle_deg;
   m.qp_solves = log.qp_solves;
   m.qp_failures = log.qp_failures;
+  m.qp_relaxed = log.qp_relaxed;
   m.qp_backend = log.qp_backend;
   m.fall_type = log.fall_type;
   auto median_max = [](std::vector<double> t, std::optional<double>& median,

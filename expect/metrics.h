@@ -51,6 +51,7 @@ struct Metrics {
   long long control_ticks = 0;
   long long qp_solves = 0;
   long long qp_failures = 0;                 ///< Solves that returned no optimum (command kept).
+  long long qp_relaxed = 0;  ///< Infeasible solves answered with the no-sliding rows as a cost.
   std::optional<double> qp_solve_ms_median;  ///< Over the run's QP solves [ms].
   std::optional<double> qp_solve_ms_max;     ///< [ms]
   std::string qp_backend;                    ///< Empty: no QP ran.

@@ -54,6 +54,7 @@ nlohmann::ordered_json MetricsJson(const Metrics& m) {
   j["realtime_factor"] = Optional(m.realtime_factor);
   j["qp_solves"] = m.qp_solves;
   j["qp_failures"] = m.qp_failures;
+  j["qp_relaxed"] = m.qp_relaxed;
   j["control_tick_ms_median"] = Optional(m.control_tick_ms_median);
   j["control_tick_ms_max"] = Optional(m.control_tick_ms_max);
   j["controller_time_s"] = Optional(m.controller_time_s);

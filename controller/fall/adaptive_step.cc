@@ -1,6 +1,7 @@
 #include "controller/fall/adaptive_step.h"
 
 #include <exception>
+#include <limits>
 
 #include "controller/qp/qp_io.h"
 #include "engine/model/robot_model.h"
@@ -22,9 +23,26 @@ bool AdaptiveGainStep(const gains::AdaptiveQp& adaptive, qp::QpSolver& solver,
     return false;
   }
   if (!dump_dir.empty()) qp::DumpQpProblem(p.qp, dump_dir, "adaptive", t);
-  const qp::QpResult r = solver.Solve(p.qp);
+  qp::QpResult r = solver.Solve(p.qp);
   ++log.qp_solves;
   log.qp_solve_ms.push_back(r.solve_time_ms);
+  if (r.status == qp::QpStatus::kInfeasible && adaptive.settings().no_slip_relax_weight > 0) {
+    // The no-sliding rows (Eq. 3.22) as a cost: they ask the contact points to stop within one
+    // period, which the torque limits (Eq. 3.26) cannot always deliver after an impact.
+    qp::QpProblem relaxed = qp::WithEqualitiesAsCost(p.qp, p.no_slip_row, 2 * p.num_contacts,
+                                                     adaptive.settings().no_slip_relax_weight);
+    r = solver.Solve(relaxed);
+    log.qp_solve_ms.back() += r.solve_time_ms;
+    if (r.status == qp::QpStatus::kInfeasible && p.num_torque_rows > 0) {
+      // Then without the torque rows of Eq. 3.26: the servos saturate where it asks more.
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      relaxed.c_lower.head(p.num_torque_rows).setConstant(-kInf);
+      relaxed.c_upper.head(p.num_torque_rows).setConstant(kInf);
+      r = solver.Solve(relaxed);
+      log.qp_solve_ms.back() += r.solve_time_ms;
+    }
+    if (r.ok()) ++log.qp_relaxed;
+  }
   if (!r.ok() || r.x.size() != p.qp.num_variables() || !r.x.allFinite()) {
     ++log.qp_failures;  // The previous gains stay (§3.3.2).
     if (log.qp_failures <= 20)

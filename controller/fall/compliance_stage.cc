@@ -55,6 +55,8 @@ ComplianceStage::ComplianceStage(ComplianceConfig config, const FallRobot& robot
   a.dt = period_s;
   a.joint_limit_horizon = config_.limit_horizon_s;
   a.gain_rate_weight = config_.gain_rate_weight;
+  a.no_slip_relax_weight = config_.no_slip_relax_weight;
+  a.monotone_stiffness = config_.monotone_stiffness;
   adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
   solver_ = qp::MakeQpSolver(qp_backend);
 }

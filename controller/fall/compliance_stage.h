@@ -60,6 +60,10 @@ struct ComplianceConfig {
   /// Stiff near a limit (gains::AdaptiveQpSettings::limit_stiffness, not the thesis's): a joint
   /// that could no longer stop short of a limit keeps at least the gain it had at detection.
   bool limit_stiff = false;
+  /// gains::AdaptiveQpSettings::no_slip_relax_weight (FallControllerConfig's).
+  double no_slip_relax_weight = 0;
+  /// gains::AdaptiveQpSettings::monotone_stiffness (`gains monotone on`).
+  bool monotone_stiffness = false;
 };
 
 class ComplianceStage {

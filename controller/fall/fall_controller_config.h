@@ -30,6 +30,15 @@ struct FallControllerConfig {
   /// The whole-body QPs brake before the joint limits (wbc::WbcSettings::braking; not the
   /// thesis's, `limits brake on`).
   bool limit_braking = false;
+  /// > 0: a whole-body or adaptive QP that its no-sliding rows (Eq. 3.22) make infeasible is
+  /// solved again with them as a cost of this weight [s⁴/m²] (not the thesis's, `contacts relax
+  /// on`: kNoSlipRelaxWeight); 0: the failed QP keeps the previous command.
+  double no_slip_relax_weight = 0;
 };
+
+/// The weight `contacts relax on` gives the no-sliding rows: 100× the largest task weight of the
+/// phases (the rest posture's 100), so that the contacts stop sliding as far as the torques allow
+/// before any task is served [s⁴/m²].
+inline constexpr double kNoSlipRelaxWeight = 1e4;
 
 }  // namespace ukemi::fall

@@ -34,6 +34,7 @@ PreviewStage::PreviewStage(PreviewConfig config, const FallRobot& robot,
   p.threads = config_.threads;
   p.qp_backend = qp_backend;
   p.dump_dir = dump_dir;
+  p.fdqp.gravity_relax_weight = config_.gravity_relax_weight;
   preview_ = std::make_unique<preview::Preview>(p);
   com_track_ = std::make_unique<tasks::ComTask>(Eigen::Vector3d::Zero());
   com_track_->weight = config_.com_weight;
@@ -82,8 +83,12 @@ void PreviewStage::Plan(const SensorReadings& s, const RobotModel& model, int ti
                         ControllerLog& log) {
   if (plan_ && (tick - plan_tick_) < config_.replan_ticks) return;
   const std::vector<preview::PreviewContact> contacts = Contacts(s, model, impact, limb_joints);
+  // No limb in contact (between bounces): nothing to plan and no QP to solve; the previous plan,
+  // if any, stays.
+  if (contacts.empty()) return;
   preview::PreviewPlan plan = preview_->Plan(model, contacts, s.com, s.com_velocity, gravity_, s.t);
   log.qp_solves += 1 + static_cast<long long>(contacts.size());  // The FDQP and the LMPCs.
+  if (plan.fdqp.gravity_relaxed && plan.fdqp.ok()) ++log.qp_relaxed;
   if (!plan.ok) {
     ++log.qp_failures;  // The previous plan, if any, stays (its time keeps running).
     if (++failures_ <= 20)

@@ -30,7 +30,13 @@ struct PreviewConfig {
   /// The adaptive QP's CoM trajectory task (weight, k_p [1/s²]) and, once a plan exists, the
   /// weight of its posture task ("relatively low", §4.4).
   double com_weight = 100, com_stiffness = 50, posture_weight = 1;
+  /// preview::FdqpSettings::gravity_relax_weight (`contacts relax on`: kGravityRelaxWeight).
+  double gravity_relax_weight = 0;
 };
+
+/// The weight `contacts relax on` gives an infeasible FDQP's gravity rows: 1 N of gravity left to
+/// the other bodies costs as much as 1/s of k (w_k = 1 s, Eq. 4.23) [1/N²].
+inline constexpr double kGravityRelaxWeight = 1;
 
 /// Per landing limb, its own joints (indices), as the compliance stage selects them.
 using LimbJoints = std::map<std::string, std::vector<int>>;

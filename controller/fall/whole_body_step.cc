@@ -1,6 +1,7 @@
 #include "controller/fall/whole_body_step.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "controller/fall/contacts.h"
@@ -9,6 +10,9 @@
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
 
 WholeBodyStep::WholeBodyStep(const FallControllerConfig& config, const FallRobot& robot,
                              const RobotModel& model)
@@ -29,6 +33,7 @@ wbc::WbcSettings WholeBodyStep::LimitBands(const RobotModel& model, bool trunk,
   s.dt = config_.period_s;
   s.lambda_weight = config_.reshaping.weights.lambda;
   s.braking = config_.limit_braking;
+  s.no_slip_relax_weight = config_.no_slip_relax_weight;
   const int nj = model.num_joints();
   s.joint_limit_interaction = Eigen::VectorXd::Constant(nj, s.limit_interaction);
   s.joint_limit_safety = Eigen::VectorXd::Constant(nj, s.limit_safety);
@@ -57,10 +62,27 @@ void WholeBodyStep::Solve(const SensorReadings& s, const RobotModel& model,
                                                             : default_;
   wbc::WbcProblem& p = problem_;  // Kept between ticks: its storage is reused.
   wbc.Build(model, tasks, contacts, collisions_, p);
-  const qp::QpResult r = solver_->Solve(p.qp);
+  qp::QpResult r = solver_->Solve(p.qp);
 
   ++log.qp_solves;
   log.qp_solve_ms.push_back(r.solve_time_ms);
+  const int base_rows = model.joint_velocity_offset();
+  if (r.status == qp::QpStatus::kInfeasible && wbc.settings().no_slip_relax_weight > 0) {
+    // docs/controller.md, "Infeasible QPs": first the supports' no-sliding rows (Eq. 3.22) as a
+    // cost, then also the torque rows left out (the servos saturate where the solution asks
+    // more): a command that serves the tasks as far as the robot can, not the previous one.
+    qp::QpProblem relaxed = qp::WithEqualitiesAsCost(p.qp, base_rows, p.num_equalities - base_rows,
+                                                     wbc.settings().no_slip_relax_weight);
+    r = solver_->Solve(relaxed);
+    log.qp_solve_ms.back() += r.solve_time_ms;
+    if (r.status == qp::QpStatus::kInfeasible && p.num_torque_rows > 0) {
+      relaxed.c_lower.head(p.num_torque_rows).setConstant(-kInf);
+      relaxed.c_upper.head(p.num_torque_rows).setConstant(kInf);
+      r = solver_->Solve(relaxed);
+      log.qp_solve_ms.back() += r.solve_time_ms;
+    }
+    if (r.ok()) ++log.qp_relaxed;
+  }
   last_solve_ms_ = r.solve_time_ms;
   if (!config_.qp_dump_dir.empty() && tick % 10 == 0)
     qp::DumpQpProblem(p.qp, config_.qp_dump_dir, "wbc", s.t);

@@ -161,6 +161,8 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
     qp.b_eq(r) = -c(off + j);
   }
   // Eq. 3.22, tangential rows (λ columns are zero there).
+  out.num_contacts = num_contacts;
+  out.no_slip_row = r;
   qp.A_eq.block(r, 0, 2 * num_contacts, nv + nl) = w.qp.A_eq.bottomRows(2 * num_contacts);
   qp.b_eq.segment(r, 2 * num_contacts) = w.qp.b_eq.tail(2 * num_contacts);
   r += 2 * num_contacts;
@@ -193,6 +195,7 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
       qp.c_upper(r++) = effort(j) - c(off + j);
     }
   }
+  out.num_torque_rows = r;
   // Eq. 3.22, normal rows of each contact point.
   qp.C.block(r, 0, num_points, nv + nl) = w.qp.C;
   qp.c_lower.segment(r, num_points) = w.qp.c_lower;
@@ -210,6 +213,19 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
     const int j = selected[static_cast<size_t>(i)];
     qp.x_upper(k0 + i) = PerJoint(s.max_stiffness, s.max_stiffness_per_joint, j);
     qp.x_upper(b0 + i) = PerJoint(s.max_damping, s.max_damping_per_joint, j);
+  }
+  if (s.monotone_stiffness && previous.K.size() == nj) {
+    // Ours (not Eq. 3.24's): K_j ≥ K_j,prev, so that after its impact a joint's stiffness rises
+    // to the constant that holds the robot's weight (Fig. 3.11d, 3.13a) and never falls back;
+    // held down to 0.9 τ̄/|e| where K_prev |e| would exceed the torque limit (Eq. 3.26).
+    constexpr double kTorqueShare = 0.9;
+    for (int i = 0; i < ns; ++i) {
+      const int j = selected[static_cast<size_t>(i)];
+      double lo = previous.K(j);
+      if (std::isfinite(effort(j)) && out.e(i) != 0)
+        lo = std::min(lo, kTorqueShare * effort(j) / std::abs(out.e(i)));
+      qp.x_lower(k0 + i) = std::clamp(lo, 0.0, qp.x_upper(k0 + i));
+    }
   }
   if (s.limit_stiffness.size() == nj) {
     // A joint that braking at ā = ½ (τ̄ − |c|)/H_jj (its own inertia, armature included) could

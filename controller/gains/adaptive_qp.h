@@ -81,6 +81,14 @@ struct AdaptiveQpSettings {
   /// "Stiff near a limit").
   Eigen::VectorXd limit_stiffness;
   double limit_band = 0.1;  ///< [rad]
+  /// > 0: a QP the no-sliding rows (Eq. 3.22) make infeasible is solved again with them as the
+  /// cost w‖Jt q̈ + J̇t q̇ + v_t/ΔT‖² of this weight [s⁴/m²] (AdaptiveGainStep; not the thesis's,
+  /// whose failed QP keeps the previous gains, §3.3.2); 0: not.
+  double no_slip_relax_weight = 0;
+  /// With the previous gains (Build's `previous`): K ≥ min(K_prev, 0.9 τ̄/|e|) for every selected
+  /// joint, a stiffness that rises and settles as in Fig. 3.11d and 3.13a, not one that chatters
+  /// between 0 and K̄ (not the thesis's; docs/controller.md "Gain chatter"); false: Eq. 3.24.
+  bool monotone_stiffness = false;
 };
 
 /// The PD gains (num_joints each, by joint) of the servos of the joints outside the selection;
@@ -97,6 +105,10 @@ struct AdaptiveProblem {
   qp::QpProblem qp;
   int nv = 0, num_lambda = 0, num_selected = 0;
   int num_equalities = 0, num_inequalities = 0;
+  /// The contacts' no-sliding rows (Eq. 3.22, 2 per contact): equalities [no_slip_row,
+  /// no_slip_row + 2 num_contacts).
+  int num_contacts = 0, no_slip_row = 0;
+  int num_torque_rows = 0;  ///< The first inequalities: the selected, then the others' torque rows.
   std::vector<int> selected;  ///< Joint indices of K and B, in X's order.
   Eigen::VectorXd e, ed;      ///< e_S = q_ref − q, ė_S = q̇_ref − q̇ of the selected joints.
   Eigen::VectorXd max_torque;                     ///< τ̄_S of the selected joints.

@@ -140,9 +140,12 @@ FdqpResult SolveFdqp(const FdqpInput& in, const FdqpSettings& s, qp::QpSolver& s
     out.status = qp::QpStatus::kInvalidProblem;
   } else {
     r = solver.Solve(p);
+    const bool relaxed = r.status == qp::QpStatus::kInfeasible && s.gravity_relax_weight > 0;
+    if (relaxed) r = solver.Solve(qp::WithEqualitiesAsCost(p, 0, 3, s.gravity_relax_weight));
     if (r.ok() && r.x.size() == layout.size() && r.x.allFinite()) {
       out = ReadFdqpSolution(in, s, layout, r.x);
       out.objective = r.objective;
+      out.gravity_relaxed = relaxed;
     } else {
       out.status = r.ok() ? qp::QpStatus::kNumericalError : r.status;
     }
@@ -309,6 +312,10 @@ FdqpResult SolveFdqpHalfspaces(const FdqpHalfspaceInput& in, const FdqpSettings&
     out.status = qp::QpStatus::kInvalidProblem;
   } else {
     r = solver.Solve(p);
+    if (r.status == qp::QpStatus::kInfeasible && s.gravity_relax_weight > 0) {
+      r = solver.Solve(qp::WithEqualitiesAsCost(p, 0, 3, s.gravity_relax_weight));
+      out.gravity_relaxed = true;
+    }
     out.iterations = r.iterations;
     out.solve_time_ms = r.solve_time_ms;
     out.status = r.ok() && r.x.size() == L.size(nc) && r.x.allFinite()

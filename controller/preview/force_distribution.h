@@ -74,6 +74,11 @@ struct FdqpSettings {
   double k_regularization = 1e-6;  ///< ε_k on k [s²].
   double min_velocity = 1e-6;  ///< ‖ṡ⁰‖ below which there is no momentum to split [m/s].
   double min_k = 1e-3;  ///< k below which ṡ⁰_c is taken as undefined [1/s] (1/k: 1000 s).
+  /// > 0: an FDQP whose gravity rows (Eq. 4.17) are infeasible (the limbs' polytopes cannot hold
+  /// M g: the robot lies on other bodies too) is solved again with them as the cost
+  /// w‖Σ α^g v + M g‖² of this weight [1/N²]; the contacts then carry what they can and Σ_c g_c
+  /// falls short of g (gravity_relaxed). 0: the thesis's FDQP, which then fails.
+  double gravity_relax_weight = 0;
 };
 
 /// One contact's share.
@@ -90,6 +95,7 @@ struct FdqpResult {
   qp::QpStatus status = qp::QpStatus::kNumericalError;
   double k = 0;                 ///< [1/s].
   bool momentum_split = false;  ///< ṡ⁰_c from Eq. 4.25 (else ṡ⁰ / n_contacts, see above).
+  bool gravity_relaxed = false;        ///< Solved with Eq. 4.17 as a cost (gravity_relax_weight).
   std::vector<ContactShare> contacts;  ///< In the input's order.
   double objective = 0;
   int iterations = 0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "controller/qp/alglib_backend.h"
 #include "controller/qp/goldfarb_idnani.h"
@@ -35,6 +37,27 @@ std::unique_ptr<QpSolver> MakeQpSolver(const std::string& backend) {
   if (backend == "goldfarb_idnani") return std::make_unique<GoldfarbIdnaniSolver>();
   if (backend == "alglib") return std::make_unique<AlglibQpSolver>();
   return nullptr;
+}
+
+QpProblem WithEqualitiesAsCost(const QpProblem& problem, int first, int count, double weight) {
+  const int m = static_cast<int>(problem.A_eq.rows());
+  if (first < 0 || count < 0 || first + count > m)
+    throw std::invalid_argument("WithEqualitiesAsCost: rows [" + std::to_string(first) + ", " +
+                                std::to_string(first + count) + ") outside the " +
+                                std::to_string(m) + " equalities");
+  QpProblem out = problem;
+  const auto A = problem.A_eq.middleRows(first, count);
+  const auto b = problem.b_eq.segment(first, count);
+  out.H.noalias() += 2 * weight * A.transpose() * A;
+  out.g.noalias() -= 2 * weight * A.transpose() * b;
+  const int rest = m - first - count;
+  out.A_eq.resize(m - count, problem.A_eq.cols());
+  out.b_eq.resize(m - count);
+  out.A_eq.topRows(first) = problem.A_eq.topRows(first);
+  out.A_eq.bottomRows(rest) = problem.A_eq.bottomRows(rest);
+  out.b_eq.head(first) = problem.b_eq.head(first);
+  out.b_eq.tail(rest) = problem.b_eq.tail(rest);
+  return out;
 }
 
 double ConstraintViolation(const QpProblem& p, const Eigen::VectorXd& x) {

@@ -67,6 +67,11 @@ const std::vector<std::string>& QpBackends();
 /// A new solver for a name in QpBackends(); nullptr for an unknown name.
 std::unique_ptr<QpSolver> MakeQpSolver(const std::string& backend);
 
+/// `problem` with its equality rows [first, first + count) moved into the cost as
+/// weight·‖A_r x − b_r‖² (H += 2w A_rᵀA_r, g −= 2w A_rᵀb_r): a problem those rows made infeasible
+/// solved again with them as wishes. Throws std::invalid_argument for rows outside A_eq.
+QpProblem WithEqualitiesAsCost(const QpProblem& problem, int first, int count, double weight);
+
 /// Largest violation of the problem's constraints at x (equalities, inequalities, bounds), ≥ 0.
 double ConstraintViolation(const QpProblem& problem, const Eigen::VectorXd& x);
 

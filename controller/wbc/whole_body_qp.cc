@@ -182,6 +182,7 @@ void WholeBodyQp::Build(const RobotModel& model, const std::vector<const tasks::
       ++in;
     }
   }
+  out.num_torque_rows = in;
   // Eq. 3.22: supporting contacts do not slide (tangential velocity → 0 within ΔT, at the
   // centroid of the body's points) and do not sink (normal velocity of each point ≥ 0 after ΔT).
   {

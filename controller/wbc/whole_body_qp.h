@@ -59,6 +59,11 @@ struct WbcSettings {
   /// speed toward each limit is also at most √(2ā(d − d_i)), what braking at ā = ½(τ̄ − |c|)/H_jj
   /// stops at the band's edge, and no bound asks a joint to brake harder than 2ā.
   bool braking = false;
+  /// > 0: the weight [s⁴/m²] of the no-sliding rows (Eq. 3.22) as a cost, for the caller to
+  /// solve a problem they made infeasible again (qp::WithEqualitiesAsCost; the rows are the
+  /// last num_equalities − (nv − joints) equalities), and then, if it still is, without its torque
+  /// rows (the servos saturate); 0: not (WholeBodyStep).
+  double no_slip_relax_weight = 0;
   // Damped self-collision: same law on capsule distances [m].
   double collision_interaction = 0.08, collision_safety = 0.02, collision_damping = 0.5;
   bool torque_limits = true;
@@ -69,6 +74,7 @@ struct WbcProblem {
   qp::QpProblem qp;
   int nv = 0, num_lambda = 0;
   int num_equalities = 0, num_inequalities = 0;
+  int num_torque_rows = 0;  ///< The first inequalities: one torque row per joint of finite effort.
   std::vector<Eigen::Vector3d> generator_points;  ///< World point of each λ.
   std::vector<Eigen::Vector3d> generator_dirs;    ///< Unit force direction of each λ.
   /// The model quantities the rows were built from, for QPs that extend this one (the

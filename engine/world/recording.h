@@ -47,6 +47,9 @@ struct ControllerLog {
   std::vector<Event> events;  ///< E.g. "qp infeasible (goldfarb_idnani): command kept".
   long long qp_solves = 0;
   long long qp_failures = 0;  ///< Solves that did not return an optimum (command kept).
+  /// Infeasible solves that an optimum with the no-sliding rows as a cost replaced (not
+  /// failures; `controller … contacts relax on`).
+  long long qp_relaxed = 0;
   std::vector<double> qp_solve_ms;  ///< Every solve's time.
   std::vector<double> tick_ms;      ///< Wall time of each control tick of the falling phase.
   double total_tick_ms = 0;         ///< Wall time of all the controller's ticks.

@@ -108,6 +108,12 @@ TEST(Controller, GainRate) {
   EXPECT_FALSE(MustParse("controller adaptive\n").controller.limit_stiff);
   EXPECT_TRUE(MustParse("controller stiff limits brake on\n").controller.limit_brake);
   EXPECT_FALSE(MustParse("controller stiff limits brake off\n").controller.limit_brake);
+  EXPECT_TRUE(MustParse("controller stiff contacts relax on\n").controller.contacts_relax);
+  EXPECT_FALSE(MustParse("controller stiff contacts relax off\n").controller.contacts_relax);
+  EXPECT_FALSE(MustParse("controller stiff\n").controller.contacts_relax);
+  EXPECT_TRUE(MustParse("controller adaptive gains monotone on\n").controller.gains_monotone);
+  EXPECT_FALSE(MustParse("controller adaptive gains monotone off\n").controller.gains_monotone);
+  EXPECT_FALSE(MustParse("controller adaptive\n").controller.gains_monotone);
   EXPECT_FALSE(MustParse("controller stiff\n").controller.limit_brake);
 }
 

@@ -136,7 +136,7 @@ TEST_F(PrecheckTest, SweepWithAnUnknownMetric) {
                   "last_impact_s, com_rise_after_last_impact_m, "
                   "max_torque_ratio, max_joint_excursion_rad, k_chatter, final_com_speed_mps, "
                   "rest_time_s, min_singularity_angle_deg, control_ticks, qp_solves, "
-                  "qp_failures)\n"));
+                  "qp_failures, qp_relaxed)\n"));
   EXPECT_FALSE(fs::exists(Out()));
   // Sharded too: the shard would not merge, but the flag is still wrong.
   EXPECT_EQ(Ukemi({"sweep", scene, "--out", Out(), "--shard", "0/2", "--metric", "landings"}).code,

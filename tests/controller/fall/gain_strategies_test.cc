@@ -192,6 +192,28 @@ TEST(GainStrategies, AdaptiveMpcPlansAtTheWallAndIsTheSameOnAnyThreadCount) {
 // in side_fall the left foot steps down at 0.98 s on its inner edge, nearer the right sole's
 // impact point than its own; by proximity alone that was the right foot's impact, and the right
 // leg, which had carried the robot all along, went compliant.
+// Talos pushed into a wall rests with its hands on it as supports: the rest stage's whole-body
+// QPs ask those contacts to stop sliding within one period, which its torques cannot give, and
+// most are infeasible (the previous command kept). `contacts relax on` (the scene's) solves them
+// again with the no-sliding rows as a cost, then without the torque rows: none fails.
+TEST(GainStrategies, ContactsRelaxAnswersTheQpsItsNoSlidingRowsMakeInfeasible) {
+  const auto run = [](const std::string& relax) {
+    LoadOptions o;
+    o.strategy = "stiff";
+    o.sets = {"controller.contacts_relax=" + relax};
+    return Simulate(LoadScene(UKEMI_SOURCE_DIR "/scenes/matrix/talos_wall_push.fall", o));
+  };
+  const RunResult on = run("on"), off = run("off");
+  ASSERT_TRUE(on.simulated && off.simulated) << on.messages << off.messages;
+  const Metrics& m_on = on.report.metrics;
+  const Metrics& m_off = off.report.metrics;
+  EXPECT_GT(m_off.qp_failures, m_off.qp_solves / 10) << "the thesis's QPs fail here";
+  EXPECT_EQ(m_off.qp_relaxed, 0);
+  EXPECT_EQ(m_on.qp_failures, 0);
+  EXPECT_GE(m_on.qp_relaxed, m_off.qp_failures / 2);
+  EXPECT_LE(m_on.qp_relaxed, m_on.qp_solves);
+}
+
 TEST(GainStrategies, AFootStepsDownAsItsOwnLimb) {
   const DropRun run = Drop("adaptive", "side_fall", "1.1 s");
   ASSERT_TRUE(run.r.simulated) << run.r.messages;

@@ -4,6 +4,7 @@
 //   - no task and no load: the gains are 0;
 //   - the optional joint-limit bounds over a horizon, and the optional gain-rate term;
 //   - the optional stiffness floor of a joint that could no longer stop short of a limit;
+//   - the optional monotone stiffness (K ≥ K_prev, within the torque limit);
 //   - torque limits that cannot hold the dynamics: a non-ok status, no throw, no NaN;
 //   - bad arguments throw.
 #include <gtest/gtest.h>
@@ -182,6 +183,40 @@ TEST(AdaptiveQpOneJoint, GainRateTermPullsTowardThePreviousGains) {
   EXPECT_THROW(AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1), {},
                                    {Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)}),
                std::invalid_argument);
+}
+
+TEST(AdaptiveQpOneJoint, MonotoneStiffnessKeepsThePreviousK) {
+  // τ̄ = 100, e = 0.2 rad: K_prev = 300 is a floor (K_prev e = 60 ≤ 0.9 τ̄); K_prev = 1000 would
+  // ask 200 N·m, so the floor is 0.9 τ̄ / |e| = 450.
+  const OneJointModel m(0.5, 0.0, 0.1, 0.0, 100);
+  const Eigen::VectorXd q_ref = Eigen::VectorXd::Constant(1, 0.3);
+  AdaptiveQpSettings s;
+  s.monotone_stiffness = true;
+  const auto floor = [&](double k_prev) {
+    const PreviousGains previous{Eigen::VectorXd::Constant(1, k_prev), Eigen::VectorXd::Zero(1)};
+    return AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1), {}, previous);
+  };
+  const AdaptiveProblem p = floor(300);
+  EXPECT_EQ(p.qp.x_lower(p.stiffness_offset()), 300);
+  const AdaptiveProblem capped = floor(1000);
+  EXPECT_NEAR(capped.qp.x_lower(capped.stiffness_offset()), 0.9 * 100 / 0.2, 1e-9);
+  for (const std::string& backend : qp::QpBackends()) {
+    // No task: Eq. 3.25 alone would give K = 0; the floor keeps 300, the torque stays within τ̄.
+    const qp::QpResult r = qp::MakeQpSolver(backend)->Solve(p.qp);
+    ASSERT_TRUE(r.ok()) << backend << ": " << qp::ToString(r.status);
+    const AdaptiveGains g = AdaptiveQp::Decode(m, p, r.x);
+    EXPECT_NEAR(g.K(0), 300, 1e-4 * 300) << backend;
+    const qp::QpResult rc = qp::MakeQpSolver(backend)->Solve(capped.qp);
+    ASSERT_TRUE(rc.ok()) << backend << ": " << qp::ToString(rc.status);
+    EXPECT_LE(std::abs(AdaptiveQp::Decode(m, capped, rc.x).tau(0)), 100 + 1e-6) << backend;
+  }
+  // Off, or without previous gains: Eq. 3.24's 0 ≤ K.
+  const AdaptiveProblem first =
+      AdaptiveQp(s).Build(m, {}, {}, {0}, q_ref, Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(first.qp.x_lower(first.stiffness_offset()), 0);
+  s.monotone_stiffness = false;
+  const AdaptiveProblem off = floor(300);
+  EXPECT_EQ(off.qp.x_lower(off.stiffness_offset()), 0);
 }
 
 TEST(AdaptiveQpOneJoint, TorqueLimitsThatCannotHoldTheLoadAreInfeasible) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 #include "controller/preview/lmpc.h"
 #include "controller/qp/goldfarb_idnani.h"
@@ -127,6 +128,54 @@ TEST(Fdqp, InfeasibleGravityReturnsAStatus) {
     for (const ContactShare& s : r.contacts) {
       EXPECT_TRUE(s.gravity.allFinite() && s.velocity.allFinite());
       EXPECT_TRUE(s.alpha_g.allFinite() && s.alpha_a.allFinite());
+    }
+  }
+}
+
+// The same contacts with Eq. 4.17 as a cost (gravity_relax_weight): the four polytopes push up
+// with 2 × 100 + 2 × 20 = 240 N at most, short of M g = 392 N; the relaxed FDQP gives gravity all
+// of it, in both forms.
+TEST(Fdqp, RelaxedGravityCarriesWhatThePolytopesCan) {
+  const Eigen::Vector3d foot_lo(-100, -100, 0), foot_hi(100, 100, 100);
+  const Eigen::Vector3d hand_lo(-600, -50, -20), hand_hi(0, 50, 20);
+  FdqpInput in;
+  in.mass = kMass;
+  in.velocity = Eigen::Vector3d(1.0, 0, -0.3);
+  const Eigen::Matrix3Xd foot = BoxCorners(foot_lo, foot_hi), hand = BoxCorners(hand_lo, hand_hi);
+  in.contacts = {{"lh", hand}, {"rh", hand}, {"lf", foot}, {"rf", foot}};
+  FdqpHalfspaceInput hin;
+  hin.mass = in.mass;
+  hin.gravity = in.gravity;
+  hin.velocity = in.velocity;
+  for (const auto& [name, lo, hi] : {std::tuple{"lh", hand_lo, hand_hi},
+                                     {"rh", hand_lo, hand_hi},
+                                     {"lf", foot_lo, foot_hi},
+                                     {"rf", foot_lo, foot_hi}}) {
+    ContactHalfspaces c;
+    c.name = name;
+    c.G.resize(6, 3);
+    c.G << Eigen::Matrix3d::Identity(), -Eigen::Matrix3d::Identity();
+    c.h.resize(6);
+    c.h << hi, -lo;
+    hin.contacts.push_back(c);
+  }
+  FdqpSettings s;
+  s.gravity_relax_weight = 1;
+  for (const std::string& backend : qp::QpBackends()) {
+    for (const bool halfspaces : {false, true}) {
+      auto solver = qp::MakeQpSolver(backend);
+      const FdqpResult r =
+          halfspaces ? SolveFdqpHalfspaces(hin, s, *solver) : SolveFdqp(in, s, *solver);
+      const std::string what = backend + (halfspaces ? " halfspaces" : " vertices");
+      ASSERT_TRUE(r.ok()) << what << " " << qp::ToString(r.status);
+      EXPECT_TRUE(r.gravity_relaxed) << what;
+      double up = 0;
+      for (const ContactShare& c : r.contacts) up += c.gravity_force.z();
+      EXPECT_NEAR(up, 240, 1) << what;
+      const FdqpResult thesis =
+          halfspaces ? SolveFdqpHalfspaces(hin, {}, *solver) : SolveFdqp(in, {}, *solver);
+      EXPECT_EQ(thesis.status, qp::QpStatus::kInfeasible) << what;
+      EXPECT_FALSE(thesis.gravity_relaxed) << what;
     }
   }
 }

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 
 #include "controller/qp/goldfarb_idnani.h"
 #include "controller/qp/qp_io.h"
@@ -183,6 +184,40 @@ TEST(QpInterfaceTest, ConstraintViolation) {
   EXPECT_DOUBLE_EQ(ConstraintViolation(p, Eigen::Vector2d(1, 0.5)), 0.5);        // Equality, row.
   EXPECT_DOUBLE_EQ(ConstraintViolation(p, Eigen::Vector2d(-0.25, 1.25)), 0.25);  // Bound.
   EXPECT_TRUE(std::isinf(ConstraintViolation(p, Eigen::Vector3d(0, 0, 0))));
+}
+
+TEST(QpInterfaceTest, EqualitiesAsCost) {
+  // x0 = 1 and x0 = 2 (contradictory) beside x1 = 3: infeasible. With the first two as the cost
+  // w(x0 − 1)² + w(x0 − 2)² beside ½|x|², x0 + 2w(x0 − 1) + 2w(x0 − 2) = 0: x0 = 6w / (1 + 4w)
+  // (toward 1.5 as w grows), x1 = 3 (the kept equality).
+  QpProblem p;
+  p.H = Eigen::MatrixXd::Identity(2, 2);
+  p.g = Eigen::VectorXd::Zero(2);
+  p.A_eq.resize(3, 2);
+  p.A_eq << 1, 0, 1, 0, 0, 1;
+  p.b_eq = Eigen::Vector3d(1, 2, 3);
+  const double w = 10;
+  const QpProblem relaxed = WithEqualitiesAsCost(p, 0, 2, w);
+  ASSERT_EQ(relaxed.A_eq.rows(), 1);
+  EXPECT_EQ(relaxed.A_eq.row(0), Eigen::RowVector2d(0, 1));
+  EXPECT_EQ(relaxed.b_eq(0), 3);
+  // The cost differs from the original's by w‖A_r x − b_r‖² minus its constant w‖b_r‖².
+  const Eigen::Vector2d x(0.3, -0.7);
+  const auto cost = [&](const QpProblem& q) { return 0.5 * x.dot(q.H * x) + q.g.dot(x); };
+  const double wish = w * ((x(0) - 1) * (x(0) - 1) + (x(0) - 2) * (x(0) - 2));
+  EXPECT_NEAR(cost(relaxed) - cost(p), wish - w * (1 + 4), 1e-12);
+  for (const std::string& name : QpBackends()) {
+    EXPECT_FALSE(MakeQpSolver(name)->Solve(p).ok()) << name;
+    const QpResult r = MakeQpSolver(name)->Solve(relaxed);
+    ASSERT_TRUE(r.ok()) << name << " " << ToString(r.status);
+    EXPECT_NEAR(r.x[0], 6 * w / (1 + 4 * w), 1e-6) << name;
+    EXPECT_NEAR(r.x[1], 3, 1e-6) << name;
+  }
+  // Every row, or none; rows outside A_eq throw.
+  EXPECT_EQ(WithEqualitiesAsCost(p, 0, 3, w).A_eq.rows(), 0);
+  EXPECT_EQ(WithEqualitiesAsCost(p, 3, 0, w).A_eq.rows(), 3);
+  EXPECT_THROW(WithEqualitiesAsCost(p, 2, 2, w), std::invalid_argument);
+  EXPECT_THROW(WithEqualitiesAsCost(p, -1, 1, w), std::invalid_argument);
 }
 
 TEST(GoldfarbIdnaniTest, SmallKnownSolution) {
