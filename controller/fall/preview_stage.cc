@@ -88,7 +88,7 @@ void PreviewStage::Plan(const SensorReadings& s, const RobotModel& model, int ti
   if (contacts.empty()) return;
   preview::PreviewPlan plan = preview_->Plan(model, contacts, s.com, s.com_velocity, gravity_, s.t);
   log.qp_solves += 1 + static_cast<long long>(contacts.size());  // The FDQP and the LMPCs.
-  if (plan.fdqp.gravity_relaxed && plan.fdqp.ok()) ++log.qp_relaxed;
+  if (plan.ok && plan.fdqp.gravity_relaxed) ++log.qp_relaxed;    // A failed plan is a failure.
   if (!plan.ok) {
     ++log.qp_failures;  // The previous plan, if any, stays (its time keeps running).
     if (++failures_ <= 20)
