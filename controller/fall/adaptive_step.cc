@@ -1,7 +1,6 @@
 #include "controller/fall/adaptive_step.h"
 
 #include <exception>
-#include <limits>
 
 #include "controller/qp/qp_io.h"
 #include "engine/model/robot_model.h"
@@ -23,26 +22,18 @@ bool AdaptiveGainStep(const gains::AdaptiveQp& adaptive, qp::QpSolver& solver,
     return false;
   }
   if (!dump_dir.empty()) qp::DumpQpProblem(p.qp, dump_dir, "adaptive", t);
-  qp::QpResult r = solver.Solve(p.qp);
+  // The no-sliding rows (Eq. 3.22) as a cost, then no torque rows (Eq. 3.26): they ask the
+  // contacts to stop within one period, which the torque limits cannot always give after an
+  // impact (`contacts relax on`, docs/controller.md "Infeasible QPs").
+  bool relaxed = false;
+  const qp::QpResult r =
+      qp::SolveRelaxing(solver, p.qp,
+                        {p.no_slip_row, 2 * p.num_contacts,
+                         adaptive.settings().no_slip_relax_weight, p.num_torque_rows},
+                        &relaxed);
   ++log.qp_solves;
+  log.qp_relaxed += relaxed;
   log.qp_solve_ms.push_back(r.solve_time_ms);
-  if (r.status == qp::QpStatus::kInfeasible && adaptive.settings().no_slip_relax_weight > 0) {
-    // The no-sliding rows (Eq. 3.22) as a cost: they ask the contact points to stop within one
-    // period, which the torque limits (Eq. 3.26) cannot always deliver after an impact.
-    qp::QpProblem relaxed = qp::WithEqualitiesAsCost(p.qp, p.no_slip_row, 2 * p.num_contacts,
-                                                     adaptive.settings().no_slip_relax_weight);
-    r = solver.Solve(relaxed);
-    log.qp_solve_ms.back() += r.solve_time_ms;
-    if (r.status == qp::QpStatus::kInfeasible && p.num_torque_rows > 0) {
-      // Then without the torque rows of Eq. 3.26: the servos saturate where it asks more.
-      constexpr double kInf = std::numeric_limits<double>::infinity();
-      relaxed.c_lower.head(p.num_torque_rows).setConstant(-kInf);
-      relaxed.c_upper.head(p.num_torque_rows).setConstant(kInf);
-      r = solver.Solve(relaxed);
-      log.qp_solve_ms.back() += r.solve_time_ms;
-    }
-    if (r.ok()) ++log.qp_relaxed;
-  }
   if (!r.ok() || r.x.size() != p.qp.num_variables() || !r.x.allFinite()) {
     ++log.qp_failures;  // The previous gains stay (§3.3.2).
     if (log.qp_failures <= 20)

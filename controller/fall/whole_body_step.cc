@@ -1,7 +1,6 @@
 #include "controller/fall/whole_body_step.h"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 #include "controller/fall/contacts.h"
@@ -10,9 +9,6 @@
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
 
 WholeBodyStep::WholeBodyStep(const FallControllerConfig& config, const FallRobot& robot,
                              const RobotModel& model)
@@ -62,27 +58,19 @@ void WholeBodyStep::Solve(const SensorReadings& s, const RobotModel& model,
                                                             : default_;
   wbc::WbcProblem& p = problem_;  // Kept between ticks: its storage is reused.
   wbc.Build(model, tasks, contacts, collisions_, p);
-  qp::QpResult r = solver_->Solve(p.qp);
+  // docs/controller.md, "Infeasible QPs": first the supports' no-sliding rows (Eq. 3.22) as a
+  // cost, then also the torque rows left out (the servos saturate where the solution asks
+  // more): a command that serves the tasks as far as the robot can, not the previous one.
+  const int base_rows = model.joint_velocity_offset();
+  bool relaxed = false;
+  const qp::QpResult r = qp::SolveRelaxing(*solver_, p.qp,
+                                           {base_rows, p.num_equalities - base_rows,
+                                            wbc.settings().no_slip_relax_weight, p.num_torque_rows},
+                                           &relaxed);
 
   ++log.qp_solves;
+  log.qp_relaxed += relaxed;
   log.qp_solve_ms.push_back(r.solve_time_ms);
-  const int base_rows = model.joint_velocity_offset();
-  if (r.status == qp::QpStatus::kInfeasible && wbc.settings().no_slip_relax_weight > 0) {
-    // docs/controller.md, "Infeasible QPs": first the supports' no-sliding rows (Eq. 3.22) as a
-    // cost, then also the torque rows left out (the servos saturate where the solution asks
-    // more): a command that serves the tasks as far as the robot can, not the previous one.
-    qp::QpProblem relaxed = qp::WithEqualitiesAsCost(p.qp, base_rows, p.num_equalities - base_rows,
-                                                     wbc.settings().no_slip_relax_weight);
-    r = solver_->Solve(relaxed);
-    log.qp_solve_ms.back() += r.solve_time_ms;
-    if (r.status == qp::QpStatus::kInfeasible && p.num_torque_rows > 0) {
-      relaxed.c_lower.head(p.num_torque_rows).setConstant(-kInf);
-      relaxed.c_upper.head(p.num_torque_rows).setConstant(kInf);
-      r = solver_->Solve(relaxed);
-      log.qp_solve_ms.back() += r.solve_time_ms;
-    }
-    if (r.ok()) ++log.qp_relaxed;
-  }
   last_solve_ms_ = r.solve_time_ms;
   if (!config_.qp_dump_dir.empty() && tick % 10 == 0)
     qp::DumpQpProblem(p.qp, config_.qp_dump_dir, "wbc", s.t);

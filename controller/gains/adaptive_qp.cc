@@ -12,6 +12,9 @@ namespace ukemi::gains {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// A stiffness floor (monotone, near a limit) keeps K e within this share of τ̄: B ė keeps some
+/// of the torque row.
+constexpr double kTorqueShare = 0.9;
 
 [[noreturn]] void Fail(const std::string& what) {
   throw std::invalid_argument("AdaptiveQp::Build: " + what);
@@ -218,7 +221,6 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
     // Ours (not Eq. 3.24's): K_j ≥ K_j,prev, so that after its impact a joint's stiffness rises
     // to the constant that holds the robot's weight (Fig. 3.11d, 3.13a) and never falls back;
     // held down to 0.9 τ̄/|e| where K_prev |e| would exceed the torque limit (Eq. 3.26).
-    constexpr double kTorqueShare = 0.9;
     for (int i = 0; i < ns; ++i) {
       const int j = selected[static_cast<size_t>(i)];
       double lo = previous.K(j);
@@ -232,7 +234,6 @@ AdaptiveProblem AdaptiveQp::Build(const RobotModel& model,
     // no longer stop short of the band before a limit keeps K_lim: its servo then pushes away from
     // the limit with the torque it has, where K → 0 let the impact drive it into its stop.
     const Eigen::VectorXd &q = model.joint_q(), &qd = model.joint_qd();
-    constexpr double kTorqueShare = 0.9;  // K e within 0.9 τ̄: B ė keeps some of the row.
     for (int i = 0; i < ns; ++i) {
       const int j = selected[static_cast<size_t>(i)];
       const double inertia = M(off + j, off + j);

@@ -139,9 +139,8 @@ FdqpResult SolveFdqp(const FdqpInput& in, const FdqpSettings& s, qp::QpSolver& s
   if (!valid) {
     out.status = qp::QpStatus::kInvalidProblem;
   } else {
-    r = solver.Solve(p);
-    const bool relaxed = r.status == qp::QpStatus::kInfeasible && s.gravity_relax_weight > 0;
-    if (relaxed) r = solver.Solve(qp::WithEqualitiesAsCost(p, 0, 3, s.gravity_relax_weight));
+    bool relaxed = false;  // Eq. 4.17 as a cost (gravity_relax_weight).
+    r = qp::SolveRelaxing(solver, p, {0, 3, s.gravity_relax_weight, 0}, &relaxed);
     if (r.ok() && r.x.size() == layout.size() && r.x.allFinite()) {
       out = ReadFdqpSolution(in, s, layout, r.x);
       out.objective = r.objective;
@@ -311,11 +310,7 @@ FdqpResult SolveFdqpHalfspaces(const FdqpHalfspaceInput& in, const FdqpSettings&
   if (!valid) {
     out.status = qp::QpStatus::kInvalidProblem;
   } else {
-    r = solver.Solve(p);
-    if (r.status == qp::QpStatus::kInfeasible && s.gravity_relax_weight > 0) {
-      r = solver.Solve(qp::WithEqualitiesAsCost(p, 0, 3, s.gravity_relax_weight));
-      out.gravity_relaxed = true;
-    }
+    r = qp::SolveRelaxing(solver, p, {0, 3, s.gravity_relax_weight, 0}, &out.gravity_relaxed);
     out.iterations = r.iterations;
     out.solve_time_ms = r.solve_time_ms;
     out.status = r.ok() && r.x.size() == L.size(nc) && r.x.allFinite()

@@ -60,6 +60,27 @@ QpProblem WithEqualitiesAsCost(const QpProblem& problem, int first, int count, d
   return out;
 }
 
+QpResult SolveRelaxing(QpSolver& solver, const QpProblem& problem, const Relaxation& relax,
+                       bool* relaxed) {
+  QpResult r = solver.Solve(problem);
+  *relaxed = false;
+  if (r.status != QpStatus::kInfeasible || !(relax.weight > 0)) return r;
+  double ms = r.solve_time_ms;
+  QpProblem p = WithEqualitiesAsCost(problem, relax.first, relax.count, relax.weight);
+  r = solver.Solve(p);
+  ms += r.solve_time_ms;
+  if (r.status == QpStatus::kInfeasible && relax.free_rows > 0) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    p.c_lower.head(relax.free_rows).setConstant(-kInf);
+    p.c_upper.head(relax.free_rows).setConstant(kInf);
+    r = solver.Solve(p);
+    ms += r.solve_time_ms;
+  }
+  r.solve_time_ms = ms;
+  *relaxed = r.ok();
+  return r;
+}
+
 double ConstraintViolation(const QpProblem& p, const Eigen::VectorXd& x) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const int n = p.num_variables();

@@ -72,6 +72,19 @@ std::unique_ptr<QpSolver> MakeQpSolver(const std::string& backend);
 /// solved again with them as wishes. Throws std::invalid_argument for rows outside A_eq.
 QpProblem WithEqualitiesAsCost(const QpProblem& problem, int first, int count, double weight);
 
+/// What SolveRelaxing may relax in a problem its backend finds infeasible.
+struct Relaxation {
+  int first = 0, count = 0;  ///< Equality rows [first, first + count) to move into the cost ...
+  double weight = 0;         ///< ... with this weight (WithEqualitiesAsCost); 0: no relaxation.
+  int free_rows = 0;  ///< Then, if still infeasible, inequality rows [0, free_rows) left out.
+};
+
+/// Solves `problem`; when the backend reports it infeasible and `relax.weight` > 0, solves it
+/// again with relax's equalities as a cost, then without its first `free_rows` inequalities.
+/// *relaxed: an optimum of a relaxed problem. The result's solve time is the sum of the solves.
+QpResult SolveRelaxing(QpSolver& solver, const QpProblem& problem, const Relaxation& relax,
+                       bool* relaxed);
+
 /// Largest violation of the problem's constraints at x (equalities, inequalities, bounds), ≥ 0.
 double ConstraintViolation(const QpProblem& problem, const Eigen::VectorXd& x);
 

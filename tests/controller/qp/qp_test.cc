@@ -212,6 +212,14 @@ TEST(QpInterfaceTest, EqualitiesAsCost) {
     ASSERT_TRUE(r.ok()) << name << " " << ToString(r.status);
     EXPECT_NEAR(r.x[0], 6 * w / (1 + 4 * w), 1e-6) << name;
     EXPECT_NEAR(r.x[1], 3, 1e-6) << name;
+    // SolveRelaxing does the same when the backend finds p infeasible, and nothing without a
+    // weight.
+    bool relaxed = false;
+    const QpResult rs = SolveRelaxing(*MakeQpSolver(name), p, {0, 2, w, 0}, &relaxed);
+    EXPECT_TRUE(relaxed && rs.ok()) << name;
+    EXPECT_NEAR(rs.x[0], 6 * w / (1 + 4 * w), 1e-6) << name;
+    EXPECT_FALSE(SolveRelaxing(*MakeQpSolver(name), p, {0, 2, 0, 0}, &relaxed).ok()) << name;
+    EXPECT_FALSE(relaxed) << name;
   }
   // Every row, or none; rows outside A_eq throw.
   EXPECT_EQ(WithEqualitiesAsCost(p, 0, 3, w).A_eq.rows(), 0);
