@@ -81,6 +81,7 @@ std::unique_ptr<ControlHook> MakeControlHook(const Scenario& scenario, const Rob
   config.no_slip_relax_weight = spec.contacts_relax ? fall::kNoSlipRelaxWeight : 0;
   config.compliance.no_slip_relax_weight = config.no_slip_relax_weight;
   config.compliance.monotone_stiffness = spec.gains_monotone;
+  config.compliance.servo_bounds = spec.gains_servo;
   config.preview.gravity_relax_weight = spec.contacts_relax ? fall::kGravityRelaxWeight : 0;
   config.reshaping.raised_aim_height = spec.pull_up_m;
   for (const auto& [task, weight] : spec.task_weights)

@@ -419,6 +419,7 @@ void ScenarioBuilder::ApplyController(const Statement& s) {
   if (const bool* on = s.Get<bool>("limit_brake")) c.limit_brake = *on;
   if (const bool* on = s.Get<bool>("contacts_relax")) c.contacts_relax = *on;
   if (const bool* on = s.Get<bool>("gains_monotone")) c.gains_monotone = *on;
+  if (const bool* on = s.Get<bool>("gains_servo")) c.gains_servo = *on;
   c.pull_up_m = Si(s, "pull_up", c.pull_up_m);
 }
 

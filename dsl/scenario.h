@@ -57,6 +57,10 @@ struct ControllerSpec {
   /// `gains monotone on`: after a limb's impact the adaptive QP never lowers its joints' K
   /// (gains::AdaptiveQpSettings::monotone_stiffness); off: Eq. 3.24's bounds alone.
   bool gains_monotone = false;
+  /// `gains servo on`: the adaptive QP bounds each joint's K and B by what a PD sampled at the
+  /// control period keeps stable on its inertia with armature (gains::StablePdBounds); off: the
+  /// constant bounds of Eq. 3.24.
+  bool gains_servo = false;
   bool impact_anticipation = true;
   /// `pull up 0.2 m`: a hand landing on a raised surface (a box's or a table's top) is pulled up
   /// (§2.3): its arm aims that high above the BIP [m]; 0: not (the arms keep Fig. 2.4's angle).

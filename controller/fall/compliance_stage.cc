@@ -8,6 +8,7 @@
 #include "controller/fall/adaptive_step.h"
 #include "controller/fall/contacts.h"
 #include "controller/fall/impact_stage.h"
+#include "controller/gains/servo_bounds.h"
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
@@ -57,8 +58,27 @@ ComplianceStage::ComplianceStage(ComplianceConfig config, const FallRobot& robot
   a.gain_rate_weight = config_.gain_rate_weight;
   a.no_slip_relax_weight = config_.no_slip_relax_weight;
   a.monotone_stiffness = config_.monotone_stiffness;
-  adaptive_ = std::make_unique<gains::AdaptiveQp>(a);
+  adaptive_ = std::make_unique<gains::AdaptiveQp>(ServoBounds(model, a));
   solver_ = qp::MakeQpSolver(qp_backend);
+}
+
+gains::AdaptiveQpSettings ComplianceStage::ServoBounds(const RobotModel& model,
+                                                       gains::AdaptiveQpSettings a) const {
+  // Eq. 3.24's K̄, B̄ per joint: the constants, or less where the joint's own inertia with
+  // armature (the diagonal of H, Eq. 1.1) sampled every Δt could not follow them stably. H_jj
+  // is the joint's smallest effective inertia (the body beyond it free), so the bound holds
+  // whatever the contacts add after the impact.
+  if (!config_.servo_bounds) return a;
+  const int nj = model.num_joints(), off = model.joint_velocity_offset();
+  const Eigen::MatrixXd H = model.MassMatrix();
+  a.max_stiffness_per_joint.resize(nj);
+  a.max_damping_per_joint.resize(nj);
+  for (int j = 0; j < nj; ++j) {
+    const gains::PdBounds b = gains::StablePdBounds(H(off + j, off + j), a.dt);
+    a.max_stiffness_per_joint(j) = std::min(a.max_stiffness, b.K);
+    a.max_damping_per_joint(j) = std::min(a.max_damping, b.B);
+  }
+  return a;
 }
 
 void ComplianceStage::Start(const ServoCommand& cmd) {

@@ -64,6 +64,10 @@ struct ComplianceConfig {
   double no_slip_relax_weight = 0;
   /// gains::AdaptiveQpSettings::monotone_stiffness (`gains monotone on`).
   bool monotone_stiffness = false;
+  /// Each joint's K̄ and B̄ (Eq. 3.24) also within what a PD sampled at the control period keeps
+  /// stable on its inertia with armature at the start (gains::StablePdBounds; `gains servo on`,
+  /// not the thesis's, whose bounds are constants); false: the constants alone.
+  bool servo_bounds = false;
 };
 
 class ComplianceStage {
@@ -78,6 +82,8 @@ class ComplianceStage {
   /// At detection: the gains in force are the stable set the rest stage returns to.
   void Start(const ServoCommand& cmd);
   const Eigen::VectorXd& K0() const { return K0_; }
+  /// The adaptive QP (adaptive and adaptive_mpc; null otherwise).
+  const gains::AdaptiveQp* adaptive() const { return adaptive_.get(); }
   const Eigen::VectorXd& B0() const { return B0_; }
   const LimbJoints& limb_joints() const { return limb_joints_; }
 
@@ -103,6 +109,8 @@ class ComplianceStage {
   const std::set<std::string>& landed() const { return landed_; }
 
  private:
+  /// `a` with its per-joint K̄, B̄ from `model`'s inertias when config_.servo_bounds.
+  gains::AdaptiveQpSettings ServoBounds(const RobotModel& model, gains::AdaptiveQpSettings a) const;
   ComplianceConfig config_;
   LimbJoints limb_joints_;  ///< The limb's own joints (indices).
   std::set<std::string> softened_, landed_;

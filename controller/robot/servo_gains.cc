@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "controller/gains/servo_bounds.h"
 #include "engine/robot/kinematic_tree.h"
 
 namespace ukemi::fall {
@@ -98,7 +99,7 @@ ServoGainDraft DraftServoGains(const RobotDescription& robot,
 
   int counts[4] = {0, 0, 0, 0};  // load, effort, sway, stability
   for (DraftGain& g : out.gains) {
-    const double k_stable = opt.stability * g.bound_inertia / (T * T);
+    const double k_stable = gains::StablePdBounds(g.bound_inertia, T, opt.stability).K;
     if (g.K > k_stable) {
       const double wanted = g.K;
       g.K = k_stable;

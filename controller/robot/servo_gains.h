@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/gains/servo_bounds.h"
 #include "controller/robot/standing_posture.h"
 #include "engine/robot/robot_description.h"
 
@@ -23,8 +24,8 @@ struct ServoGainOptions {
   /// The control period T the gains are sampled at [s] (the controller's default).
   double period = 0.005;
   /// K ≤ stability × I / T²: with B critical, a PD sampled every T on the inertia I is stable
-  /// for K < I / T² (B·T < 2I; K·T < 2B holds then too); 0.5 leaves half of it as margin.
-  double stability = 0.5;
+  /// for K < I / T² (gains::StablePdBounds); 0.5 leaves half of it as margin.
+  double stability = gains::kPdStabilityShare;
   /// Each leg's pitch joints in series (1/S = Σ 1/K) give at least sway × m·g·h / 2, m·g·h
   /// being the toppling stiffness of the robot's weight at its CoM height h above the soles:
   /// gravity then softens the standing robot by 1/sway, and a sway's deflection stays near its

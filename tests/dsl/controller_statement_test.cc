@@ -114,6 +114,9 @@ TEST(Controller, GainRate) {
   EXPECT_TRUE(MustParse("controller adaptive gains monotone on\n").controller.gains_monotone);
   EXPECT_FALSE(MustParse("controller adaptive gains monotone off\n").controller.gains_monotone);
   EXPECT_FALSE(MustParse("controller adaptive\n").controller.gains_monotone);
+  EXPECT_TRUE(MustParse("controller adaptive gains servo on\n").controller.gains_servo);
+  EXPECT_FALSE(MustParse("controller adaptive gains servo off\n").controller.gains_servo);
+  EXPECT_FALSE(MustParse("controller adaptive\n").controller.gains_servo);
   EXPECT_FALSE(MustParse("controller stiff\n").controller.limit_brake);
 }
 

@@ -159,5 +159,29 @@ TEST(GainStrategy, NamesRoundTrip) {
   EXPECT_FALSE(UsesAdaptiveQp(GainStrategy::kZero));
 }
 
+TEST_F(ComplianceStageTest, GainsServoBoundsEachJointsGainsByItsInertiaAndThePeriod) {
+  ComplianceConfig c;
+  c.gains = GainStrategy::kAdaptive;
+  const ComplianceStage plain(c, robot_, *model_, "goldfarb_idnani", 0.005);
+  ASSERT_NE(plain.adaptive(), nullptr);
+  EXPECT_EQ(plain.adaptive()->settings().max_stiffness_per_joint.size(), 0);  // Eq. 3.24's K̄.
+  c.servo_bounds = true;
+  const ComplianceStage bounded(c, robot_, *model_, "goldfarb_idnani", 0.005);
+  const gains::AdaptiveQpSettings& a = bounded.adaptive()->settings();
+  const int nj = model_->num_joints(), off = model_->joint_velocity_offset();
+  ASSERT_EQ(a.max_stiffness_per_joint.size(), nj);
+  ASSERT_EQ(a.max_damping_per_joint.size(), nj);
+  const Eigen::MatrixXd H = model_->MassMatrix();
+  int below = 0;
+  for (int j = 0; j < nj; ++j) {
+    const double I = H(off + j, off + j);
+    EXPECT_DOUBLE_EQ(a.max_stiffness_per_joint(j), std::min(a.max_stiffness, 0.5 * I / 25e-6))
+        << Joint(j);
+    EXPECT_DOUBLE_EQ(a.max_damping_per_joint(j), std::min(a.max_damping, I / 0.005)) << Joint(j);
+    below += a.max_stiffness_per_joint(j) < a.max_stiffness;
+  }
+  EXPECT_GT(below, 0) << "no joint of hrp4like is lighter than the constant bound";
+}
+
 }  // namespace
 }  // namespace ukemi::fall

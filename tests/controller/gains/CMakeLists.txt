@@ -1,6 +1,6 @@
 # Tests of controller/gains: the closed forms of the 1-dof analysis against a numerical
 # integration, the NLP of Eq. 3.20 against a dense grid, and `ukemi gains1d` end to end.
-add_executable(gains_tests one_dof_test.cc one_dof_nlp_test.cc)
+add_executable(gains_tests one_dof_test.cc one_dof_nlp_test.cc servo_bounds_test.cc)
 target_link_libraries(gains_tests PRIVATE ukemi_controller_gains GTest::gtest_main ukemi_warnings)
 gtest_discover_tests(gains_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;controller")
 
