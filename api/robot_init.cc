@@ -226,7 +226,7 @@ RobotInitResult InitRobot(const RobotInitOptions& o) {
           "include \"robot.fall\"\n"
           "scenario \"{} {}\"\n"
           "controller stiff detect tilt > 15 deg limits brake on contacts relax on gains monotone "
-          "on\n"
+          "on gains servo on\n"
           "push {} at ({}, {}, {}) m force ({}, {}, {}) N at 0.5 s for 0.2 s\n"
           "simulate 3 s\n"
           "expect fall detected within 1.5 s for stiff\n"
