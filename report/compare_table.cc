@@ -31,13 +31,21 @@ KneeStop KneeStopOf(const Recording& recording, const JointRoles& roles) {
 
 std::vector<TableRow> StrategyTableRows(const std::vector<CompareEntry>& entries,
                                         const std::vector<KneeStop>& knee) {
-  std::vector<TableRow> rows = {{"fall detected", {}},    {"IMU peak", {}},
-                                {"IMU peak z", {}},       {"knee stop hit", {}},
-                                {"joint limit hits", {}}, {"max torque ratio", {}},
-                                {"max excursion", {}},    {"K chatter", {}},
-                                {"first impact", {}},     {"least singularity angle", {}},
-                                {"rest time", {}},        {"QP solves", {}},
-                                {"QP failures", {}},      {"passed", {}}};
+  std::vector<TableRow> rows = {{"fall detected", {}},
+                                {"IMU peak", {}},
+                                {"IMU peak z", {}},
+                                {"knee stop hit", {}},
+                                {"joint limit hits", {}},
+                                {"max torque ratio", {}},
+                                {"max excursion", {}},
+                                {"K chatter", {}},
+                                {"first impact", {}},
+                                {"least singularity angle", {}},
+                                {"rest time", {}},
+                                {"QP solves", {}},
+                                {"QP failures", {}},
+                                {"QP relaxed", {}},
+                                {"passed", {}}};
   for (size_t i = 0; i < entries.size(); ++i) {
     const CompareEntry& e = entries[i];
     const Metrics& m = e.report.metrics;
@@ -66,6 +74,7 @@ std::vector<TableRow> StrategyTableRows(const std::vector<CompareEntry>& entries
         FormatQuantity(m.rest_time_s, "s"),
         no_qp ? "-" : std::to_string(m.qp_solves),
         no_qp ? "-" : std::to_string(m.qp_failures),
+        no_qp ? "-" : std::to_string(m.qp_relaxed),
         !e.report.complete  ? "incomplete"
         : e.report.passed() ? "yes"
                             : "no"};

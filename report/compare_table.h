@@ -37,9 +37,9 @@ using TableRow = std::pair<std::string, std::vector<std::string>>;
 /// The rows (after the strategy header): fall detected ("yes at 0.12 s", "no"), IMU peak, IMU
 /// peak z, knee stop hit ("no", "yes at 0.4813 s", "-"), joint limit hits, max torque ratio,
 /// max excursion, first impact, least singularity angle ("-" when not measured), rest time,
-/// QP solves, QP failures ("-" for both when no QP ran), passed. `knee` is parallel to `entries`
-/// (missing entries count as unknown). An entry refused as invalid input has "-" everywhere and
-/// "invalid" in passed.
+/// QP solves, QP failures, QP relaxed ("-" for the three when no QP ran), passed. `knee` is
+/// parallel to `entries` (missing entries count as unknown). An entry refused as invalid input has
+/// "-" everywhere and "invalid" in passed.
 std::vector<TableRow> StrategyTableRows(const std::vector<CompareEntry>& entries,
                                         const std::vector<KneeStop>& knee);
 

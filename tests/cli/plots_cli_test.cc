@@ -145,7 +145,7 @@ TEST_F(PlotsCliTest, CompareTwoStrategiesWritesTheOverlays) {
   for (const char* row :
        {"fall detected", "IMU peak ", "IMU peak z", "knee stop hit", "joint limit hits",
         "max torque ratio", "first impact", "least singularity angle", "rest time", "QP solves",
-        "QP failures", "passed", "plots: "})
+        "QP failures", "QP relaxed", "passed", "plots: "})
     EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
 }
 
@@ -352,6 +352,7 @@ TEST(CompareTable, NewRowsInTheTableAndInCompareJson) {
   m.qp_backend = "goldfarb_idnani";
   m.qp_solves = 321;
   m.qp_failures = 4;
+  m.qp_relaxed = 7;
   a.report.metrics.fall_detected_s.reset();
   a.report.metrics.min_singularity_angle_deg.reset();
   a.report.metrics.qp_backend.clear();
@@ -362,6 +363,7 @@ TEST(CompareTable, NewRowsInTheTableAndInCompareJson) {
   EXPECT_EQ(Row(table, "least singularity angle"), (Cells{"-", "12.5 deg"})) << table;
   EXPECT_EQ(Row(table, "QP solves"), (Cells{"-", "321"})) << table;
   EXPECT_EQ(Row(table, "QP failures"), (Cells{"-", "4"})) << table;
+  EXPECT_EQ(Row(table, "QP relaxed"), (Cells{"-", "7"})) << table;
   const nlohmann::ordered_json j = CompareJson({a, b}, {KneeStop{}, KneeStop{true, std::nullopt}});
   ASSERT_EQ(j["runs"].size(), 2u);
   const nlohmann::ordered_json& t = j["runs"][1]["table"];
@@ -369,17 +371,18 @@ TEST(CompareTable, NewRowsInTheTableAndInCompareJson) {
   EXPECT_EQ(t["least singularity angle"], "12.5 deg");
   EXPECT_EQ(t["QP solves"], "321");
   EXPECT_EQ(t["QP failures"], "4");
+  EXPECT_EQ(t["QP relaxed"], "7");
   EXPECT_EQ(t["knee stop hit"], "no");
   EXPECT_EQ(j["runs"][0]["table"]["knee stop hit"], "-");
   EXPECT_EQ(j["runs"][0]["table"]["fall detected"], "no");
   // The table's rows in its order.
   std::vector<std::string> keys;
   for (const auto& [key, value] : t.items()) keys.push_back(key);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"fall detected", "IMU peak", "IMU peak z", "knee stop hit",
-                                      "joint limit hits", "max torque ratio", "max excursion",
-                                      "K chatter", "first impact", "least singularity angle",
-                                      "rest time", "QP solves", "QP failures", "passed"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"fall detected", "IMU peak", "IMU peak z",
+                                            "knee stop hit", "joint limit hits", "max torque ratio",
+                                            "max excursion", "K chatter", "first impact",
+                                            "least singularity angle", "rest time", "QP solves",
+                                            "QP failures", "QP relaxed", "passed"}));
 }
 
 }  // namespace
