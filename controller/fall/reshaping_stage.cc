@@ -24,11 +24,13 @@ ReshapingStage::ReshapingStage(ReshapingConfig config, const Eigen::Vector3d& gr
     : config_(std::move(config)), gravity_(gravity), robot_(robot), surfaces_(surfaces) {
   safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
   {
-    // h: the CoM's height above the middle of the feet in the initial configuration.
+    // h: the CoM's height above the middle of the feet in the initial configuration, to the
+    // micrometre (ReshapingConfig: hrp4like's scenes differ in its last bits, and its factor is 1).
     const Limb &lf = robot_.limb("left_foot"), &rf = robot_.limb("right_foot");
     const Eigen::Vector3d feet =
         0.5 * (model.PointPosition(lf.frame, lf.point) + model.PointPosition(rf.frame, rf.point));
-    standing_height_ = std::max(0.0, (model.Com() - feet).dot(-gravity_.normalized()));
+    const double h = (model.Com() - feet).dot(-gravity_.normalized());
+    if (h > 0) scale_ = std::round(h * 1e6) / 1e6 / kHrp4likeStandingHeight;
   }
   // Arm workspaces (§3.2.1): wrist points over the arm joints' ranges, in the torso frame,
   // sampled once from the initial configuration (deterministic seed).
@@ -68,8 +70,7 @@ void ReshapingStage::Start(const SensorReadings& s, const RobotModel& model,
   posture_->weight = w.posture;
   posture_->stiffness = w.posture_stiffness;
   const Eigen::Vector3d up = -gravity_.normalized();
-  com_ =
-      std::make_unique<tasks::ComTask>(s.com - config_.com_lowering_share * standing_height_ * up);
+  com_ = std::make_unique<tasks::ComTask>(s.com - config_.com_lowering * scale_ * up);
   com_->weight = 0;
   com_->stiffness = w.com_stiffness;
   com_->dim_weight = Eigen::Vector3d(0, 0, 1);  // Height only: the fall itself is not resisted.
@@ -262,9 +263,9 @@ void ReshapingStage::ReshapeArms(const RobotModel& model, const Eigen::Vector3d&
       }
       delta = std::clamp(delta, config_.back_shoulder_min, config_.back_shoulder_max);
     }
-    const bool on_ground = landing_valid_ && hl.found &&
-                           GroundLanding(n, hl.bip, support_origin_, up,
-                                         config_.ground_landing_share * standing_height_);
+    const bool on_ground =
+        landing_valid_ && hl.found &&
+        GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height * scale_);
     // §2.3 hands pulled up onto a raised surface: the arm aims at a point above the BIP, so the
     // hand comes down onto it (§3.2.2's BIP) rather than into the surface's edge.
     const bool raised = RaisedHand(k);
@@ -339,8 +340,8 @@ bool ReshapingStage::OnRaisedTop(int side) const {
   if (!landing_valid_ || !hl.found) return false;
   const Eigen::Vector3d up = -gravity_.normalized();
   const Eigen::Vector3d& n = surfaces_[static_cast<size_t>(hl.surface)].normal;
-  return FacesUp(n, up) && !GroundLanding(n, hl.bip, support_origin_, up,
-                                          config_.ground_landing_share * standing_height_);
+  return FacesUp(n, up) &&
+         !GroundLanding(n, hl.bip, support_origin_, up, config_.ground_landing_height * scale_);
 }
 
 bool ReshapingStage::RaisedHand(int side) const {

@@ -19,17 +19,23 @@
 
 namespace ukemi::fall {
 
+/// hrp4like's standing height h (ReshapingConfig) in its half-sitting posture [m]: the robot the
+/// reshaping's lengths were chosen on.
+inline constexpr double kHrp4likeStandingHeight = 0.794475;
+
 /// The pre-impact posture, landing and arms (docs/controller.md, Arm reshaping, and
 /// Parameters and where they were chosen).
 struct ReshapingConfig {
   bool landing_search = true;  ///< §3.2.1; off: no hand targets.
   FallWeights weights;         ///< The tasks' weights and k_p (lambda: the whole-body QP's).
-  /// The lengths below are shares of the robot's standing height h: its CoM's height above the
-  /// middle of its feet at the start (0.79 m on hrp4like, 0.85 m on JVRC-1, 0.90 m on Talos), so
-  /// that they scale with the robot (the 0.15 m they were chosen as on hrp4like's scenes).
-  /// §2.3 "bend the knees to lower the CoM": the CoM height target, this share of h below its
-  /// height at detection.
-  double com_lowering_share = 0.19;
+  /// The two lengths below scale with the robot: they are given for a robot of hrp4like's
+  /// standing height (kHrp4likeStandingHeight, the robot they were chosen on) and used times
+  /// h / kHrp4likeStandingHeight, h the robot's own: its CoM's height above the middle of its feet
+  /// at the start, to the micrometre (0.794475 m on hrp4like, so that its factor is exactly 1;
+  /// 0.853910 m on JVRC-1, 0.898436 m on Talos).
+  /// §2.3 "bend the knees to lower the CoM": the CoM height target below its height at
+  /// detection [m].
+  double com_lowering = 0.15;
   /// Arm reshaping (§2.3, controller/reshaping) [rad]: the front fall's shoulder angle δ
   /// (Fig. 2.4, "set ad hoc" in the thesis), the bounds of the back fall's Eq. 2.3 solution, the
   /// clearance kept between each arm link and the force line in a back fall (§2.2's 10° and the
@@ -39,9 +45,9 @@ struct ReshapingConfig {
   double line_clearance = 0.4, min_elbow_flexion = 0.3, buttock_offset = 0.05;
   /// A hand's landing is "on the ground" (the robot file's ground_flexion applies) when its
   /// surface faces up within 30° and its BIP is within this height of the ground that supported
-  /// the robot at detection, within this share of h: the ground itself, a mattress; not a box, a
-  /// table or a wall.
-  double ground_landing_share = 0.19;
+  /// the robot at detection, within this height: the ground itself, a mattress; not a box, a
+  /// table or a wall [m].
+  double ground_landing_height = 0.15;
   /// Two hands landing on one bounded surface (a box, a table) keep their BIPs this far apart
   /// across the body (landing::SeparateHands) [m].
   double hands_apart = 0.2;
@@ -109,7 +115,7 @@ class ReshapingStage {
 
   ReshapingConfig config_;
   Eigen::Vector3d gravity_;
-  double standing_height_ = 0;  ///< h of ReshapingConfig [m].
+  double scale_ = 1;  ///< h / kHrp4likeStandingHeight (ReshapingConfig).
   const FallRobot& robot_;
   const std::vector<PlanarSurface>& surfaces_;
   std::vector<std::vector<Eigen::Vector2d>> safe_polygons_;  ///< BIP regions, once (static scene).

@@ -70,6 +70,32 @@ TEST_F(ReshapingStageTest, AtDetectionOnlyThePostureActsAndTheComTargetIsLowered
   EXPECT_TRUE(log_.fall_type.empty());
 }
 
+TEST_F(ReshapingStageTest, TheComLoweringScalesWithTheRobotsStandingHeight) {
+  // 0.15 m × h / 0.794475 m, h the CoM's height above the middle of the feet at the start (to
+  // the micrometre: 2e-7 m of the lowering at most).
+  const Limb &lf = robot_.limb("left_foot"), &rf = robot_.limb("right_foot");
+  const auto height = [&] {
+    return model_->Com().z() - 0.5 * (model_->PointPosition(lf.frame, lf.point).z() +
+                                      model_->PointPosition(rf.frame, rf.point).z());
+  };
+  // hrp4like standing in half-sitting: 0.15 m.
+  EXPECT_NEAR(height(), kHrp4likeStandingHeight, 1e-6);
+  const auto standing = Started(ground_);
+  EXPECT_NEAR(s_.com.z() - standing->com()->target().z(), 0.15, 2e-7);
+  // Crouched (knees and hips bent more), h is lower and the lowering with it.
+  Eigen::VectorXd q = model_->joint_q();
+  for (const char* side : {"L_", "R_"}) {
+    q(JointIndex(*model_, std::string(side) + "KNEE_P")) += 0.6;
+    q(JointIndex(*model_, std::string(side) + "HIP_P")) -= 0.3;
+    q(JointIndex(*model_, std::string(side) + "ANKLE_P")) -= 0.3;
+  }
+  model_->SetState(Pose{}, q, Eigen::VectorXd::Zero(model_->nv()));
+  const double h = height();
+  ASSERT_LT(h, 0.77);
+  const auto crouched = Started(ground_);
+  EXPECT_NEAR(s_.com.z() - crouched->com()->target().z(), 0.15 * h / kHrp4likeStandingHeight, 2e-7);
+}
+
 TEST_F(ReshapingStageTest, AFrontFallFacesTheTorsoToItBendsTheKneesAndTargetsTheGround) {
   auto stage = Started(ground_);
   stage->Update(s_, *model_, Toward(Eigen::Vector3d::UnitX(), 0), {false, false}, log_);
