@@ -28,10 +28,10 @@ inline constexpr double kHrp4likeStandingHeight = 0.794475;
 struct ReshapingConfig {
   bool landing_search = true;  ///< §3.2.1; off: no hand targets.
   FallWeights weights;         ///< The tasks' weights and k_p (lambda: the whole-body QP's).
-  /// The two lengths below scale with the robot: they are given for a robot of hrp4like's
-  /// standing height (kHrp4likeStandingHeight, the robot they were chosen on) and used times
-  /// h / kHrp4likeStandingHeight, h the robot's own: its CoM's height above the middle of its feet
-  /// at the start, to the micrometre (0.794475 m on hrp4like, so that its factor is exactly 1;
+  /// com_lowering and ground_landing_height scale with the robot: they are given for a robot of
+  /// hrp4like's standing height (kHrp4likeStandingHeight, the robot they were chosen on) and used
+  /// times h / kHrp4likeStandingHeight, h the robot's own: its CoM's height above the middle of its
+  /// feet at the start, to the micrometre (0.794475 m on hrp4like, so that its factor is exactly 1;
   /// 0.853910 m on JVRC-1, 0.898436 m on Talos).
   /// §2.3 "bend the knees to lower the CoM": the CoM height target below its height at
   /// detection [m].
@@ -45,8 +45,7 @@ struct ReshapingConfig {
   double line_clearance = 0.4, min_elbow_flexion = 0.3, buttock_offset = 0.05;
   /// A hand's landing is "on the ground" (the robot file's ground_flexion applies) when its
   /// surface faces up within 30° and its BIP is within this height of the ground that supported
-  /// the robot at detection, within this height: the ground itself, a mattress; not a box, a
-  /// table or a wall [m].
+  /// the robot at detection: the ground itself, a mattress; not a box, a table or a wall [m].
   double ground_landing_height = 0.15;
   /// Two hands landing on one bounded surface (a box, a table) keep their BIPs this far apart
   /// across the body (landing::SeparateHands) [m].
