@@ -17,21 +17,27 @@
 #include "engine/model/robot_model.h"
 
 namespace ukemi::fall {
+namespace {
+
+/// h / kHrp4likeStandingHeight (ReshapingConfig), h the CoM's height above the middle of the feet
+/// in `model`'s configuration, to the micrometre (hrp4like's scenes differ in its last bits, and
+/// its factor is 1); 1 when h ≤ 0.
+double LengthScale(const RobotModel& model, const FallRobot& robot, const Eigen::Vector3d& up) {
+  const Limb &lf = robot.limb("left_foot"), &rf = robot.limb("right_foot");
+  const Eigen::Vector3d feet =
+      0.5 * (model.PointPosition(lf.frame, lf.point) + model.PointPosition(rf.frame, rf.point));
+  const double h = (model.Com() - feet).dot(up);
+  return h > 0 ? std::round(h * 1e6) / 1e6 / kHrp4likeStandingHeight : 1.0;
+}
+
+}  // namespace
 
 ReshapingStage::ReshapingStage(ReshapingConfig config, const Eigen::Vector3d& gravity,
                                const FallRobot& robot, const std::vector<PlanarSurface>& surfaces,
                                const RobotModel& model, ControllerLog& log)
     : config_(std::move(config)), gravity_(gravity), robot_(robot), surfaces_(surfaces) {
   safe_polygons_ = landing::SafePolygons(surfaces_, landing::kDefaultEdgeMargin);
-  {
-    // h: the CoM's height above the middle of the feet in the initial configuration, to the
-    // micrometre (ReshapingConfig: hrp4like's scenes differ in its last bits, and its factor is 1).
-    const Limb &lf = robot_.limb("left_foot"), &rf = robot_.limb("right_foot");
-    const Eigen::Vector3d feet =
-        0.5 * (model.PointPosition(lf.frame, lf.point) + model.PointPosition(rf.frame, rf.point));
-    const double h = (model.Com() - feet).dot(-gravity_.normalized());
-    if (h > 0) scale_ = std::round(h * 1e6) / 1e6 / kHrp4likeStandingHeight;
-  }
+  scale_ = LengthScale(model, robot_, -gravity_.normalized());
   // Arm workspaces (§3.2.1): wrist points over the arm joints' ranges, in the torso frame,
   // sampled once from the initial configuration (deterministic seed).
   const Eigen::VectorXd q0 = model.joint_q();

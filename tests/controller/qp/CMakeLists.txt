@@ -6,7 +6,7 @@ add_library(qp_test_fixtures STATIC qp_fixtures.cc)
 target_include_directories(qp_test_fixtures PUBLIC ${UKEMI_SOURCE_DIR})
 target_link_libraries(qp_test_fixtures PUBLIC ukemi_controller_qp PRIVATE ukemi_warnings)
 
-add_executable(qp_tests qp_test.cc ipopt_reference.cc)
+add_executable(qp_tests qp_test.cc qp_io_test.cc ipopt_reference.cc)
 target_link_libraries(qp_tests PRIVATE qp_test_fixtures ukemi_controller_qp PkgConfig::IPOPT
                       ukemi_warnings GTest::gtest_main)
 target_compile_definitions(qp_tests PRIVATE
